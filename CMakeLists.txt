@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(splintr VERSION 0.1.0 LANGUAGES C CXX)
+
+# C++20 for designated initializers of Options structs.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Every executable lands in build/bin, every library in build/lib.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+add_compile_options(-Wall -Wextra)
+
+# Absolute source root, for tests and tools that read checked-in data.
+add_compile_definitions(SPLINTR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(SplintrDeps)
+
+enable_testing()
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# One library per module; modules add themselves when present.
+option(SPLINTR_WITH_SIM "Build the simulator (sim/*) and the testbed" ON)
+set(SPLINTR_MODULES "")
+if(SPLINTR_WITH_SIM)
+  set(SPLINTR_MODULES sim/world sim/render sim/robot_create testbed)
+endif()
+add_subdirectory(splintr)
+foreach(module ${SPLINTR_MODULES})
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+add_subdirectory(apps)
+add_subdirectory(tests)
+add_subdirectory(bench)

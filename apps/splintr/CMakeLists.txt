@@ -1,0 +1,8 @@
+# `splintr`: the core's CLI (fingerprint, compare, config, ...). Links only the core.
+add_executable(splintr main.cpp)
+target_link_libraries(splintr PRIVATE splintr_core)
+target_include_directories(splintr PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Synthetic demo scenes for scripts/run (until the simulator drives the main job).
+add_executable(splintr-demo-images demo_images.cpp)
+target_link_libraries(splintr-demo-images PRIVATE splintr_synthetic)

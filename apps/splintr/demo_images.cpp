@@ -1,0 +1,47 @@
+// `splintr-demo-images OUT_DIR`: writes the synthetic scenes scripts/run compares until
+// the simulator drives the main job: a place, the same place revisited (shifted, turned,
+// noisy), a different place, and a logo pasted into the first place for the object ridge.
+#include <filesystem>
+#include <iostream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "splintr/synthetic.h"
+
+int main(int argc, char** argv) {
+  if (argc != 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::cout << "usage: splintr-demo-images OUT_DIR\n"
+                 "Writes place_a_left.png, place_a_right.png, revisit_a_left.png, revisit_a_right.png,\n"
+                 "place_b_left.png, place_b_right.png and logo.png (deterministic).\n";
+    return argc == 2 ? 0 : 2;
+  }
+  const std::filesystem::path out(argv[1]);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    std::cerr << "splintr-demo-images: " << out.string() << ": cannot create directory: " << ec.message() << "\n";
+    return 2;
+  }
+  namespace syn = splintr::synthetic;
+  const cv::Mat logo = syn::TexturedPatch({160, 120}, 42);
+  cv::Mat a_left = syn::Place({640, 480}, 101), a_right = syn::Place({640, 480}, 102);
+  syn::PasteWarped(a_right, logo, {420, 180}, 0, 0.9);
+  const cv::Mat b_left = syn::Place({640, 480}, 201), b_right = syn::Place({640, 480}, 202);
+  const struct {
+    const char* name;
+    cv::Mat image;
+  } files[] = {{"place_a_left.png", a_left},
+               {"place_a_right.png", a_right},
+               {"revisit_a_left.png", syn::Revisit(a_left, 14, -8, 2.5, 1.04, 1.5, 7)},
+               {"revisit_a_right.png", syn::Revisit(a_right, 10, 5, -2.0, 0.97, 1.5, 8)},
+               {"place_b_left.png", b_left},
+               {"place_b_right.png", b_right},
+               {"logo.png", logo}};
+  for (const auto& f : files) {
+    if (!cv::imwrite((out / f.name).string(), f.image)) {
+      std::cerr << "splintr-demo-images: " << (out / f.name).string() << ": cannot write\n";
+      return 2;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,200 @@
+// `splintr`: the SPLINTR core's command line. Bad input prints one line and exits 2.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "splintr/compare.h"
+#include "splintr/config.h"
+#include "splintr/errors.h"
+#include "splintr/fingerprint.h"
+#include "splintr/io.h"
+#include "splintr/scene.h"
+
+namespace {
+
+using splintr::InputError;
+
+// Options shared by every subcommand that builds a configuration.
+struct ConfigArgs {
+  std::string config_path;
+  std::vector<std::string> objects;   // NAME=IMAGE
+  std::vector<std::string> cascades;  // NAME=XML
+  double threshold = -1;              // < 0: from the config
+
+  void Add(CLI::App* cmd, bool with_objects) {
+    cmd->add_option("--config", config_path, "YAML options file (see `splintr config --dump`)");
+    if (with_objects) {
+      cmd->add_option("--object", objects, "object database entry NAME=IMAGE (repeatable)");
+      cmd->add_option("--cascade", cascades, "cascade detector NAME=XML (repeatable)");
+    }
+  }
+
+  splintr::Config Build() const {
+    YAML::Node root = config_path.empty() ? YAML::Node(YAML::NodeType::Map) : splintr::ReadYamlFile(config_path);
+    if (!root.IsMap()) root = YAML::Node(YAML::NodeType::Map);
+    auto put = [&](const std::vector<std::string>& entries, const char* field, const char* flag) {
+      for (const std::string& e : entries) {
+        const size_t eq = e.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == e.size()) {
+          throw InputError("<arguments>", flag, e, "expected NAME=PATH");
+        }
+        root["ridges"]["object"][field][e.substr(0, eq)] = e.substr(eq + 1);
+      }
+    };
+    put(objects, "objects", "--object");
+    put(cascades, "cascades", "--cascade");
+    if (threshold >= 0) root["compare"]["threshold"] = threshold;
+    return splintr::Config::FromYaml(root, config_path.empty() ? "<arguments>" : config_path);
+  }
+};
+
+std::vector<std::string> SplitComma(const std::string& s) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = s.find(',', start);
+    out.push_back(s.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// A fingerprint from a saved file, or extracted from images ("a.png" or "left.png,right.png").
+splintr::Fingerprint FingerprintOf(const splintr::Config& config, const std::string& arg) {
+  if (splintr::IsFingerprintFile(arg)) return splintr::LoadFingerprint(config, arg);
+  return config.Extract(splintr::LoadScene(SplitComma(arg)));
+}
+
+void PrintSummary(const splintr::Fingerprint& fp) {
+  nlohmann::json j;
+  fp.ToJson(&j);
+  std::cout << "keypoints: " << j["keypoint_count"] << "\n"
+            << "objects: \"" << j["objects"].get<std::string>() << "\" " << j["object_names"].dump() << "\n"
+            << "lines: " << j["line_count"] << " (" << j["line_pixel_count"] << " px)\n"
+            << "text: " << j["text"].dump() << "\n";
+}
+
+int Run(int argc, char** argv) {
+  CLI::App app{"SPLINTR: multi-ridge visual fingerprints for place recognition (thesis ch. 3-4)"};
+  app.require_subcommand(1);
+
+  // splintr fingerprint
+  CLI::App* fpc = app.add_subcommand("fingerprint", "extract a fingerprint from images fused side by side");
+  std::vector<std::string> images, hi_images;
+  std::string out_path;
+  bool fp_json = false;
+  ConfigArgs fp_args;
+  fpc->add_option("images", images, "view images, left to right")->required();
+  fpc->add_option("--hi", hi_images, "high-resolution companion of each view (one per view)");
+  fpc->add_option("-o,--output", out_path, "save the fingerprint (versioned binary format)");
+  fpc->add_flag("--json", fp_json, "print the summary as JSON");
+  fp_args.Add(fpc, true);
+
+  // splintr compare
+  CLI::App* cmp = app.add_subcommand("compare", "compare two scenes (images or saved fingerprints)");
+  std::string a_arg, b_arg;
+  bool cmp_json = false;
+  double average = -1;
+  ConfigArgs cmp_args;
+  cmp->add_option("A", a_arg, "input: image, img1,img2 (fused) or fingerprint file")->required();
+  cmp->add_option("B", b_arg, "map: image, img1,img2 (fused) or fingerprint file")->required();
+  cmp->add_flag("--json", cmp_json, "print the report as JSON");
+  cmp->add_option("--threshold", cmp_args.threshold, "match threshold in (0, 1) (default 0.7, thesis 4.2)");
+  cmp->add_option("--average-keypoints", average,
+                  "running average keypoint count, enabling the dynamic keypoint weight (thesis 4.1.1)");
+  cmp_args.Add(cmp, true);
+
+  // splintr config
+  CLI::App* cfg = app.add_subcommand("config", "show the configuration");
+  bool dump = false;
+  ConfigArgs cfg_args;
+  cfg->add_flag("--dump", dump, "print the fully expanded configuration (defaults + --config) as YAML");
+  cfg_args.Add(cfg, false);
+
+  // An unknown command word gets a message naming it (CLI11 would only say one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
+    if (!known) {
+      std::cerr << "splintr: unknown command '" << argv[1] << "' (see --help)\n";
+      return 2;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "splintr: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+
+  if (fpc->parsed()) {
+    const splintr::Config config = fp_args.Build();
+    const splintr::Fingerprint fp = config.Extract(splintr::LoadScene(images, hi_images));
+    if (!out_path.empty()) splintr::SaveFingerprint(fp, out_path);
+    if (fp_json) {
+      nlohmann::json j;
+      fp.ToJson(&j);
+      std::cout << j.dump(2) << "\n";
+    } else {
+      PrintSummary(fp);
+    }
+    return 0;
+  }
+  if (cmp->parsed()) {
+    const splintr::Config config = cmp_args.Build();
+    const splintr::Fingerprint a = FingerprintOf(config, a_arg);
+    const splintr::Fingerprint b = FingerprintOf(config, b_arg);
+    splintr::CompareContext ctx;
+    if (average > 0) ctx.average_keypoint_count = average;
+    const splintr::CompareReport rep = splintr::Compare(config, a, b, ctx);
+    if (cmp_json) {
+      nlohmann::json j;
+      rep.ToJson(&j);
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << rep.ToText() << (rep.match ? "MATCH" : "NO MATCH") << " (threshold " << rep.threshold << ")\n";
+    }
+    return 0;
+  }
+  if (cfg->parsed()) {
+    const splintr::Config config = cfg_args.Build();
+    if (!dump) {
+      std::cerr << "splintr: config: nothing to do (use --dump)\n";
+      return 2;
+    }
+    std::cout << config.ToYaml();
+    return 0;
+  }
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Our own one-line errors replace OpenCV's log lines.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+  try {
+    return Run(argc, argv);
+  } catch (const InputError& e) {
+    std::cerr << "splintr: " << e.what() << "\n";
+    return 2;
+  } catch (const cv::Exception& e) {
+    std::cerr << "splintr: OpenCV error: " << e.err << " (" << e.func << ")\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "splintr: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,24 @@
+# The SPLINTR core: ridges, fingerprint, comparison (and later SLAM). Never depends on sim/.
+add_library(splintr_core
+  src/errors.cpp
+  src/io.cpp
+  src/options.cpp
+  src/scene.cpp
+  src/bytes.cpp
+  src/kdtree.cpp
+  src/ridge.cpp
+  src/keypoint_ridge.cpp
+  src/object_ridge.cpp
+  src/text_ridge.cpp
+  src/color_ridge.cpp
+  src/line_ridge.cpp
+  src/registry.cpp
+  src/fingerprint.cpp
+  src/compare.cpp
+  src/config.cpp
+)
+target_include_directories(splintr_core PUBLIC include PRIVATE src)
+target_link_libraries(splintr_core
+  PUBLIC ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::FLANN Threads::Threads)
+add_subdirectory(synthetic)

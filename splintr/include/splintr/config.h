@@ -1,0 +1,66 @@
+// The SPLINTR core's configuration: comparison options and the configured ridges, each
+// loaded from YAML over the thesis's defaults and dumpable fully expanded.
+//
+//   compare: {threshold: 0.7, ...}
+//   ridges:
+//     keypoint: {enabled: true, sift: {...}, ratio: 0.7, ...}
+//     object:   {enabled: true, objects: {"exit sign": exit.png}, cascades: {...}, ...}
+//     lines: {...}   color: {...}   text: {...}
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "splintr/fingerprint.h"
+#include "splintr/options.h"
+#include "splintr/ridge.h"
+
+namespace YAML { class Node; }
+
+namespace splintr {
+
+struct Scene;
+
+struct CompareOptions {
+  double threshold = 0.7;                   // §4.2: a match when the total exceeds this, (0, 1)
+  bool dynamic_keypoint_weight = true;      // §4.1.1: keypoint weight follows input / average count
+  double max_keypoint_weight_factor = 2.0;  // §4.1.1 caps the factor "in experimentation" without a
+                                            // number; ours: at most twice the base weight, [1, 10]
+  bool warnings = true;                     // §4.2 warning rules in the report
+  void Visit(OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+// One configured ridge.
+struct RidgeSlot {
+  std::string name;               // "keypoint", "object", "lines", "color", "text"
+  bool enabled = true;
+  std::unique_ptr<Ridge> ridge;   // null when disabled
+  std::string expanded_yaml;      // its options, fully expanded (for dumps)
+};
+
+class Config {
+ public:
+  CompareOptions compare;
+  std::vector<RidgeSlot> ridges;  // registry order: keypoint, object, lines, color, text
+
+  // All defaults (thesis values).
+  static Config Defaults();
+  // From a YAML mapping (null = defaults); `file` names the source in errors.
+  static Config FromYaml(const YAML::Node& root, const std::string& file);
+  static Config FromFile(const std::string& path);
+
+  // The enabled ridge called `name`, or null.
+  const Ridge* FindRidge(const std::string& name) const;
+  // Fully expanded YAML with comments.
+  std::string ToYaml() const;
+
+  // Extracts every enabled ridge of a scene (fused first, thesis §4.2.1).
+  Fingerprint Extract(const Scene& scene) const;
+};
+
+// Parses a YAML file; throws InputError naming the file and line on a syntax error.
+YAML::Node ReadYamlFile(const std::string& path);
+
+}  // namespace splintr

@@ -1,0 +1,55 @@
+// A FLANN k-d tree over SIFT descriptors for two-nearest-neighbour queries, the
+// matching step of the keypoint ridge (§4.1.1) and of object recognition (§3.3.1).
+// FLANN's single k-d tree is used because its build is deterministic (the randomized
+// forest seeds itself from std::random_device), so a run is reproducible byte for byte.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "splintr/options.h"
+
+namespace splintr {
+
+struct KdTreeOptions {
+  int leaf_max_size = 10;    // points per leaf, [1, 1000]; FLANN's default
+  double eps = 0.0;          // search approximation (1+eps pruning), [0, 10]; 0 = exact 2-NN
+  void Visit(OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+// Two nearest neighbours of one query descriptor, squared L2 distances.
+struct Neighbours2 {
+  int first = -1, second = -1;  // row indices into the indexed descriptors; -1 = none
+  float dist1_sq = 0.f, dist2_sq = 0.f;
+};
+
+class DescriptorIndex {
+ public:
+  // `descriptors`: CV_32F, one descriptor per row; shared (not copied), kept alive here.
+  DescriptorIndex(const cv::Mat& descriptors, const KdTreeOptions& options);
+  ~DescriptorIndex();
+  DescriptorIndex(const DescriptorIndex&) = delete;
+  DescriptorIndex& operator=(const DescriptorIndex&) = delete;
+
+  // One entry per query row. Thread-safe (const search).
+  std::vector<Neighbours2> Knn2(const cv::Mat& queries) const;
+  int size() const { return descriptors_.rows; }
+
+ private:
+  struct Impl;
+  cv::Mat descriptors_;
+  KdTreeOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Nearest/second-nearest ratio test on squared distances (Lowe 2004; Hess's SIFT library
+// [26] uses NN_SQ_DIST_RATIO_THR = 0.49, i.e. a distance ratio of 0.7).
+inline bool PassesRatioTest(const Neighbours2& n, double ratio) {
+  return n.first >= 0 && n.second >= 0 && n.dist1_sq < ratio * ratio * n.dist2_sq;
+}
+
+}  // namespace splintr

@@ -1,0 +1,66 @@
+// A scene: what SPLINTR sees at one location. One or more views, each a low-resolution
+// image (the ridges' input, 640x480 from the robot) and optionally its high-resolution
+// companion (1600x1200, used by the text ridge's focus of attention, thesis §3.4.2).
+// Nothing else: no pose, no labels.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace splintr {
+
+struct View {
+  cv::Mat image;     // CV_8UC3 BGR, low resolution
+  cv::Mat image_hi;  // CV_8UC3 BGR, same view at high resolution; may be empty
+};
+
+struct Scene {
+  std::vector<View> views;  // left to right, e.g. {left, right} as in thesis §4.2.1
+};
+
+// Intermediate results computed once per scene and shared between ridges (the SIFT
+// features of the keypoint and object ridges). Thread-safe.
+class SceneCache {
+ public:
+  // The value stored under `key`, computed by `make` on first use.
+  std::shared_ptr<const void> GetOrCompute(const std::string& key,
+                                           const std::function<std::shared_ptr<const void>()>& make);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const void>> values_;
+};
+
+// The views fused side by side (thesis §4.2.1, Fig. 4.7c), as the ridges consume them.
+struct FusedScene {
+  cv::Mat bgr;                        // fused low-resolution image, CV_8UC3
+  cv::Mat gray;                       // bgr as CV_8UC1
+  cv::Mat bgr_hi;                     // fused high-resolution image, or empty
+  std::vector<cv::Rect> views;        // each view's rectangle in bgr
+  std::vector<cv::Rect> views_hi;     // each view's rectangle in bgr_hi (when present)
+  std::shared_ptr<SceneCache> cache = std::make_shared<SceneCache>();
+};
+
+// Fuses the views. Views of different heights are scaled to the first view's height.
+// High-resolution images are used only when every view has one. Throws InputError on an
+// empty scene or an empty or unsupported image.
+FusedScene Fuse(const Scene& scene);
+
+// Reads an image file as 8-bit BGR (grey and BGRA are converted). Throws InputError naming
+// the path when it is missing, unreadable or empty.
+cv::Mat ReadImage(const std::string& path);
+
+// A scene from image paths, one view each, with optional high-resolution companions
+// (`hi_paths` empty, or one per view).
+Scene LoadScene(const std::vector<std::string>& paths, const std::vector<std::string>& hi_paths = {});
+
+// Converts any 1/3/4-channel 8/16-bit image to CV_8UC3 BGR. `what` names it in errors.
+cv::Mat ToBgr8(const cv::Mat& image, const std::string& what);
+
+}  // namespace splintr

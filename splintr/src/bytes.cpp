@@ -1,0 +1,115 @@
+#include "splintr/bytes.h"
+
+#include <array>
+#include <cstring>
+
+#include <opencv2/core.hpp>
+
+namespace splintr {
+namespace {
+// Limits that keep a corrupt header from asking for absurd allocations.
+constexpr uint64_t kMaxString = 1u << 26;   // 64 MiB
+constexpr int kMaxDim = 1 << 20;
+}  // namespace
+
+void ByteWriter::U32(uint32_t v) {
+  for (int i = 0; i < 4; ++i) U8(static_cast<uint8_t>(v >> (8 * i)));
+}
+void ByteWriter::U64(uint64_t v) {
+  for (int i = 0; i < 8; ++i) U8(static_cast<uint8_t>(v >> (8 * i)));
+}
+void ByteWriter::F32(float v) {
+  uint32_t u;
+  std::memcpy(&u, &v, 4);
+  U32(u);
+}
+void ByteWriter::F64(double v) {
+  uint64_t u;
+  std::memcpy(&u, &v, 8);
+  U64(u);
+}
+void ByteWriter::Str(std::string_view s) {
+  U64(s.size());
+  buf_.append(s);
+}
+void ByteWriter::Mat(const cv::Mat& m) {
+  CV_Assert(m.dims <= 2);
+  const cv::Mat c = m.isContinuous() ? m : m.clone();
+  I32(c.rows);
+  I32(c.cols);
+  I32(c.type());
+  const size_t n = c.total() * c.elemSize();
+  U64(n);
+  if (n) buf_.append(reinterpret_cast<const char*>(c.data), n);
+}
+
+void ByteReader::Need(size_t n) const {
+  if (n > data_.size() - pos_) throw FormatError("truncated record");
+}
+uint8_t ByteReader::U8() {
+  Need(1);
+  return static_cast<uint8_t>(data_[pos_++]);
+}
+uint32_t ByteReader::U32() {
+  uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(U8()) << (8 * i);
+  return v;
+}
+uint64_t ByteReader::U64() {
+  uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(U8()) << (8 * i);
+  return v;
+}
+float ByteReader::F32() {
+  const uint32_t u = U32();
+  float v;
+  std::memcpy(&v, &u, 4);
+  return v;
+}
+double ByteReader::F64() {
+  const uint64_t u = U64();
+  double v;
+  std::memcpy(&v, &u, 8);
+  return v;
+}
+std::string ByteReader::Str() {
+  const uint64_t n = U64();
+  if (n > kMaxString) throw FormatError("string length out of range");
+  return std::string(Raw(static_cast<size_t>(n)));
+}
+std::string_view ByteReader::Raw(size_t n) {
+  Need(n);
+  std::string_view v = data_.substr(pos_, n);
+  pos_ += n;
+  return v;
+}
+cv::Mat ByteReader::Mat() {
+  const int rows = I32(), cols = I32(), type = I32();
+  const uint64_t n = U64();
+  if (rows < 0 || cols < 0 || rows > kMaxDim || cols > kMaxDim) throw FormatError("matrix size out of range");
+  if (CV_MAT_DEPTH(type) > CV_16F || type < 0 || type > CV_MAKETYPE(CV_16F, 4)) {
+    throw FormatError("matrix type out of range");
+  }
+  cv::Mat m;
+  if (rows && cols) m.create(rows, cols, type);
+  if (n != m.total() * m.elemSize()) throw FormatError("matrix payload size mismatch");
+  if (n) std::memcpy(m.data, Raw(static_cast<size_t>(n)).data(), n);
+  return m;
+}
+
+uint32_t Crc32(std::string_view bytes) {
+  static const std::array<uint32_t, 256> table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t i = 0; i < 256; ++i) {
+      uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) crc = table[(crc ^ b) & 0xFF] ^ (crc >> 8);
+  return crc ^ 0xFFFFFFFFu;
+}
+
+}  // namespace splintr

@@ -1,0 +1,117 @@
+#include "splintr/config.h"
+
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "registry.h"
+#include "splintr/errors.h"
+#include "splintr/scene.h"
+
+namespace splintr {
+namespace {
+
+std::string At(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  return m.line < 0 ? file : file + ":" + std::to_string(m.line + 1);
+}
+
+// Rejects keys of a mapping outside `allowed`.
+void CheckKeys(const YAML::Node& node, const std::string& file, const std::string& prefix,
+               const std::set<std::string>& allowed) {
+  if (!node || node.IsNull()) return;
+  if (!node.IsMap()) throw InputError(At(file, node), prefix, "", "expected a mapping");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (!allowed.count(key)) {
+      std::string known;
+      for (const std::string& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      throw InputError(At(file, kv.first), prefix.empty() ? key : prefix + "." + key, "",
+                       "unknown key (known: " + known + ")");
+    }
+  }
+}
+
+}  // namespace
+
+void CompareOptions::Visit(OptionsVisitor& v) {
+  v.Field("threshold", &threshold, "match when the total similarity exceeds this, (0, 1) (thesis 4.2: 0.7)");
+  v.Field("dynamic_keypoint_weight", &dynamic_keypoint_weight,
+          "keypoint weight x input / running-average keypoint count (thesis 4.1.1)");
+  v.Field("max_keypoint_weight_factor", &max_keypoint_weight_factor,
+          "cap on that factor, [1, 10] (thesis 4.1.1 gives no number)");
+  v.Field("warnings", &warnings, "apply the warning rules of thesis 4.2");
+}
+
+std::string CompareOptions::Validate() const {
+  if (!(threshold > 0 && threshold < 1)) return CheckRange("threshold", threshold, 1e-9, 1 - 1e-9);
+  return CheckRange("max_keypoint_weight_factor", max_keypoint_weight_factor, 1, 10);
+}
+
+Config Config::Defaults() { return FromYaml(YAML::Node(), "<defaults>"); }
+
+Config Config::FromYaml(const YAML::Node& root, const std::string& file) {
+  const auto& registry = internal::RidgeRegistry();
+  CheckKeys(root, file, "", {"compare", "ridges"});
+  Config c;
+  // compare: …
+  const YAML::Node compare = root && root.IsMap() ? root["compare"] : YAML::Node();
+  ApplyYaml(compare, file, "compare", [&c](OptionsVisitor& v) { c.compare.Visit(v); });
+  ThrowIfInvalid(c.compare.Validate(), file, "compare");
+  // ridges: one section per registered ridge.
+  const YAML::Node ridges = root && root.IsMap() ? root["ridges"] : YAML::Node();
+  std::set<std::string> names;
+  for (const auto& r : registry) names.insert(r.name);
+  CheckKeys(ridges, file, "ridges", names);
+  for (const auto& r : registry) {
+    RidgeSlot slot;
+    slot.name = r.name;
+    const YAML::Node section = ridges && ridges.IsMap() ? ridges[r.name] : YAML::Node();
+    slot.ridge = r.make(section, file, std::string("ridges.") + r.name, &slot.enabled, &slot.expanded_yaml);
+    c.ridges.push_back(std::move(slot));
+  }
+  return c;
+}
+
+Config Config::FromFile(const std::string& path) { return FromYaml(ReadYamlFile(path), path); }
+
+const Ridge* Config::FindRidge(const std::string& name) const {
+  for (const RidgeSlot& s : ridges) {
+    if (s.name == name) return s.ridge.get();
+  }
+  return nullptr;
+}
+
+std::string Config::ToYaml() const {
+  std::ostringstream out;
+  CompareOptions copy = compare;
+  out << "compare:  # fingerprint comparison (thesis 4.1.6, 4.1.7, 4.2)\n"
+      << DumpYaml([&copy](OptionsVisitor& v) { copy.Visit(v); }, 2) << "ridges:\n";
+  const auto& registry = internal::RidgeRegistry();
+  for (size_t i = 0; i < ridges.size(); ++i) {
+    out << "  " << ridges[i].name << ":  # " << registry[i].doc << "\n" << ridges[i].expanded_yaml;
+  }
+  return out.str();
+}
+
+Fingerprint Config::Extract(const Scene& scene) const {
+  const FusedScene fused = Fuse(scene);
+  Fingerprint fp;
+  for (const RidgeSlot& s : ridges) {
+    if (s.ridge) fp.ridges.emplace_back(s.name, s.ridge->Extract(fused));
+  }
+  return fp;
+}
+
+YAML::Node ReadYamlFile(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "", "", "cannot open YAML file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1), "", "", "malformed YAML: " + e.msg);
+  }
+}
+
+}  // namespace splintr

@@ -1,0 +1,6 @@
+# End-to-end tests of the command-line tools, run as child processes.
+splintr_add_test(splintr_cli_tests integration
+  SOURCES splintr_cli_test.cpp
+  LIBS splintr_synthetic nlohmann_json::nlohmann_json yaml-cpp)
+target_compile_definitions(splintr_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(splintr_cli_tests splintr splintr-demo-images)

@@ -1,0 +1,174 @@
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "../support/temp_dir.h"
+#include "splintr/synthetic.h"
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs `splintr ARGS`, capturing stdout and stderr (stderr via a file).
+Result Splintr(const std::string& args, const splintr::testing::TempDir& dir) {
+  const std::string err_path = dir / "stderr.txt";
+  const std::string cmd = std::string(SPLINTR_BIN_DIR) + "/splintr " + args + " 2>" + err_path;
+  Result r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  FILE* e = std::fopen(err_path.c_str(), "r");
+  if (e) {
+    while ((n = std::fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
+    std::fclose(e);
+  }
+  return r;
+}
+
+int Lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+// Two images of one place and one of another, written into `dir`.
+void WriteScenes(const splintr::testing::TempDir& dir) {
+  namespace syn = splintr::synthetic;
+  const cv::Mat a = syn::Place({640, 480}, 31);
+  cv::imwrite(dir / "a.png", a);
+  cv::imwrite(dir / "a2.png", syn::Revisit(a, 8, 4, 2.0, 1.0, 1.0, 3));
+  cv::imwrite(dir / "b.png", syn::Place({640, 480}, 32));
+  cv::imwrite(dir / "logo.png", syn::TexturedPatch({120, 100}, 5));
+}
+
+TEST_CASE("fingerprint --json holds the documented keys and -o saves a loadable file") {
+  splintr::testing::TempDir dir;
+  WriteScenes(dir);
+  const Result r = Splintr("fingerprint " + dir / "a.png" + " " + dir / "b.png" + " --json -o " + dir / "ab.fng", dir);
+  REQUIRE(r.code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"keypoint_count", "objects", "object_names", "line_count", "line_pixel_count", "text"}) {
+    CHECK(j.contains(key));
+  }
+  CHECK(j["keypoint_count"].get<int>() > 50);
+  // The saved fingerprint compares with itself at 1 in every ridge that has features.
+  const Result self = Splintr("compare " + dir / "ab.fng" + " " + dir / "ab.fng" + " --json", dir);
+  REQUIRE(self.code == 0);
+  CHECK(nlohmann::json::parse(self.out)["total"].get<double>() == Approx(1.0));
+}
+
+TEST_CASE("compare --json: a revisit matches, another place does not") {
+  splintr::testing::TempDir dir;
+  WriteScenes(dir);
+  const Result same = Splintr("compare " + dir / "a2.png" + " " + dir / "a.png" + " --json", dir);
+  const Result diff = Splintr("compare " + dir / "b.png" + " " + dir / "a.png" + " --json", dir);
+  REQUIRE(same.code == 0);
+  REQUIRE(diff.code == 0);
+  const nlohmann::json js = nlohmann::json::parse(same.out), jd = nlohmann::json::parse(diff.out);
+  for (const char* key : {"total", "match", "warnings", "ridges"}) CHECK(js.contains(key));
+  for (const char* ridge : {"keypoint", "object", "text", "color", "lines"}) {
+    INFO(ridge);
+    CHECK(js["ridges"].contains(ridge));
+    CHECK(js["ridges"][ridge].contains("similarity"));
+    CHECK(js["ridges"][ridge].contains("weight"));
+  }
+  CHECK(js["ridges"]["object"]["similarity"].is_null());
+  CHECK(js["match"].get<bool>());
+  CHECK_FALSE(jd["match"].get<bool>());
+  CHECK(js["total"].get<double>() > jd["total"].get<double>() + 0.2);
+  // The thesis-style text report.
+  const Result text = Splintr("compare " + dir / "a2.png" + " " + dir / "a.png" + " --threshold 0.99", dir);
+  CHECK(text.out.find("sim_key: [") != std::string::npos);
+  CHECK(text.out.find("NO MATCH (threshold 0.99)") != std::string::npos);
+}
+
+TEST_CASE("fingerprint --object puts a recognised object into the acronym") {
+  splintr::testing::TempDir dir;
+  WriteScenes(dir);
+  cv::Mat scene = splintr::synthetic::Place({640, 480}, 31);
+  splintr::synthetic::PasteWarped(scene, cv::imread(dir / "logo.png"), {300, 200}, 20, 0.8);
+  cv::imwrite(dir / "with_logo.png", scene);
+  const Result r = Splintr("fingerprint " + dir / "with_logo.png" + " --json --object 'IAI logo=" + dir / "logo.png" + "'", dir);
+  REQUIRE(r.code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["objects"] == "I");
+  CHECK(j["object_names"] == nlohmann::json::array({"IAI logo"}));
+}
+
+TEST_CASE("config --dump prints the full defaults and reloads") {
+  splintr::testing::TempDir dir;
+  const Result r = Splintr("config --dump", dir);
+  REQUIRE(r.code == 0);
+  const YAML::Node y = YAML::Load(r.out);
+  CHECK(y["compare"]["threshold"].as<double>() == 0.7);
+  CHECK(y["ridges"]["color"]["hue_bins"].as<int>() == 30);
+  const std::string cfg = dir.Write("c.yaml", r.out);
+  const Result again = Splintr("config --dump --config " + cfg, dir);
+  CHECK(again.out == r.out);
+}
+
+TEST_CASE("Bad input: one line naming the file or value, exit code 2") {
+  splintr::testing::TempDir dir;
+  WriteScenes(dir);
+  struct Case {
+    std::string args, expect;
+  };
+  const std::string bad_yaml = dir.Write("bad.yaml", "compare: {threshold: [\n");
+  const std::string range_yaml = dir.Write("range.yaml", "ridges:\n  lines:\n    canny_low: -5\n");
+  const std::string unknown_yaml = dir.Write("unknown.yaml", "ridges:\n  keypoint:\n    sigmaa: 1.6\n");
+  const std::string corrupt = dir.Write("corrupt.fng", std::string("SPLINTRF\x01\0\0\0garbage-garbage", 23));
+  const std::string not_image = dir.Write("notimage.png", "this is not a png");
+  const Case cases[] = {
+      {"compare " + dir / "missing.png" + " " + dir / "a.png", "missing.png"},
+      {"compare " + not_image + " " + dir / "a.png", "notimage.png"},
+      {"compare " + corrupt + " " + dir / "a.png", "corrupt.fng"},
+      {"compare " + dir / "a.png" + " " + dir / "b.png" + " --config " + bad_yaml, "bad.yaml"},
+      {"compare " + dir / "a.png" + " " + dir / "b.png" + " --config " + range_yaml, "canny_low"},
+      {"compare " + dir / "a.png" + " " + dir / "b.png" + " --config " + unknown_yaml, "sigmaa"},
+      {"compare " + dir / "a.png" + " " + dir / "b.png" + " --threshold 1.5", "1.5"},
+      {"fingerprint " + dir / "a.png" + " --object nameonly", "nameonly"},
+      {"fingerprint " + dir / "a.png" + " --object 'x=" + dir / "nothere.png" + "'", "nothere.png"},
+      {"fingerprint " + dir / "a.png" + " --cascade 'x=" + not_image + "'", "notimage.png"},
+      {"fingerprint " + dir / "a.png" + " --hi " + dir / "a.png" + " --hi " + dir / "b.png", "hi"},
+      {"fingerprint " + dir / "a.png" + " -o /nonexistent-dir/x.fng", "/nonexistent-dir/x.fng"},
+      {"frobnicate", "frobnicate"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.args);
+    const Result r = Splintr(c.args, dir);
+    CHECK(r.code == 2);
+    // OpenCV may log its own warning line before ours; ours is the last line.
+    const size_t start = r.err.rfind('\n', r.err.size() >= 2 ? r.err.size() - 2 : 0);
+    const std::string last = r.err.substr(start == std::string::npos ? 0 : start + 1);
+    CHECK(Lines(last) == 1);
+    CHECK(last.rfind("splintr: ", 0) == 0);
+    CHECK(last.find(c.expect) != std::string::npos);
+  }
+}
+
+TEST_CASE("Every subcommand has --help") {
+  splintr::testing::TempDir dir;
+  for (const char* sub : {"", "fingerprint ", "compare ", "config "}) {
+    INFO(sub);
+    const Result r = Splintr(std::string(sub) + "--help", dir);
+    CHECK(r.code == 0);
+    CHECK(r.out.find("--help") != std::string::npos);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,6 @@
+# Unit tests of the core, one file per source unit.
+splintr_add_test(splintr_core_tests unit
+  SOURCES options_test.cpp scene_test.cpp keypoint_ridge_test.cpp object_ridge_test.cpp
+          color_ridge_test.cpp line_ridge_test.cpp text_ridge_test.cpp compare_test.cpp
+          fingerprint_test.cpp config_test.cpp
+  LIBS splintr_core splintr_synthetic)

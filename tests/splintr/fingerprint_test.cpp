@@ -1,0 +1,96 @@
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "../support/temp_dir.h"
+#include "splintr/bytes.h"
+#include "splintr/compare.h"
+#include "splintr/errors.h"
+#include "splintr/fingerprint.h"
+#include "splintr/io.h"
+#include "splintr/scene.h"
+#include "splintr/synthetic.h"
+
+namespace splintr {
+namespace {
+
+Fingerprint Sample(const Config& config) {
+  Scene s;
+  s.views.push_back({synthetic::Place({640, 480}, 8), cv::Mat()});
+  s.views.push_back({synthetic::Place({640, 480}, 9), cv::Mat()});
+  return config.Extract(s);
+}
+
+// Re-seals a modified body with a valid checksum, to reach the ridge decoders.
+std::string Reseal(std::string bytes) {
+  bytes.resize(bytes.size() - 4);
+  ByteWriter w;
+  w.Raw(bytes);
+  w.U32(Crc32(bytes));
+  return w.bytes();
+}
+
+TEST_CASE("A fingerprint round trip is exact") {
+  const Config config = Config::Defaults();
+  const Fingerprint fp = Sample(config);
+  REQUIRE(fp.Count("keypoint") > 100);
+  REQUIRE(fp.Count("lines") > 0);
+  const std::string bytes = EncodeFingerprint(fp);
+  const Fingerprint back = DecodeFingerprint(config, bytes, "mem");
+  CHECK(EncodeFingerprint(back) == bytes);
+  for (const auto& [name, data] : fp.ridges) CHECK(back.Count(name) == data->FeatureCount());
+  const CompareReport self = Compare(config, fp, fp);
+  const CompareReport round = Compare(config, back, fp);
+  CHECK(round.total == self.total);
+
+  testing::TempDir dir;
+  SaveFingerprint(fp, dir / "a.fng");
+  CHECK(IsFingerprintFile(dir / "a.fng"));
+  CHECK(EncodeFingerprint(LoadFingerprint(config, dir / "a.fng")) == bytes);
+  // Saving is atomic: no temporary file is left behind.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file() ? 1 : 0;
+  CHECK(files == 1);
+}
+
+TEST_CASE("Corrupt, truncated and wrong-version fingerprints give clear errors") {
+  const Config config = Config::Defaults();
+  const std::string bytes = EncodeFingerprint(Sample(config));
+
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x5A;
+  CHECK_THROWS_WITH(DecodeFingerprint(config, flipped, "f.fng"), Catch::Contains("f.fng") && Catch::Contains("checksum"));
+
+  CHECK_THROWS_WITH(DecodeFingerprint(config, bytes.substr(0, bytes.size() - 100), "t.fng"), Catch::Contains("t.fng"));
+  CHECK_THROWS_WITH(DecodeFingerprint(config, bytes.substr(0, 10), "s.fng"), Catch::Contains("not a SPLINTR fingerprint"));
+  CHECK_THROWS_WITH(DecodeFingerprint(config, "", "e.fng"), Catch::Contains("e.fng"));
+  CHECK_THROWS_WITH(DecodeFingerprint(config, "GIF89a" + bytes, "m.fng"), Catch::Contains("bad magic"));
+
+  std::string newer = bytes;
+  newer[8] = 99;  // version field, little-endian, right after the magic
+  CHECK_THROWS_WITH(DecodeFingerprint(config, newer, "v.fng"), Catch::Contains("version") && Catch::Contains("99"));
+
+  // A structurally corrupt ridge under a valid checksum: the keypoint count is absurd.
+  std::string body = bytes;
+  const size_t at = body.find("keypoint") + 8 + 8;  // name, then the payload length
+  body[at] = '\xff';
+  body[at + 1] = '\xff';
+  body[at + 2] = '\xff';
+  CHECK_THROWS_WITH(DecodeFingerprint(config, Reseal(body), "k.fng"), Catch::Contains("corrupt"));
+
+  testing::TempDir dir;
+  CHECK_THROWS_WITH(LoadFingerprint(config, dir / "missing.fng"), Catch::Contains("missing.fng"));
+}
+
+TEST_CASE("The JSON summary holds the documented keys") {
+  const Config config = Config::Defaults();
+  nlohmann::json j;
+  Sample(config).ToJson(&j);
+  for (const char* key : {"keypoint_count", "objects", "object_names", "line_count", "line_pixel_count", "text"}) {
+    CHECK(j.contains(key));
+  }
+  CHECK(j["text"].is_array());
+  CHECK(j["keypoint_count"].get<int>() > 100);
+}
+
+}  // namespace
+}  // namespace splintr

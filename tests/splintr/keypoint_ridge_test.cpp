@@ -1,0 +1,103 @@
+#include <catch2/catch.hpp>
+
+#include "splintr/keypoint_ridge.h"
+#include "splintr/scene.h"
+#include "splintr/synthetic.h"
+
+namespace splintr {
+namespace {
+
+// A unit descriptor along axis `i` (128-D SIFT layout).
+cv::Mat Axis(int i, float scale = 1.f) {
+  cv::Mat d = cv::Mat::zeros(1, 128, CV_32F);
+  d.at<float>(0, i) = scale;
+  return d;
+}
+
+std::shared_ptr<KeypointRidgeData> Hand(const std::vector<cv::Mat>& rows, const std::vector<float>& angles) {
+  std::vector<cv::KeyPoint> kps;
+  cv::Mat desc;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    kps.emplace_back(cv::Point2f(10.f * i, 5.f), 4.f, angles[i]);
+    desc.push_back(rows[i]);
+  }
+  return std::make_shared<KeypointRidgeData>(kps, desc, KdTreeOptions{});
+}
+
+FusedScene FusedOf(const cv::Mat& img) {
+  Scene s;
+  s.views.push_back({img, cv::Mat()});
+  return Fuse(s);
+}
+
+TEST_CASE("Eq. 4.1 counts good matches over ratio-test matches") {
+  // Map: four orthogonal descriptors at 10, 20, 30, 40 degrees.
+  auto map = Hand({Axis(0), Axis(1), Axis(2), Axis(3)}, {10, 20, 30, 40});
+  // Input: axis 0 at 12 deg (good), axis 1 at 200 deg (matched, orientation off), and a
+  // descriptor equidistant from axes 2 and 3 (fails the ratio test).
+  cv::Mat mid = (Axis(2) + Axis(3)) / std::sqrt(2.f);
+  auto input = Hand({Axis(0), Axis(1), mid}, {12, 200, 33});
+  KeypointRidge ridge;
+  const KeypointMatchCounts c = ridge.Match(*input, *map);
+  CHECK(c.total == 2);
+  CHECK(c.good == 1);
+  CHECK(ridge.Compare(*input, *map).value == Approx(0.5).margin(1e-12));
+
+  // A tolerance of 180 degrees makes every ratio-test match good.
+  KeypointRidge lax(KeypointRidgeOptions{.orientation_tolerance_deg = 180});
+  CHECK(lax.Compare(*input, *map).value == Approx(1.0).margin(1e-12));
+  // No ratio-test match at all scores 0.
+  auto lonely = Hand({mid}, {0});
+  CHECK(ridge.Compare(*lonely, *map).value == 0.0);
+}
+
+TEST_CASE("Orientation differences wrap around 360 degrees") {
+  CHECK(AngleDifferenceDeg(350, 10) == Approx(20));
+  CHECK(AngleDifferenceDeg(10, 350) == Approx(20));
+  CHECK(AngleDifferenceDeg(0, 180) == Approx(180));
+  CHECK(AngleDifferenceDeg(90, 90) == Approx(0));
+}
+
+TEST_CASE("A revisited place scores far higher than a different place") {
+  const cv::Mat place = synthetic::Place({640, 480}, 1);
+  const cv::Mat again = synthetic::Revisit(place, 12, -6, 3.0, 1.03, 3.0, 99);
+  const cv::Mat other = synthetic::Place({640, 480}, 2);
+  KeypointRidge ridge;
+  auto a = ridge.Extract(FusedOf(place));
+  auto b = ridge.Extract(FusedOf(again));
+  auto c = ridge.Extract(FusedOf(other));
+  REQUIRE(a->FeatureCount() > 100);
+  const KeypointMatchCounts same = ridge.Match(static_cast<const KeypointRidgeData&>(*b),
+                                               static_cast<const KeypointRidgeData&>(*a));
+  const KeypointMatchCounts diff = ridge.Match(static_cast<const KeypointRidgeData&>(*c),
+                                               static_cast<const KeypointRidgeData&>(*a));
+  // A 3 degree revisit keeps most matched orientations within the 20 degree tolerance (measured
+  // 107/121 = 0.88), above the 0.7 match threshold; the few ratio-test matches of a different
+  // place (measured 3/10) are
+  // chance matches whose orientations mostly disagree.
+  CHECK(ridge.Compare(*b, *a).value > 0.7);
+  CHECK(ridge.Compare(*c, *a).value < 0.5);
+  CHECK(same.total > 5 * std::max(diff.total, 1));
+  // Extraction is deterministic.
+  auto a2 = ridge.Extract(FusedOf(place));
+  const auto& k1 = static_cast<const KeypointRidgeData&>(*a);
+  const auto& k2 = static_cast<const KeypointRidgeData&>(*a2);
+  REQUIRE(k1.FeatureCount() == k2.FeatureCount());
+  CHECK(cv::norm(k1.descriptors(), k2.descriptors(), cv::NORM_INF) == 0.0);
+}
+
+TEST_CASE("A blank image has no keypoints") {
+  KeypointRidge ridge;
+  CHECK(ridge.Extract(FusedOf(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128))))->FeatureCount() == 0);
+}
+
+TEST_CASE("Keypoint options reject out-of-range values") {
+  CHECK(KeypointRidgeOptions{}.Validate().empty());
+  CHECK(KeypointRidgeOptions{.ratio = 1.5}.Validate().find("ratio") != std::string::npos);
+  CHECK(KeypointRidgeOptions{.orientation_tolerance_deg = -1}.Validate().find("orientation_tolerance_deg") !=
+        std::string::npos);
+  CHECK(KeypointRidgeOptions{.sift = {.sigma = 0}}.Validate().find("sift.sigma") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace splintr

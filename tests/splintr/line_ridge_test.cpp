@@ -1,0 +1,66 @@
+#include <catch2/catch.hpp>
+
+#include "splintr/line_ridge.h"
+#include "splintr/scene.h"
+#include "splintr/synthetic.h"
+
+namespace splintr {
+namespace {
+
+FusedScene FusedOf(const cv::Mat& img) {
+  Scene s;
+  s.views.push_back({img, cv::Mat()});
+  return Fuse(s);
+}
+
+double Part(const RidgeSimilarity& s, const std::string& name) {
+  for (const auto& [n, v] : s.parts) {
+    if (n == name) return v;
+  }
+  return -1;
+}
+
+TEST_CASE("Histograms of hand-placed lines") {
+  LineRidge ridge;
+  cv::Mat img(100, 300, CV_8UC3, cv::Scalar(0, 0, 255));  // pure red: hue 0, saturation 255
+  // Two horizontal lines (0 deg) 100 px long and one vertical (90 deg) 99 px long.
+  auto d = ridge.Describe(img, {{0, 10, 100, 10}, {0, 20, 100, 20}, {5, 0, 5, 99}});
+  CHECK(d->FeatureCount() == 3);
+  CHECK(d->orientation().at<float>(0, 0) == Approx(2.0 / 3));
+  CHECK(d->orientation().at<float>(0, 15) == Approx(1.0 / 3));  // 90 deg / 6 deg per bin
+  CHECK(d->length().at<float>(0, static_cast<int>(100.0 / 255 * 115)) == Approx(2.0 / 3));
+  CHECK(d->line_pixel_count() == 101 + 101 + 100);
+  // Every sampled pixel is red: all colour mass in the (hue 0, saturation 31) bin.
+  CHECK(d->color().at<float>(0, 31) == Approx(1.0));
+}
+
+TEST_CASE("A line grid against a rotated grid: orientation tells them apart") {
+  LineRidge ridge;
+  const cv::Mat grid = synthetic::LineGrid({640, 480}, 40, 0);
+  auto a = ridge.Extract(FusedOf(grid));
+  auto quarter = ridge.Extract(FusedOf(synthetic::LineGrid({640, 480}, 40, 90)));
+  auto diagonal = ridge.Extract(FusedOf(synthetic::LineGrid({640, 480}, 40, 45)));
+  REQUIRE(a->FeatureCount() > 10);
+  // A grid turned by 90 degrees has the same orientations (0 and 90 swap).
+  const RidgeSimilarity q = ridge.Compare(*quarter, *a);
+  CHECK(Part(q, "ori") > 0.9);
+  // Turned by 45 degrees, its lines fall in other orientation bins; the colour stays grey.
+  const RidgeSimilarity s = ridge.Compare(*diagonal, *a);
+  CHECK(Part(s, "ori") < 0.1);
+  CHECK(Part(s, "color") > 0.9);
+  CHECK(s.value == Approx((Part(s, "ori") + Part(s, "color")) / 2));
+  // The length histogram is kept but left out by default, as in the thesis.
+  CHECK(Part(s, "len") == -1);
+  LineRidge with_length(LineRidgeOptions{.use_length = true});
+  CHECK(with_length.Compare(*diagonal, *a).parts.size() == 3);
+}
+
+TEST_CASE("A blank wall has no lines") {
+  LineRidge ridge;
+  CHECK(ridge.Extract(FusedOf(cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 120, 150))))->FeatureCount() == 0);
+  CHECK(LineRidgeOptions{.blur_kernel = 4}.Validate().find("odd") != std::string::npos);
+  CHECK_FALSE(LineRidgeOptions{.use_orientation = false, .use_color = false}.Validate().empty());
+}
+
+}  // namespace
+}  // namespace splintr

@@ -1,0 +1,182 @@
+#include <catch2/catch.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "../support/temp_dir.h"
+#include "splintr/errors.h"
+#include "splintr/object_ridge.h"
+#include "splintr/scene.h"
+#include "splintr/synthetic.h"
+
+namespace splintr {
+namespace {
+
+FusedScene FusedOf(const cv::Mat& img) {
+  Scene s;
+  s.views.push_back({img, cv::Mat()});
+  return Fuse(s);
+}
+
+double IoU(const cv::Rect2f& a, const cv::Rect2f& b) {
+  const float inter = (a & b).area();
+  return inter / (a.area() + b.area() - inter);
+}
+
+// The axis-aligned box of a w x h patch rotated by angle and scaled about `center`.
+cv::Rect2f ExpectedBox(cv::Size patch, cv::Point2f center, double angle_deg, double scale) {
+  const cv::RotatedRect r(center, cv::Size2f(patch.width * scale, patch.height * scale), -angle_deg);
+  return r.boundingRect2f();
+}
+
+TEST_CASE("Eq. 4.2 on hand-made acronyms") {
+  CHECK(ObjectSimilarity("wf", "wf") == Approx(1.0));
+  // 3 shared letters, longest in-order run "ab" = 2: (3 + 1) / 4.5.
+  CHECK(ObjectSimilarity("abc", "cab") == Approx(4.0 / 4.5));
+  // 2 shared, in order 2, longer length 4: (2 + 1) / 6.
+  CHECK(ObjectSimilarity("ab", "abcd") == Approx(0.5));
+  // Reversed pair: 2 shared, in order 1: (2 + 0.5) / 3.
+  CHECK(ObjectSimilarity("ba", "ab") == Approx(2.5 / 3.0));
+  // Each letter is used once: "ab" against "aab" shares 2, not 3.
+  CHECK(SharedLetters("aab", "ab") == 2);
+  CHECK(ObjectSimilarity("aab", "ab") == Approx(3.0 / 4.5));
+  CHECK(ObjectSimilarity("abc", "xyz") == 0.0);
+  CHECK(LongestCommonSubsequence("wfew", "fwwe") == 2);
+}
+
+TEST_CASE("The acronym orders objects left to right") {
+  ObjectRidgeData d({{"fire alarm", {300, 10, 40, 40}, false, 9},
+                     {"water fountain", {20, 200, 60, 80}, true, 0},
+                     {"exit sign", {500, 0, 50, 20}, false, 12}});
+  CHECK(d.acronym() == "wfe");
+  CHECK(d.FeatureCount() == 3);
+}
+
+TEST_CASE("A textured box pasted rotated and scaled is recognised where it was pasted") {
+  testing::TempDir dir;
+  const cv::Mat box = synthetic::TexturedPatch({200, 160}, 7);
+  cv::imwrite(dir / "box.png", box);
+  ObjectRidge ridge(ObjectRidgeOptions{.objects = {{"box", dir / "box.png"}}});
+  REQUIRE(ridge.database_size() == 1);
+
+  const double angles[] = {0, 25, -40, 90, 160};
+  const double scales[] = {0.5, 0.8, 1.3};
+  int found = 0, tried = 0;
+  for (double angle : angles) {
+    for (double scale : scales) {
+      cv::Mat scene = synthetic::Place({640, 480}, 11);
+      const cv::Point2f at(400, 220);
+      synthetic::PasteWarped(scene, box, at, angle, scale);
+      auto data = ridge.Extract(FusedOf(scene));
+      const auto& objects = static_cast<const ObjectRidgeData&>(*data);
+      ++tried;
+      INFO("angle " << angle << " scale " << scale);
+      REQUIRE(objects.FeatureCount() <= 1);
+      if (objects.FeatureCount() == 1) {
+        CHECK(objects.acronym() == "b");
+        CHECK(IoU(objects.objects()[0].box, ExpectedBox(box.size(), at, angle, scale)) > 0.7);
+        ++found;
+      }
+    }
+  }
+  // Every pose of this strongly textured box is recognised.
+  CHECK(found == tried);
+
+  // The same place without the box: nothing is found.
+  auto none = ridge.Extract(FusedOf(synthetic::Place({640, 480}, 11)));
+  CHECK(none->FeatureCount() == 0);
+}
+
+TEST_CASE("Two objects give their acronym in left-to-right order") {
+  testing::TempDir dir;
+  const cv::Mat w = synthetic::TexturedPatch({160, 160}, 21);
+  const cv::Mat f = synthetic::TexturedPatch({160, 160}, 22);
+  cv::imwrite(dir / "w.png", w);
+  cv::imwrite(dir / "f.png", f);
+  ObjectRidge ridge(ObjectRidgeOptions{.objects = {{"fire alarm", dir / "f.png"}, {"water fountain", dir / "w.png"}}});
+  cv::Mat scene = synthetic::Place({640, 480}, 5);
+  synthetic::PasteWarped(scene, w, {150, 200}, 10, 0.7);
+  synthetic::PasteWarped(scene, f, {480, 260}, -15, 0.8);
+  auto data = ridge.Extract(FusedOf(scene));
+  CHECK(static_cast<const ObjectRidgeData&>(*data).acronym() == "wf");
+}
+
+TEST_CASE("Homography quality checks reject a degenerate fit") {
+  testing::TempDir dir;
+  const cv::Mat box = synthetic::TexturedPatch({200, 160}, 7);
+  cv::imwrite(dir / "box.png", box);
+  // A box squashed to a sliver (1% of its height): |det| collapses.
+  cv::Mat scene = synthetic::Place({640, 480}, 11);
+  cv::Mat sliver;
+  cv::resize(box, sliver, {200, 4});
+  sliver.copyTo(scene(cv::Rect(200, 200, 200, 4)));
+  ObjectRidge ridge(ObjectRidgeOptions{.objects = {{"box", dir / "box.png"}}});
+  CHECK(ridge.Extract(FusedOf(scene))->FeatureCount() == 0);
+  // With an impossible condition-number limit every fit is rejected, with its reason.
+  cv::Mat good = synthetic::Place({640, 480}, 11);
+  synthetic::PasteWarped(good, box, {300, 240}, 0, 1.0);
+  ObjectRidge strict(ObjectRidgeOptions{.objects = {{"box", dir / "box.png"}}, .max_condition = 1.0});
+  const FusedScene fs = FusedOf(good);
+  std::vector<cv::KeyPoint> kps;
+  cv::Mat desc;
+  KeypointRidge::DetectSift(fs.gray, SiftOptions{}, &kps, &desc);
+  const RecognitionResult r = strict.Recognize(0, kps, desc, fs.gray.size());
+  CHECK_FALSE(r.found);
+  CHECK(r.rejected.find("condition number") != std::string::npos);
+  CHECK(r.inliers >= 4);
+}
+
+// A one-stage cascade with a single Haar edge feature (right half brighter than left),
+// written by hand in OpenCV's cascade XML format.
+const char* kEdgeCascade = R"(<?xml version="1.0"?>
+<opencv_storage>
+<cascade>
+  <stageType>BOOST</stageType>
+  <featureType>HAAR</featureType>
+  <height>24</height>
+  <width>24</width>
+  <stageParams><boostType>GAB</boostType><minHitRate>0.995</minHitRate><maxFalseAlarm>0.5</maxFalseAlarm>
+    <weightTrimRate>0.95</weightTrimRate><maxDepth>1</maxDepth><maxWeakCount>1</maxWeakCount></stageParams>
+  <featureParams><maxCatCount>0</maxCatCount><featSize>1</featSize><mode>BASIC</mode></featureParams>
+  <stageNum>1</stageNum>
+  <stages>
+    <_>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0.</stageThreshold>
+      <weakClassifiers>
+        <_><internalNodes>0 -1 0 0.5</internalNodes><leafValues>-1. 1.</leafValues></_>
+      </weakClassifiers></_>
+  </stages>
+  <features>
+    <_><rects><_>0 0 12 24 -1.</_><_>12 0 12 24 1.</_></rects><tilted>0</tilted></_>
+  </features>
+</cascade>
+</opencv_storage>
+)";
+
+TEST_CASE("Cascade detections enter the acronym; a bad cascade file is an input error") {
+  testing::TempDir dir;
+  const std::string xml = dir.Write("edge.xml", kEdgeCascade);
+  ObjectRidge ridge(ObjectRidgeOptions{.cascades = {{"edge", xml}}, .cascade_min_neighbors = 1});
+  // A dark square with a bright right half on a mid-grey wall: windows on its edge fire.
+  cv::Mat scene(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::rectangle(scene, cv::Rect(200, 200, 30, 60), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::rectangle(scene, cv::Rect(230, 200, 30, 60), cv::Scalar(255, 255, 255), cv::FILLED);
+  auto data = ridge.Extract(FusedOf(scene));
+  const auto& objects = static_cast<const ObjectRidgeData&>(*data);
+  REQUIRE(objects.FeatureCount() >= 1);
+  CHECK(objects.objects()[0].detected);
+  CHECK(objects.acronym()[0] == 'e');
+  // A flat wall has no edge: nothing detected.
+  CHECK(ridge.Extract(FusedOf(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128))))->FeatureCount() == 0);
+
+  const std::string bad = dir.Write("bad.xml", "<opencv_storage><cascade>nonsense");
+  CHECK_THROWS_WITH(ObjectRidge(ObjectRidgeOptions{.cascades = {{"x", bad}}}), Catch::Contains("bad.xml"));
+  CHECK_THROWS_WITH(ObjectRidge(ObjectRidgeOptions{.objects = {{"x", dir / "missing.png"}}}),
+                    Catch::Contains("missing.png"));
+  // An object image without texture cannot be recognised.
+  cv::imwrite(dir / "flat.png", cv::Mat(100, 100, CV_8UC3, cv::Scalar(50, 60, 70)));
+  CHECK_THROWS_AS(ObjectRidge(ObjectRidgeOptions{.objects = {{"flat", dir / "flat.png"}}}), InputError);
+}
+
+}  // namespace
+}  // namespace splintr
