@@ -22,3 +22,6 @@ target_link_libraries(splintr_core
   PUBLIC ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::FLANN Threads::Threads)
 add_subdirectory(synthetic)
+
+# The text recognition pipeline (thesis 3.4) adds its sources and Tesseract here.
+include(${CMAKE_CURRENT_SOURCE_DIR}/src/text/sources.cmake OPTIONAL)

@@ -4,3 +4,9 @@ splintr_add_test(splintr_core_tests unit
           color_ridge_test.cpp line_ridge_test.cpp text_ridge_test.cpp compare_test.cpp
           fingerprint_test.cpp config_test.cpp
   LIBS splintr_core splintr_synthetic)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/text/CMakeLists.txt)
+  add_subdirectory(text)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slam/CMakeLists.txt)
+  add_subdirectory(slam)
+endif()
