@@ -1,7 +1,10 @@
-// `splintr-demo-images OUT_DIR`: writes the synthetic scenes scripts/run compares until
-// the simulator drives the main job: a place, the same place revisited (shifted, turned,
-// noisy), a different place, and a logo pasted into the first place for the object ridge.
+// `splintr-demo-images OUT_DIR`: writes the synthetic scenes scripts/run uses until the
+// simulator drives the main job: a place, the same place revisited (shifted, turned, noisy),
+// a different place, and a logo pasted into the first place for the object ridge; and a
+// loop sequence (loop/steps.txt): N distinct places, then the first three again.
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -43,5 +46,29 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // The loop: 12 places left and right, then places 0, 1, 2 revisited.
+  const std::filesystem::path loop = out / "loop";
+  std::filesystem::create_directories(loop, ec);
+  std::string steps;
+  constexpr int kPlaces = 12;
+  for (int i = 0; i < kPlaces + 3; ++i) {
+    const int place = i % kPlaces;
+    cv::Mat l = syn::Place({640, 480}, 1000 + 2 * place), r = syn::Place({640, 480}, 1001 + 2 * place);
+    if (i >= kPlaces) {
+      l = syn::Revisit(l, 11, -6, 2.0, 1.02, 1.5, 60 + i);
+      r = syn::Revisit(r, -8, 5, -1.5, 0.98, 1.5, 80 + i);
+    }
+    char name[64];
+    std::snprintf(name, sizeof(name), "step%02d", i);
+    for (const auto& [side, img] : {std::pair<const char*, const cv::Mat&>{"left", l}, {"right", r}}) {
+      const std::string file = std::string(name) + "_" + side + ".png";
+      if (!cv::imwrite((loop / file).string(), img)) {
+        std::cerr << "splintr-demo-images: " << (loop / file).string() << ": cannot write\n";
+        return 2;
+      }
+      steps += file + (std::string(side) == "left" ? " " : "\n");
+    }
+  }
+  std::ofstream(loop / "steps.txt") << steps;
   return 0;
 }

@@ -16,6 +16,8 @@
 #include "splintr/fingerprint.h"
 #include "splintr/io.h"
 #include "splintr/scene.h"
+#include "splintr/slam/slam_config.h"
+#include "cmd_slam.h"
 
 namespace {
 
@@ -36,7 +38,8 @@ struct ConfigArgs {
     }
   }
 
-  splintr::Config Build() const {
+  // The configuration file with the command-line overrides applied.
+  YAML::Node Root() const {
     YAML::Node root = config_path.empty() ? YAML::Node(YAML::NodeType::Map) : splintr::ReadYamlFile(config_path);
     if (!root.IsMap()) root = YAML::Node(YAML::NodeType::Map);
     auto put = [&](const std::vector<std::string>& entries, const char* field, const char* flag) {
@@ -51,8 +54,13 @@ struct ConfigArgs {
     put(objects, "objects", "--object");
     put(cascades, "cascades", "--cascade");
     if (threshold >= 0) root["compare"]["threshold"] = threshold;
-    return splintr::Config::FromYaml(root, config_path.empty() ? "<arguments>" : config_path);
+    return root;
   }
+  std::string Source() const { return config_path.empty() ? "<arguments>" : config_path; }
+  // The core's configuration; a `slam:` section is accepted (and checked) too, so one file
+  // serves every command.
+  splintr::Config Build() const { return splintr::slam::SlamConfig::FromYaml(Root(), Source()).core; }
+  splintr::slam::SlamConfig BuildSlam() const { return splintr::slam::SlamConfig::FromYaml(Root(), Source()); }
 };
 
 std::vector<std::string> SplitComma(const std::string& s) {
@@ -112,6 +120,16 @@ int Run(int argc, char** argv) {
                   "running average keypoint count, enabling the dynamic keypoint weight (thesis 4.1.1)");
   cmp_args.Add(cmp, true);
 
+  // splintr slam
+  CLI::App* slm = app.add_subcommand("slam", "topological SLAM over an image sequence (thesis ch. 5)");
+  splintr::cli::SlamArgs slam_args;
+  ConfigArgs slam_cfg;
+  slm->add_option("--steps", slam_args.steps_path, "steps file: one line per step, its image paths (fused)")->required();
+  slm->add_option("--out", slam_args.out_dir, "output folder: map.db, map.dot, map.svg, events.jsonl")->required();
+  slm->add_option("--map", slam_args.map_path, "map store (default OUT/map.db); an existing map is continued");
+  slm->add_flag("--resume", slam_args.resume, "skip the steps the map already holds (continue a killed run)");
+  slam_cfg.Add(slm, true);
+
   // splintr config
   CLI::App* cfg = app.add_subcommand("config", "show the configuration");
   bool dump = false;
@@ -169,13 +187,16 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (cfg->parsed()) {
-    const splintr::Config config = cfg_args.Build();
     if (!dump) {
       std::cerr << "splintr: config: nothing to do (use --dump)\n";
       return 2;
     }
-    std::cout << config.ToYaml();
+    std::cout << cfg_args.BuildSlam().ToYaml();
     return 0;
+  }
+  if (slm->parsed()) {
+    slam_args.config_file = slam_cfg.config_path;
+    return splintr::cli::RunSlam(slam_args, slam_cfg.Root());
   }
   return 2;
 }

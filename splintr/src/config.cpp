@@ -51,9 +51,12 @@ std::string CompareOptions::Validate() const {
 
 Config Config::Defaults() { return FromYaml(YAML::Node(), "<defaults>"); }
 
-Config Config::FromYaml(const YAML::Node& root, const std::string& file) {
+Config Config::FromYaml(const YAML::Node& root, const std::string& file,
+                        const std::vector<std::string>& other_sections) {
   const auto& registry = internal::RidgeRegistry();
-  CheckKeys(root, file, "", {"compare", "ridges"});
+  std::set<std::string> top = {"compare", "ridges"};
+  top.insert(other_sections.begin(), other_sections.end());
+  CheckKeys(root, file, "", top);
   Config c;
   // compare: …
   const YAML::Node compare = root && root.IsMap() ? root["compare"] : YAML::Node();

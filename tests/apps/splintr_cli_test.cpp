@@ -2,6 +2,9 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -161,9 +164,92 @@ TEST_CASE("Bad input: one line naming the file or value, exit code 2") {
   }
 }
 
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Six distinct places, then the first two revisited: a steps file of `lines` lines.
+std::string WriteSequence(const splintr::testing::TempDir& dir, int lines) {
+  namespace syn = splintr::synthetic;
+  std::string steps;
+  for (int i = 0; i < 8; ++i) {
+    const int place = i % 6;
+    cv::Mat l = syn::Place({640, 480}, 400 + 2 * place), r = syn::Place({640, 480}, 401 + 2 * place);
+    if (i >= 6) {
+      l = syn::Revisit(l, 9, -5, 2.0, 1.02, 1.5, i);
+      r = syn::Revisit(r, -7, 4, -1.5, 0.98, 1.5, 10 + i);
+    }
+    char ln[32], rn[32];
+    std::snprintf(ln, sizeof(ln), "s%d_l.png", i);
+    std::snprintf(rn, sizeof(rn), "s%d_r.png", i);
+    cv::imwrite(dir / ln, l);
+    cv::imwrite(dir / rn, r);
+    if (i < lines) steps += std::string(ln) + " " + rn + "   # step " + std::to_string(i) + "\n";
+  }
+  return dir.Write("steps" + std::to_string(lines) + ".txt", steps);
+}
+
+TEST_CASE("slam maps an image sequence, closes the loop, and is deterministic") {
+  splintr::testing::TempDir dir;
+  const std::string steps = WriteSequence(dir, 8);
+  const Result r = Splintr("slam --steps " + steps + " --out " + dir / "run1", dir);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("nodes: 6") != std::string::npos);
+  CHECK(r.out.find("loop closures: 1") != std::string::npos);
+  for (const char* f : {"map.db", "map.dot", "map.svg", "events.jsonl", "config.yaml", "summary.json"}) {
+    INFO(f);
+    CHECK(std::filesystem::exists(dir / ("run1/" + std::string(f))));
+  }
+  const std::string events = Slurp(dir / "run1/events.jsonl");
+  CHECK(Lines(events) == 8);
+  CHECK(Slurp(dir / "run1/map.svg").find("<svg") != std::string::npos);
+  const nlohmann::json last = nlohmann::json::parse(events.substr(events.rfind('\n', events.size() - 2) + 1));
+  CHECK(last["decision"] == "path_followed");
+  CHECK(last["node"] == 1);
+  // The same input gives the same map and events, byte for byte.
+  REQUIRE(Splintr("slam --steps " + steps + " --out " + dir / "run2", dir).code == 0);
+  CHECK(Slurp(dir / "run2/events.jsonl") == events);
+  CHECK(Slurp(dir / "run2/map.dot") == Slurp(dir / "run1/map.dot"));
+  // A run cut short and resumed ends where the whole run ended.
+  REQUIRE(Splintr("slam --steps " + WriteSequence(dir, 5) + " --out " + dir / "run3", dir).code == 0);
+  REQUIRE(Splintr("slam --steps " + steps + " --out " + dir / "run3 --resume", dir).code == 0);
+  CHECK(Slurp(dir / "run3/events.jsonl") == events);
+  CHECK(Slurp(dir / "run3/map.dot") == Slurp(dir / "run1/map.dot"));
+}
+
+TEST_CASE("slam: bad steps files and maps give one line and exit 2") {
+  splintr::testing::TempDir dir;
+  WriteScenes(dir);
+  const std::string missing = dir.Write("missing.txt", "a.png b.png\nnothere.png\n");
+  const std::string empty = dir.Write("empty.txt", "# nothing\n\n");
+  const std::string ok = dir.Write("ok.txt", "a.png\n");
+  const std::string junk = dir.Write("junk.db", std::string(3000, 'j'));
+  const std::string bad_slam = dir.Write("bad_slam.yaml", "slam: {top_k: 0}\n");
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"slam --steps " + missing + " --out " + dir / "o", "missing.txt:2"},
+      {"slam --steps " + empty + " --out " + dir / "o", "no steps"},
+      {"slam --steps " + dir / "absent.txt" + " --out " + dir / "o", "absent.txt"},
+      {"slam --steps " + ok + " --out " + dir / "o --map " + junk, "junk.db"},
+      {"slam --steps " + ok + " --out " + dir / "o --config " + bad_slam, "top_k"},
+      {"slam --steps " + ok, "--out"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.args);
+    const Result r = Splintr(c.args, dir);
+    CHECK(r.code == 2);
+    CHECK(Lines(r.err) == 1);
+    CHECK(r.err.find(c.expect) != std::string::npos);
+  }
+}
+
 TEST_CASE("Every subcommand has --help") {
   splintr::testing::TempDir dir;
-  for (const char* sub : {"", "fingerprint ", "compare ", "config "}) {
+  for (const char* sub : {"", "fingerprint ", "compare ", "config ", "slam "}) {
     INFO(sub);
     const Result r = Splintr(std::string(sub) + "--help", dir);
     CHECK(r.code == 0);

@@ -47,8 +47,11 @@ class Config {
 
   // All defaults (thesis values).
   static Config Defaults();
-  // From a YAML mapping (null = defaults); `file` names the source in errors.
-  static Config FromYaml(const YAML::Node& root, const std::string& file);
+  // From a YAML mapping (null = defaults); `file` names the source in errors. Top-level keys
+  // other than compare/ridges are rejected unless listed in `other_sections` (sections a
+  // larger configuration, e.g. the SLAM engine's, parses itself).
+  static Config FromYaml(const YAML::Node& root, const std::string& file,
+                         const std::vector<std::string>& other_sections = {});
   static Config FromFile(const std::string& path);
 
   // The enabled ridge called `name`, or null.

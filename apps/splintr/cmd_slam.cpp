@@ -1,0 +1,130 @@
+#include "cmd_slam.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "splintr/errors.h"
+#include "splintr/io.h"
+#include "splintr/scene.h"
+#include "splintr/slam/graphviz.h"
+#include "splintr/slam/slam_config.h"
+#include "splintr/slam/store.h"
+
+namespace splintr::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The steps file: one line per step, image paths separated by spaces; '#' starts a comment;
+// relative paths are relative to the file. Every image is checked before mapping starts.
+std::vector<std::vector<std::string>> ReadSteps(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "", "cannot open steps file");
+  const fs::path base = fs::path(path).parent_path();
+  std::vector<std::vector<std::string>> steps;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::vector<std::string> images;
+    for (std::string w; words >> w;) {
+      const fs::path p = fs::path(w).is_absolute() ? fs::path(w) : base / w;
+      std::error_code ec;
+      if (!fs::is_regular_file(p, ec)) {
+        throw InputError(path + ":" + std::to_string(number), "image", w, "no such image file");
+      }
+      images.push_back(p.string());
+    }
+    if (!images.empty()) steps.push_back(std::move(images));
+  }
+  if (steps.empty()) throw InputError(path, "", "", "no steps (each line lists one step's images)");
+  return steps;
+}
+
+// Counts for the one-screen summary, from every stored event.
+nlohmann::json Summarize(const slam::SlamState& state, const std::vector<std::string>& events) {
+  std::map<std::string, int> decisions;
+  for (const std::string& line : events) decisions[nlohmann::json::parse(line)["decision"].get<std::string>()] += 1;
+  std::map<std::string, int> edges;
+  for (const slam::MapEdge& e : state.map.edges()) edges[slam::EdgeKindName(e.kind)] += 1;
+  nlohmann::json s;
+  s["steps"] = events.size();
+  s["nodes"] = state.map.size();
+  s["edges"] = state.map.edges().size();
+  s["edges_by_kind"] = edges;
+  s["loop_closures"] = edges.count("loop_closure") ? edges.at("loop_closure") : 0;
+  s["self_loops"] = edges.count("self_loop") ? edges.at("self_loop") : 0;
+  s["sll_episodes"] = decisions.count("sll_started") ? decisions.at("sll_started") : 0;
+  s["decisions"] = decisions;
+  s["current"] = state.belief.current;
+  s["behaviour"] = slam::BehaviourName(state.belief.behaviour);
+  return s;
+}
+
+}  // namespace
+
+int RunSlam(const SlamArgs& args, const YAML::Node& root) {
+  const slam::SlamConfig config =
+      slam::SlamConfig::FromYaml(root, args.config_file.empty() ? "<arguments>" : args.config_file);
+  const auto steps = ReadSteps(args.steps_path);
+
+  // The output folder, the map, and the expanded configuration beside the results.
+  std::error_code ec;
+  fs::create_directories(args.out_dir, ec);
+  if (ec) throw InputError(args.out_dir, "", "", "cannot create output directory: " + ec.message());
+  const std::string map_path = args.map_path.empty() ? (fs::path(args.out_dir) / "map.db").string() : args.map_path;
+  slam::MapStore store(map_path, slam::MapStore::Mode::kReadWrite, config.core);
+  slam::SlamState state = store.Load();
+  store.SetMeta("config", config.ToYaml());
+  WriteFileAtomic((fs::path(args.out_dir) / "config.yaml").string(), config.ToYaml());
+
+  // Map every step (skipping those a resumed map holds), committing each.
+  const slam::FingerprintSimilarity similarity(config.core);
+  const size_t first = args.resume ? static_cast<size_t>(state.belief.step + 1) : 0;
+  const bool progress = ::isatty(2);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (size_t i = first; i < steps.size(); ++i) {
+    const Fingerprint fp = config.core.Extract(LoadScene(steps[i]));
+    const slam::Event e = slam::Step(config.slam, similarity, &state, fp, steps[i].front());
+    store.Commit(state, e);
+    if (progress) {
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double per = dt / static_cast<double>(i - first + 1);
+      std::fprintf(stderr, "\r[%zu/%zu] %-16s node %-4d %5.2f s/step, ETA %4.0f s ", i + 1, steps.size(),
+                   slam::DecisionName(e.decision), e.node, per, per * static_cast<double>(steps.size() - i - 1));
+    }
+  }
+  if (progress) std::fprintf(stderr, "\n");
+
+  // Events, the map pictures and the summary.
+  const std::vector<std::string> events = store.EventLines();
+  std::string jsonl;
+  for (const std::string& l : events) jsonl += l + "\n";
+  const fs::path out(args.out_dir);
+  WriteFileAtomic((out / "events.jsonl").string(), jsonl);
+  slam::WriteDot(state, (out / "map.dot").string());
+  slam::RenderDot((out / "map.dot").string(), (out / "map.svg").string(), "svg");
+  const nlohmann::json summary = Summarize(state, events);
+  WriteFileAtomic((out / "summary.json").string(), summary.dump(2) + "\n");
+  std::cout << "steps: " << summary["steps"] << "  nodes: " << summary["nodes"] << "  edges: " << summary["edges"]
+            << " " << summary["edges_by_kind"].dump() << "\n"
+            << "loop closures: " << summary["loop_closures"] << "  self-loops: " << summary["self_loops"]
+            << "  SLL episodes: " << summary["sll_episodes"] << "\n"
+            << "decisions: " << summary["decisions"].dump() << "\n"
+            << "now at node " << summary["current"] << " (" << summary["behaviour"].get<std::string>() << ")\n"
+            << "map: " << map_path << "\nwrote: " << (out / "map.svg").string() << ", events.jsonl, summary.json\n";
+  return 0;
+}
+
+}  // namespace splintr::cli

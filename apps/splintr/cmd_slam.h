@@ -1,0 +1,21 @@
+// `splintr slam`: SPLINTR's topological SLAM on any image sequence.
+#pragma once
+
+#include <string>
+
+namespace YAML { class Node; }
+
+namespace splintr::cli {
+
+struct SlamArgs {
+  std::string steps_path;   // one step per line: that step's image paths, fused left to right
+  std::string out_dir;      // map.db, map.dot, map.svg, events.jsonl, config.yaml, summary.json
+  std::string map_path;     // default OUT/map.db; an existing map is continued
+  bool resume = false;      // skip the steps the map already holds
+  std::string config_file;  // for messages
+};
+
+// Runs the whole job; returns the exit code. Throws InputError on bad input.
+int RunSlam(const SlamArgs& args, const YAML::Node& config_root);
+
+}  // namespace splintr::cli

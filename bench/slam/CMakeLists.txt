@@ -1,0 +1,2 @@
+add_executable(bench_slam bench_slam.cpp)
+target_link_libraries(bench_slam PRIVATE splintr_slam splintr_synthetic)

@@ -1,0 +1,58 @@
+// The SQLite map store: nodes, fingerprints (the core's serialised form), edges, engine
+// state and events. Each step commits in one transaction (WAL, synchronous=FULL), so a run
+// killed at any moment leaves a store that opens with every committed step. A map can be
+// reopened to continue mapping, or opened read-only to localize.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "splintr/config.h"
+#include "splintr/slam/engine.h"
+
+struct sqlite3;
+
+namespace splintr::slam {
+
+constexpr int kMapStoreVersion = 1;
+
+class MapStore {
+ public:
+  enum class Mode { kReadWrite, kReadOnly };
+  // Opens (kReadWrite: or creates) a map. `config` decodes the fingerprints and must outlive
+  // the store. Throws InputError naming the path when the file is not a SPLINTR map, is of a
+  // newer version, or is corrupt.
+  MapStore(const std::string& path, Mode mode, const Config& config);
+  ~MapStore();
+  MapStore(const MapStore&) = delete;
+  MapStore& operator=(const MapStore&) = delete;
+
+  // The stored map and belief (empty for a new map).
+  SlamState Load();
+  // Persists everything the step changed, with its event, in one transaction.
+  void Commit(const SlamState& state, const Event& event);
+  // Stored events as JSON lines, in step order.
+  std::vector<std::string> EventLines();
+  int StepCount();  // events stored
+
+  // Free-form metadata (e.g. the expanded configuration); kept across reopen.
+  void SetMeta(const std::string& key, const std::string& value);
+  std::optional<std::string> Meta(const std::string& key);
+  const std::string& path() const { return path_; }
+
+ private:
+  void Exec(const char* sql);
+  [[noreturn]] void Fail(const std::string& what) const;
+  std::string path_;
+  Mode mode_;
+  const Config& config_;
+  sqlite3* db_ = nullptr;
+  // What is already on disk, to write only what a step changed.
+  int nodes_persisted_ = 0, edges_persisted_ = 0;
+  std::vector<std::vector<int>> fingerprint_steps_persisted_;
+  std::vector<size_t> absorbed_persisted_;
+};
+
+}  // namespace splintr::slam

@@ -1,0 +1,292 @@
+#include "splintr/slam/store.h"
+
+#include <sqlite3.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "splintr/errors.h"
+
+namespace splintr::slam {
+namespace {
+
+constexpr const char* kFormat = "splintr-map";
+
+// A prepared statement, finalised at scope exit.
+class Stmt {
+ public:
+  Stmt(sqlite3* db, const char* sql, const std::string& path) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &s_, nullptr) != SQLITE_OK) {
+      throw InputError(path, "", "", std::string("map store: ") + sqlite3_errmsg(db));
+    }
+  }
+  ~Stmt() { sqlite3_finalize(s_); }
+  Stmt& Int(int i, int64_t v) {
+    sqlite3_bind_int64(s_, i, v);
+    return *this;
+  }
+  Stmt& Text(int i, const std::string& v) {
+    sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Stmt& Blob(int i, const std::string& v) {
+    sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  // Steps once; true while a row is available.
+  bool Row(const std::string& path) {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw InputError(path, "", "", std::string("map store: ") + sqlite3_errmsg(db_));
+  }
+  void Run(const std::string& path) {
+    Row(path);
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
+  }
+  int64_t ColInt(int c) const { return sqlite3_column_int64(s_, c); }
+  std::string ColText(int c) const {
+    const unsigned char* t = sqlite3_column_text(s_, c);
+    return t ? std::string(reinterpret_cast<const char*>(t), sqlite3_column_bytes(s_, c)) : std::string();
+  }
+  std::string ColBlob(int c) const {
+    const void* b = sqlite3_column_blob(s_, c);
+    return b ? std::string(static_cast<const char*>(b), sqlite3_column_bytes(s_, c)) : std::string();
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* s_ = nullptr;
+};
+
+}  // namespace
+
+void MapStore::Fail(const std::string& what) const { throw InputError(path_, "", "", what); }
+
+void MapStore::Exec(const char* sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    std::string msg = err ? err : "unknown error";
+    sqlite3_free(err);
+    if (msg.find("not a database") != std::string::npos) Fail("not a SPLINTR map (not an SQLite database)");
+    Fail("map store: " + msg);
+  }
+}
+
+MapStore::MapStore(const std::string& path, Mode mode, const Config& config) : path_(path), mode_(mode), config_(config) {
+  // Open, refusing to create a read-only map.
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path, ec);
+  if (mode == Mode::kReadOnly && !exists) Fail("no such map");
+  const int flags = mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "cannot open";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    Fail("cannot open map: " + msg);
+  }
+  sqlite3_busy_timeout(db_, 5000);
+
+  // An existing file must already be a SPLINTR map of a version we read.
+  bool fresh = !exists;
+  if (exists) {
+    Exec("SELECT count(*) FROM sqlite_master");  // "file is not a database" surfaces here
+    Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'", path_);
+    t.Row(path_);
+    if (t.ColInt(0) == 0) {
+      Stmt any(db_, "SELECT count(*) FROM sqlite_master", path_);
+      any.Row(path_);
+      if (any.ColInt(0) != 0 || std::filesystem::file_size(path, ec) > 0) Fail("not a SPLINTR map (no meta table)");
+      fresh = true;
+    }
+  }
+  if (fresh) {
+    if (mode == Mode::kReadOnly) Fail("not a SPLINTR map (empty file)");
+    Exec("PRAGMA journal_mode=WAL");
+    Exec(
+        "BEGIN;"
+        "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+        "CREATE TABLE nodes(id INTEGER PRIMARY KEY, created_step INTEGER NOT NULL, thumbnail TEXT NOT NULL);"
+        "CREATE TABLE fingerprints(node_id INTEGER NOT NULL, idx INTEGER NOT NULL, step INTEGER NOT NULL,"
+        "  data BLOB NOT NULL, PRIMARY KEY(node_id, idx));"
+        "CREATE TABLE absorbed(node_id INTEGER NOT NULL, step INTEGER NOT NULL);"
+        "CREATE TABLE edges(id INTEGER PRIMARY KEY, src INTEGER NOT NULL, dst INTEGER NOT NULL,"
+        "  kind INTEGER NOT NULL, step INTEGER NOT NULL);"
+        "CREATE TABLE state(id INTEGER PRIMARY KEY CHECK(id = 0), json TEXT NOT NULL);"
+        "CREATE TABLE pending(idx INTEGER PRIMARY KEY, step INTEGER NOT NULL, thumbnail TEXT NOT NULL, data BLOB NOT NULL);"
+        "CREATE TABLE events(step INTEGER PRIMARY KEY, json TEXT NOT NULL);"
+        "COMMIT;");
+    SetMeta("format", kFormat);
+    SetMeta("version", std::to_string(kMapStoreVersion));
+  } else {
+    const std::optional<std::string> format = Meta("format");
+    if (!format || *format != kFormat) Fail("not a SPLINTR map (format is '" + format.value_or("") + "')");
+    const std::string version = Meta("version").value_or("0");
+    int v = 0;
+    try {
+      v = std::stoi(version);
+    } catch (const std::exception&) {
+      v = -1;
+    }
+    if (v < 1 || v > kMapStoreVersion) {
+      throw InputError(path_, "version", version,
+                       "unsupported map version (this build reads 1.." + std::to_string(kMapStoreVersion) + ")");
+    }
+    if (mode == Mode::kReadWrite) Exec("PRAGMA journal_mode=WAL");
+  }
+  if (mode == Mode::kReadWrite) Exec("PRAGMA synchronous=FULL");
+}
+
+MapStore::~MapStore() {
+  if (db_) sqlite3_close(db_);
+}
+
+void MapStore::SetMeta(const std::string& key, const std::string& value) {
+  if (mode_ == Mode::kReadOnly) Fail("map is open read-only");
+  Stmt(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)", path_).Text(1, key).Text(2, value).Run(path_);
+}
+
+std::optional<std::string> MapStore::Meta(const std::string& key) {
+  Stmt s(db_, "SELECT value FROM meta WHERE key = ?", path_);
+  s.Text(1, key);
+  if (!s.Row(path_)) return std::nullopt;
+  return s.ColText(0);
+}
+
+SlamState MapStore::Load() {
+  SlamState state;
+  // Nodes with their fingerprints (the first creates the node, the rest form its set).
+  {
+    Stmt n(db_, "SELECT id, created_step, thumbnail FROM nodes ORDER BY id", path_);
+    while (n.Row(path_)) {
+      if (n.ColInt(0) != state.map.size()) Fail("corrupt map: node ids are not dense");
+      Stmt f(db_, "SELECT step, data FROM fingerprints WHERE node_id = ? ORDER BY idx", path_);
+      f.Int(1, n.ColInt(0));
+      bool first = true;
+      while (f.Row(path_)) {
+        Fingerprint fp = DecodeFingerprint(config_, f.ColBlob(1), path_ + " (node " + std::to_string(n.ColInt(0)) + ")");
+        if (first) {
+          state.map.AddNode(std::move(fp), static_cast<int>(f.ColInt(0)), n.ColText(2));
+          first = false;
+        } else {
+          state.map.AddToSet(static_cast<int>(n.ColInt(0)), std::move(fp), static_cast<int>(f.ColInt(0)), 0);
+        }
+      }
+      if (first) Fail("corrupt map: node " + std::to_string(n.ColInt(0)) + " has no fingerprint");
+    }
+  }
+  {
+    Stmt a(db_, "SELECT node_id, step FROM absorbed ORDER BY rowid", path_);
+    while (a.Row(path_)) {
+      if (a.ColInt(0) < 0 || a.ColInt(0) >= state.map.size()) Fail("corrupt map: absorbed step of a missing node");
+      state.map.MarkAbsorbed(static_cast<int>(a.ColInt(0)), static_cast<int>(a.ColInt(1)));
+    }
+    Stmt e(db_, "SELECT src, dst, kind, step FROM edges ORDER BY id", path_);
+    while (e.Row(path_)) {
+      const int64_t src = e.ColInt(0), dst = e.ColInt(1), kind = e.ColInt(2);
+      if (src < 0 || dst < 0 || src >= state.map.size() || dst >= state.map.size() || kind < 0 || kind > 2) {
+        Fail("corrupt map: bad edge");
+      }
+      state.map.AddEdge(static_cast<int>(src), static_cast<int>(dst), static_cast<EdgeKind>(kind),
+                        static_cast<int>(e.ColInt(3)));
+    }
+  }
+  // The belief and its accumulated SLL inputs.
+  {
+    Stmt s(db_, "SELECT json FROM state WHERE id = 0", path_);
+    if (s.Row(path_)) {
+      nlohmann::json j = nlohmann::json::parse(s.ColText(0), nullptr, false);
+      if (j.is_discarded()) Fail("corrupt map: state is not JSON");
+      state.belief = BeliefFromJson(j, path_);
+    }
+    Stmt p(db_, "SELECT step, thumbnail, data FROM pending ORDER BY idx", path_);
+    while (p.Row(path_)) {
+      state.belief.accumulated.push_back(
+          {static_cast<int>(p.ColInt(0)), DecodeFingerprint(config_, p.ColBlob(2), path_ + " (pending input)"), p.ColText(1)});
+    }
+  }
+  // Remember what is on disk.
+  nodes_persisted_ = state.map.size();
+  edges_persisted_ = static_cast<int>(state.map.edges().size());
+  fingerprint_steps_persisted_.clear();
+  absorbed_persisted_.clear();
+  for (const MapNode& n : state.map.nodes()) {
+    fingerprint_steps_persisted_.push_back(n.fingerprint_steps);
+    absorbed_persisted_.push_back(n.absorbed_steps.size());
+  }
+  return state;
+}
+
+void MapStore::Commit(const SlamState& state, const Event& event) {
+  if (mode_ == Mode::kReadOnly) Fail("map is open read-only");
+  Exec("BEGIN IMMEDIATE");
+  try {
+    const SlamMap& map = state.map;
+    // New nodes, and fingerprint sets that changed.
+    Stmt node(db_, "INSERT INTO nodes(id, created_step, thumbnail) VALUES(?, ?, ?)", path_);
+    Stmt del(db_, "DELETE FROM fingerprints WHERE node_id = ?", path_);
+    Stmt fp(db_, "INSERT INTO fingerprints(node_id, idx, step, data) VALUES(?, ?, ?, ?)", path_);
+    Stmt abs(db_, "INSERT INTO absorbed(node_id, step) VALUES(?, ?)", path_);
+    fingerprint_steps_persisted_.resize(map.size());
+    absorbed_persisted_.resize(map.size(), 0);
+    for (int id = 0; id < map.size(); ++id) {
+      const MapNode& n = map.node(id);
+      if (id >= nodes_persisted_) node.Int(1, id).Int(2, n.created_step).Text(3, n.thumbnail).Run(path_);
+      if (fingerprint_steps_persisted_[id] != n.fingerprint_steps) {
+        del.Int(1, id).Run(path_);
+        for (size_t k = 0; k < n.fingerprints.size(); ++k) {
+          fp.Int(1, id).Int(2, static_cast<int64_t>(k)).Int(3, n.fingerprint_steps[k]).Blob(4, EncodeFingerprint(n.fingerprints[k])).Run(path_);
+        }
+      }
+      for (size_t k = absorbed_persisted_[id]; k < n.absorbed_steps.size(); ++k) abs.Int(1, id).Int(2, n.absorbed_steps[k]).Run(path_);
+    }
+    // New edges (append-only).
+    Stmt edge(db_, "INSERT INTO edges(id, src, dst, kind, step) VALUES(?, ?, ?, ?, ?)", path_);
+    for (size_t i = static_cast<size_t>(edges_persisted_); i < map.edges().size(); ++i) {
+      const MapEdge& e = map.edges()[i];
+      edge.Int(1, static_cast<int64_t>(i)).Int(2, e.from).Int(3, e.to).Int(4, static_cast<int>(e.kind)).Int(5, e.step).Run(path_);
+    }
+    // The belief, its pending inputs, and the event.
+    nlohmann::json b;
+    BeliefToJson(state.belief, &b);
+    Stmt(db_, "INSERT OR REPLACE INTO state(id, json) VALUES(0, ?)", path_).Text(1, b.dump()).Run(path_);
+    Exec("DELETE FROM pending");
+    Stmt pend(db_, "INSERT INTO pending(idx, step, thumbnail, data) VALUES(?, ?, ?, ?)", path_);
+    for (size_t k = 0; k < state.belief.accumulated.size(); ++k) {
+      const PendingInput& p = state.belief.accumulated[k];
+      pend.Int(1, static_cast<int64_t>(k)).Int(2, p.step).Text(3, p.thumbnail).Blob(4, EncodeFingerprint(p.fingerprint)).Run(path_);
+    }
+    nlohmann::json ej;
+    event.ToJson(&ej);
+    Stmt(db_, "INSERT OR REPLACE INTO events(step, json) VALUES(?, ?)", path_).Int(1, event.step).Text(2, ej.dump()).Run(path_);
+    Exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  // Only after the commit: the new on-disk picture.
+  nodes_persisted_ = state.map.size();
+  edges_persisted_ = static_cast<int>(state.map.edges().size());
+  for (int id = 0; id < state.map.size(); ++id) {
+    fingerprint_steps_persisted_[id] = state.map.node(id).fingerprint_steps;
+    absorbed_persisted_[id] = state.map.node(id).absorbed_steps.size();
+  }
+}
+
+std::vector<std::string> MapStore::EventLines() {
+  std::vector<std::string> out;
+  Stmt s(db_, "SELECT json FROM events ORDER BY step", path_);
+  while (s.Row(path_)) out.push_back(s.ColText(0));
+  return out;
+}
+
+int MapStore::StepCount() {
+  Stmt s(db_, "SELECT count(*) FROM events", path_);
+  s.Row(path_);
+  return static_cast<int>(s.ColInt(0));
+}
+
+}  // namespace splintr::slam
