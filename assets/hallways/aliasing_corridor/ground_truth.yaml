@@ -1,0 +1,118 @@
+name: aliasing_corridor
+ambient: 0.35
+lights:
+  - {p: [1.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [4.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [7.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [10.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [13.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [16.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [19.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [22.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [25.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [28.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+doors:
+  - {id: door 201, room_number: 201, hinge: [1.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 203, room_number: 203, hinge: [4.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 205, room_number: 205, hinge: [7.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 207, room_number: 207, hinge: [10.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 209, room_number: 209, hinge: [13.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 211, room_number: 211, hinge: [16.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 213, room_number: 213, hinge: [19.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 215, room_number: 215, hinge: [22.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 217, room_number: 217, hinge: [25.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 219, room_number: 219, hinge: [28.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 200, room_number: 200, hinge: [1.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 202, room_number: 202, hinge: [4.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 204, room_number: 204, hinge: [7.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 206, room_number: 206, hinge: [10.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 208, room_number: 208, hinge: [13.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 210, room_number: 210, hinge: [16.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 212, room_number: 212, hinge: [19.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 214, room_number: 214, hinge: [22.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 216, room_number: 216, hinge: [25.05, -1, 0], open_sign: -1, state: closed}
+  - {id: door 218, room_number: 218, hinge: [28.05, -1, 0], open_sign: -1, state: closed}
+props:
+  - {label: 1, name: room plate 201, kind: room_plate, p: [2.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "201"}
+  - {label: 2, name: room plate 203, kind: room_plate, p: [5.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "203"}
+  - {label: 3, name: room plate 205, kind: room_plate, p: [8.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "205"}
+  - {label: 4, name: room plate 207, kind: room_plate, p: [11.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "207"}
+  - {label: 5, name: room plate 209, kind: room_plate, p: [14.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "209"}
+  - {label: 6, name: room plate 211, kind: room_plate, p: [17.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "211"}
+  - {label: 7, name: room plate 213, kind: room_plate, p: [20.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "213"}
+  - {label: 8, name: room plate 215, kind: room_plate, p: [23.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "215"}
+  - {label: 9, name: room plate 217, kind: room_plate, p: [26.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "217"}
+  - {label: 10, name: room plate 219, kind: room_plate, p: [29.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "219"}
+  - {label: 11, name: room plate 200, kind: room_plate, p: [2.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "200"}
+  - {label: 12, name: room plate 202, kind: room_plate, p: [5.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "202"}
+  - {label: 13, name: room plate 204, kind: room_plate, p: [8.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "204"}
+  - {label: 14, name: room plate 206, kind: room_plate, p: [11.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "206"}
+  - {label: 15, name: room plate 208, kind: room_plate, p: [14.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "208"}
+  - {label: 16, name: room plate 210, kind: room_plate, p: [17.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "210"}
+  - {label: 17, name: room plate 212, kind: room_plate, p: [20.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "212"}
+  - {label: 18, name: room plate 214, kind: room_plate, p: [23.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "214"}
+  - {label: 19, name: room plate 216, kind: room_plate, p: [26.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "216"}
+  - {label: 20, name: room plate 218, kind: room_plate, p: [29.16, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "218"}
+places:
+  - {id: 0, x: 0, y: 0, yaw: 0, corridor: hall}
+  - {id: 1, x: 1, y: 0, yaw: 0, corridor: hall}
+  - {id: 2, x: 2, y: 0, yaw: 0, corridor: hall}
+  - {id: 3, x: 3, y: 0, yaw: 0, corridor: hall}
+  - {id: 4, x: 4, y: 0, yaw: 0, corridor: hall}
+  - {id: 5, x: 5, y: 0, yaw: 0, corridor: hall}
+  - {id: 6, x: 6, y: 0, yaw: 0, corridor: hall}
+  - {id: 7, x: 7, y: 0, yaw: 0, corridor: hall}
+  - {id: 8, x: 8, y: 0, yaw: 0, corridor: hall}
+  - {id: 9, x: 9, y: 0, yaw: 0, corridor: hall}
+  - {id: 10, x: 10, y: 0, yaw: 0, corridor: hall}
+  - {id: 11, x: 11, y: 0, yaw: 0, corridor: hall}
+  - {id: 12, x: 12, y: 0, yaw: 0, corridor: hall}
+  - {id: 13, x: 13, y: 0, yaw: 0, corridor: hall}
+  - {id: 14, x: 14, y: 0, yaw: 0, corridor: hall}
+  - {id: 15, x: 15, y: 0, yaw: 0, corridor: hall}
+  - {id: 16, x: 16, y: 0, yaw: 0, corridor: hall}
+  - {id: 17, x: 17, y: 0, yaw: 0, corridor: hall}
+  - {id: 18, x: 18, y: 0, yaw: 0, corridor: hall}
+  - {id: 19, x: 19, y: 0, yaw: 0, corridor: hall}
+  - {id: 20, x: 20, y: 0, yaw: 0, corridor: hall}
+  - {id: 21, x: 21, y: 0, yaw: 0, corridor: hall}
+  - {id: 22, x: 22, y: 0, yaw: 0, corridor: hall}
+  - {id: 23, x: 23, y: 0, yaw: 0, corridor: hall}
+  - {id: 24, x: 24, y: 0, yaw: 0, corridor: hall}
+  - {id: 25, x: 25, y: 0, yaw: 0, corridor: hall}
+  - {id: 26, x: 26, y: 0, yaw: 0, corridor: hall}
+  - {id: 27, x: 27, y: 0, yaw: 0, corridor: hall}
+  - {id: 28, x: 28, y: 0, yaw: 0, corridor: hall}
+  - {id: 29, x: 29, y: 0, yaw: 0, corridor: hall}
+  - {id: 30, x: 30, y: 0, yaw: 0, corridor: hall}
+edges:
+  - [0, 1]
+  - [1, 2]
+  - [2, 3]
+  - [3, 4]
+  - [4, 5]
+  - [5, 6]
+  - [6, 7]
+  - [7, 8]
+  - [8, 9]
+  - [9, 10]
+  - [10, 11]
+  - [11, 12]
+  - [12, 13]
+  - [13, 14]
+  - [14, 15]
+  - [15, 16]
+  - [16, 17]
+  - [17, 18]
+  - [18, 19]
+  - [19, 20]
+  - [20, 21]
+  - [21, 22]
+  - [22, 23]
+  - [23, 24]
+  - [24, 25]
+  - [25, 26]
+  - [26, 27]
+  - [27, 28]
+  - [28, 29]
+  - [29, 30]

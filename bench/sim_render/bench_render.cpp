@@ -1,0 +1,90 @@
+// Renderer throughput on the default world: frames per second for the 640x480 set
+// (RGB + depth + labels, rendered directly at 640x480), the full 1600x1200 capture
+// (downsampled, plus depth and labels) and depth only. Prints a markdown table.
+// Usage: bench_render [frames_per_row=60] [world=boyd_floor1] [rows=6]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include "sim/render/renderer.h"
+#include "sim/world/load.h"
+
+namespace {
+
+double Fps(int frames, const std::function<void(int)>& f) {
+  f(0);  // warm-up
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i) f(i);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return frames / s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
+  const std::string name = argc > 2 ? argv[2] : "boyd_floor1";
+  int rows_left = argc > 3 ? std::atoi(argv[3]) : 6;
+  float light_sample = sim::RendererOptions{}.light_sample_m;
+  const sim::World world = sim::LoadWorld(name);
+  // Poses: every place, looking left and right of the corridor direction.
+  std::vector<glm::mat4> bases;
+  for (const auto& p : world.truth.places)
+    for (double turn : {M_PI / 2, -M_PI / 2}) bases.push_back(sim::BasePose(p.x, p.y, p.yaw + turn));
+  const char* lp = std::getenv("LP_NUM_THREADS");
+  std::printf("world %s, %zu triangles over %zu meshes, %zu poses, %d frames per row, %u hardware threads, LP_NUM_THREADS=%s\n\n",
+              name.c_str(), [&] { size_t n = 0; for (auto& m : world.meshes) n += m.indices.size() / 3; return n; }(),
+              world.meshes.size(), bases.size(), frames, std::thread::hardware_concurrency(), lp ? lp : "(unset)");
+  // Other processes share the machine: print the load so the numbers can be judged.
+  std::string load;
+  std::getline(std::ifstream("/proc/loadavg"), load);
+  std::printf("load average at start: %s\n\n", load.c_str());
+  std::printf("| capture | noise | fps | ms/frame | colour draw | colour read | downsample+noise | depth draw | depth read | Kinect model |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
+  auto row = [&](const char* what, bool hi, bool noise, bool depth_only) {
+    if (rows_left-- <= 0) return;
+    sim::RendererOptions o;
+    o.light_sample_m = light_sample;
+    o.webcam.high_res = hi;
+    o.depth.noise = noise;
+    o.webcam.noise_sigma = noise ? 2.0 : 0.0;
+    sim::Renderer r(world, o);
+    sim::RenderTimings sum;
+    const double fps = Fps(frames, [&](int i) {
+      const glm::mat4& X_WB = bases[static_cast<size_t>(i) % bases.size()];
+      if (depth_only) r.RenderDepth(X_WB * o.mount.X_BD(), {}, static_cast<uint64_t>(i));
+      else r.Capture(X_WB * o.mount.X_BC(), X_WB * o.mount.X_BD(), {}, static_cast<uint64_t>(i));
+      const auto& t = r.last_timings();
+      sum.color_draw_ms += t.color_draw_ms, sum.color_read_ms += t.color_read_ms, sum.downsample_ms += t.downsample_ms;
+      sum.depth_draw_ms += t.depth_draw_ms, sum.depth_read_ms += t.depth_read_ms, sum.kinect_ms += t.kinect_ms;
+    });
+    const double n = frames + 1;  // timed frames plus the warm-up
+    auto ms = [&](double v) { return v / n; };
+    std::printf("| %s | %s | %.1f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", what, noise ? "on" : "off", fps,
+                1000.0 / fps, depth_only ? 0.0 : ms(sum.color_draw_ms), depth_only ? 0.0 : ms(sum.color_read_ms),
+                depth_only ? 0.0 : ms(sum.downsample_ms), ms(sum.depth_draw_ms), ms(sum.depth_read_ms), ms(sum.kinect_ms));
+    std::fflush(stdout);
+  };
+  row("640x480 RGB + depth + labels", false, false, false);
+  row("640x480 RGB + depth + labels", false, true, false);
+  row("1600x1200 RGB (+640x480 RGB, depth, labels)", true, false, false);
+  row("1600x1200 RGB (+640x480 RGB, depth, labels)", true, true, false);
+  row("640x480 depth only", false, false, true);
+  row("640x480 depth only", false, true, true);
+  // Light-baking subdivision trade-off, interleaved so machine load affects both alike.
+  for (int rep = 0; rep < 2; ++rep)
+    for (float edge : {0.5f, 1.0f, 2.0f, 100.0f}) {
+      light_sample = edge;
+      char what[96];
+      std::snprintf(what, sizeof what, "640x480 set, light_sample_m = %.1f", edge);
+      rows_left = 1;
+      row(what, false, false, false);
+    }
+  std::getline(std::ifstream("/proc/loadavg"), load);
+  std::printf("\nload average at end: %s\n", load.c_str());
+  return 0;
+}

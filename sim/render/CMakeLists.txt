@@ -1,0 +1,8 @@
+# sim/render: OSMesa (GL 4.5 core, llvmpipe) webcam + Kinect-like depth + label renderer.
+add_library(sim_render STATIC
+  src/renderer.cpp
+  src/options.cpp
+  src/props_in_view.cpp
+)
+target_include_directories(sim_render PUBLIC include PRIVATE src)
+target_link_libraries(sim_render PUBLIC sim_world ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA yaml-cpp)

@@ -1,0 +1,690 @@
+// OSMesa off-screen renderer. One GL 4.5 core context per Renderer; meshes and textures
+// are uploaded once and stay resident; each capture renders into framebuffer objects and
+// reads back with glReadPixels straight into cv::Mat storage (projection flipped in y so
+// GL's first row is the image's top row).
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/render/renderer.h"
+#include "sim/world/load.h"
+
+namespace sim {
+namespace internal {
+namespace {
+
+const char* kVertex = R"(#version 450 core
+layout(location = 0) in vec3 a_p;
+layout(location = 1) in vec3 a_n;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_VP;
+uniform mat4 u_M;
+out vec3 v_pW;
+out vec3 v_nW;
+out vec2 v_uv;
+void main() {
+  vec4 pW = u_M * vec4(a_p, 1.0);
+  v_pW = pW.xyz;
+  v_nW = mat3(u_M) * a_n;
+  v_uv = a_uv;
+  gl_Position = u_VP * pW;
+}
+)";
+
+// Colour + label pass. Lighting is static (fixed lights, fixed geometry; the light
+// level only scales it), so it is baked per vertex at upload (meshes are subdivided to
+// <= light_sample_m so the Gouraud interpolation is smooth) and scaled here by u_level.
+const char* kColorVertex = R"(#version 450 core
+layout(location = 0) in vec3 a_p;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec3 a_light;
+uniform mat4 u_VP;
+uniform mat4 u_M;
+uniform float u_level;
+out vec3 v_light;
+out vec2 v_uv;
+void main() {
+  v_light = a_light * u_level;
+  v_uv = a_uv;
+  gl_Position = u_VP * (u_M * vec4(a_p, 1.0));
+}
+)";
+
+// Albedo (texture or colour) times the interpolated light; emissive materials add their own.
+const char* kColorFragment = R"(#version 450 core
+in vec3 v_light;
+in vec2 v_uv;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out uint o_label;
+uniform sampler2D u_tex;
+uniform int u_has_tex;
+uniform vec3 u_color;
+uniform float u_emissive;
+uniform float u_level;
+uniform float u_scale;
+uniform uint u_label;
+void main() {
+  vec3 albedo = u_has_tex != 0 ? texture(u_tex, v_uv).rgb : u_color;
+  vec3 c = albedo * (v_light * (1.0 - u_emissive) + vec3(u_emissive * u_level));
+  o_color = vec4(clamp(c * u_scale, 0.0, 1.0), 1.0);
+  o_label = u_label;
+}
+)";
+
+// Depth pass: z along the optical axis and the cosine of incidence.
+const char* kDepthFragment = R"(#version 450 core
+in vec3 v_pW;
+in vec3 v_nW;
+in vec2 v_uv;
+layout(location = 0) out vec2 o_zc;
+uniform vec3 u_cam;
+uniform vec3 u_fwd;
+void main() {
+  vec3 v = u_cam - v_pW;
+  float z = -dot(v, u_fwd);
+  vec3 n = normalize(v_nW);
+  o_zc = vec2(z, abs(dot(n, normalize(v))));
+}
+)";
+
+GLuint Compile(GLenum type, const char* src) {
+  GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("sim::Renderer: shader compile failed: ") + log);
+  }
+  return s;
+}
+
+GLuint Link(const char* vs, const char* fs) {
+  GLuint p = glCreateProgram();
+  GLuint v = Compile(GL_VERTEX_SHADER, vs), f = Compile(GL_FRAGMENT_SHADER, fs);
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("sim::Renderer: shader link failed: ") + log);
+  }
+  glDeleteShader(v);
+  glDeleteShader(f);
+  return p;
+}
+
+// Column-major GL projection from pinhole intrinsics (principal point at the centre),
+// y flipped so row 0 of the read-back is the top of the image.
+glm::mat4 Projection(double fx, double fy, int w, int h, float n, float f) {
+  glm::mat4 P(0.0f);
+  P[0][0] = static_cast<float>(2.0 * fx / w);
+  P[1][1] = -static_cast<float>(2.0 * fy / h);
+  P[2][2] = -(f + n) / (f - n);
+  P[2][3] = -1.0f;
+  P[3][2] = -2.0f * f * n / (f - n);
+  return P;
+}
+
+// GL eye frame from a REP-103 link frame: x_gl = -y, y_gl = z, z_gl = -x.
+glm::mat4 ViewFromLink(const glm::mat4& X_WC) {
+  glm::mat4 R_glC(0.0f);
+  R_glC[1][0] = -1.0f;  // column y_C -> -x_gl
+  R_glC[2][1] = 1.0f;   // column z_C -> y_gl
+  R_glC[0][2] = -1.0f;  // column x_C -> -z_gl
+  R_glC[3][3] = 1.0f;
+  return R_glC * glm::inverse(X_WC);
+}
+
+// Fast seeded standard-normal draws: splitmix64 (Steele, Lea & Flood 2014) gives four
+// 16-bit indices per step into a table of the normal quantiles Φ⁻¹((i + ½) / 65536).
+// Deterministic for a given seed, and ~1 ns per draw.
+class NormalStream {
+ public:
+  explicit NormalStream(uint64_t seed) : state_(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull) {}
+  float Next() {
+    if (left_ == 0) {
+      bits_ = SplitMix();
+      left_ = 4;
+    }
+    const uint16_t i = static_cast<uint16_t>(bits_);
+    bits_ >>= 16;
+    --left_;
+    return Table()[i];
+  }
+
+ private:
+  uint64_t SplitMix() {
+    uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  static const float* Table() {
+    static const std::vector<float> table = [] {
+      std::vector<float> t(65536);
+      for (int i = 0; i < 65536; ++i) {
+        // Bisection on Φ(x) = erfc(-x / √2) / 2.
+        const double p = (i + 0.5) / 65536.0;
+        double lo = -6.0, hi = 6.0;
+        for (int k = 0; k < 60; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+        }
+        t[i] = static_cast<float>(0.5 * (lo + hi));
+      }
+      return t;
+    }();
+    return table.data();
+  }
+  uint64_t state_;
+  uint64_t bits_ = 0;
+  int left_ = 0;
+};
+
+// Splits triangles (longest edge first) until no edge exceeds max_edge metres, so
+// per-vertex lighting is smooth over large walls. Attributes are interpolated linearly.
+struct Vertex { glm::vec3 p, n; glm::vec2 uv; glm::vec3 light{0.0f}; };
+void Subdivide(std::vector<Vertex>& v, std::vector<uint32_t>& idx, float max_edge) {
+  std::vector<uint32_t> out;
+  std::vector<std::array<uint32_t, 3>> stack;
+  for (size_t t = 0; t + 2 < idx.size(); t += 3) stack.push_back({idx[t], idx[t + 1], idx[t + 2]});
+  while (!stack.empty()) {
+    const auto tri = stack.back();
+    stack.pop_back();
+    int longest = -1;
+    float best = max_edge;
+    for (int e = 0; e < 3; ++e) {
+      const float len = glm::length(v[tri[e]].p - v[tri[(e + 1) % 3]].p);
+      if (len > best) best = len, longest = e;
+    }
+    if (longest < 0) {
+      out.insert(out.end(), tri.begin(), tri.end());
+      continue;
+    }
+    const uint32_t a = tri[longest], b = tri[(longest + 1) % 3], c = tri[(longest + 2) % 3];
+    const Vertex& va = v[a];
+    const Vertex& vb = v[b];
+    v.push_back({0.5f * (va.p + vb.p), glm::normalize(va.n + vb.n + glm::vec3(1e-9f)), 0.5f * (va.uv + vb.uv)});
+    const uint32_t m = static_cast<uint32_t>(v.size()) - 1;
+    stack.push_back({a, m, c});
+    stack.push_back({m, b, c});
+  }
+  idx.swap(out);
+}
+
+
+// Irradiance at a vertex (as built, in W): ambient with a crude bounce term for
+// downward-facing surfaces (the ceiling sees the lit floor), plus every ceiling light,
+// diffuse with attenuation 1 / (1 + 0.2 d²). No shadows.
+glm::vec3 BakedLight(const World& world, glm::vec3 p_W, glm::vec3 n_W) {
+  glm::vec3 L(world.ambient * (0.85f + 0.6f * std::max(-n_W.z, 0.0f)));
+  for (const Light& l : world.lights) {
+    const glm::vec3 d = l.p_W - p_W;
+    const float d2 = glm::dot(d, d);
+    if (d2 < 1e-8f) continue;
+    L += l.color * l.intensity * std::max(glm::dot(n_W, d / std::sqrt(d2)), 0.0f) / (1.0f + 0.2f * d2);
+  }
+  return L;
+}
+
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, ebo = 0;     // subdivided triangles (colour pass)
+  GLuint vao_coarse = 0, ebo_coarse = 0;  // original triangles, same vertices (depth pass)
+  GLsizei count = 0, count_coarse = 0;
+  int mesh = 0;
+  glm::vec3 centre_M{0.0f};             // bounding sphere in the mesh frame
+  float radius = 0.0f;
+};
+
+// The six frustum planes of a view-projection matrix (Gribb & Hartmann), normalised so
+// dot(plane.xyz, p) + plane.w is a signed distance.
+std::array<glm::vec4, 6> FrustumPlanes(const glm::mat4& VP) {
+  const glm::mat4 T = glm::transpose(VP);
+  std::array<glm::vec4, 6> planes = {T[3] + T[0], T[3] - T[0], T[3] + T[1], T[3] - T[1], T[3] + T[2], T[3] - T[2]};
+  for (auto& p : planes) p /= glm::length(glm::vec3(p));
+  return planes;
+}
+
+// Conservative: false only when the sphere lies wholly outside one plane.
+bool SphereVisible(const std::array<glm::vec4, 6>& planes, glm::vec3 c, float r) {
+  for (const auto& p : planes)
+    if (glm::dot(glm::vec3(p), c) + p.w < -r) return false;
+  return true;
+}
+
+struct Target {
+  GLuint fbo = 0, color = 0, label = 0, depth = 0;
+  int w = 0, h = 0;
+};
+
+}  // namespace
+}  // namespace internal
+
+namespace {
+double Ms(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+struct Renderer::Impl {
+  const World& world;
+  RenderTimings timings;
+  std::chrono::steady_clock::time_point draw_start;
+  RendererOptions options;
+  OSMesaContext ctx = nullptr;
+  std::vector<unsigned char> dummy;  // the context's (unused) default framebuffer
+  GLuint color_prog = 0, depth_prog = 0;
+  std::vector<internal::GpuMesh> meshes;
+  std::vector<GLuint> textures;  // per material, 0 = none
+  internal::Target hi, lo, depth;
+  // Prop poses, by label, for moved props.
+  std::vector<glm::mat4> prop_pose;
+  // Uniform locations.
+  struct { GLint VP, M, tex, has_tex, color, emissive, level, scale, label; } cu{};
+  struct { GLint VP, M, cam, fwd; } du{};
+
+  Impl(const World& w, const RendererOptions& o) : world(w), options(o) {}
+
+  void MakeCurrent() {
+    if (!OSMesaMakeCurrent(ctx, dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
+      throw std::runtime_error("sim::Renderer: OSMesaMakeCurrent failed");
+  }
+
+  // An FBO with an RGBA8 (or RG32F for depth) colour, optional R16UI label, depth buffer.
+  internal::Target MakeTarget(int w, int h, bool depth_camera) {
+    internal::Target t;
+    t.w = w;
+    t.h = h;
+    glGenFramebuffers(1, &t.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    glGenRenderbuffers(1, &t.color);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.color);
+    glRenderbufferStorage(GL_RENDERBUFFER, depth_camera ? GL_RG32F : GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color);
+    if (!depth_camera) {
+      glGenRenderbuffers(1, &t.label);
+      glBindRenderbuffer(GL_RENDERBUFFER, t.label);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_R16UI, w, h);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, t.label);
+    }
+    glGenRenderbuffers(1, &t.depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("sim::Renderer: incomplete framebuffer");
+    return t;
+  }
+
+  void Init() {
+    // Context: GL 4.5 core profile, rendering only into FBOs.
+    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
+                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
+                           OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+    ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!ctx) throw std::runtime_error("sim::Renderer: cannot create an OSMesa GL 4.5 core context");
+    dummy.assign(4, 0);
+    MakeCurrent();
+    color_prog = internal::Link(internal::kColorVertex, internal::kColorFragment);
+    depth_prog = internal::Link(internal::kVertex, internal::kDepthFragment);
+    auto loc = [](GLuint p, const char* n) { return glGetUniformLocation(p, n); };
+    cu = {loc(color_prog, "u_VP"), loc(color_prog, "u_M"), loc(color_prog, "u_tex"),
+          loc(color_prog, "u_has_tex"), loc(color_prog, "u_color"), loc(color_prog, "u_emissive"),
+          loc(color_prog, "u_level"), loc(color_prog, "u_scale"), loc(color_prog, "u_label")};
+    du = {loc(depth_prog, "u_VP"), loc(depth_prog, "u_M"), loc(depth_prog, "u_cam"), loc(depth_prog, "u_fwd")};
+    // Textures with mipmaps (BGR rows uploaded top first: uv (0,0) = top-left, as glTF).
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (const Material& m : world.materials) {
+      GLuint t = 0;
+      if (!m.texture_bgr.empty()) {
+        cv::Mat img = m.texture_bgr.isContinuous() ? m.texture_bgr : m.texture_bgr.clone();
+        glGenTextures(1, &t);
+        glBindTexture(GL_TEXTURE_2D, t);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, img.cols, img.rows, 0, GL_BGR, GL_UNSIGNED_BYTE, img.data);
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        if (options.mipmap_anisotropy > 1)
+          glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, float(options.mipmap_anisotropy));
+      }
+      textures.push_back(t);
+    }
+    // Meshes: interleaved position, normal, uv.
+    for (size_t mi = 0; mi < world.meshes.size(); ++mi) {
+      const Mesh& m = world.meshes[mi];
+      if (m.indices.empty()) continue;
+      std::vector<internal::Vertex> verts;
+      for (size_t i = 0; i < m.positions.size(); ++i)
+        verts.push_back({m.positions[i], i < m.normals.size() ? m.normals[i] : glm::vec3(0, 0, 1),
+                         i < m.uvs.size() ? m.uvs[i] : glm::vec2(0)});
+      std::vector<uint32_t> indices = m.indices;
+      internal::Subdivide(verts, indices, options.light_sample_m);
+      const glm::mat3 R_WM(m.X_WM);
+      for (auto& x : verts) {
+        const glm::vec3 n_W = glm::length(x.n) > 0 ? glm::normalize(R_WM * x.n) : glm::vec3(0, 0, 1);
+        x.light = internal::BakedLight(world, glm::vec3(m.X_WM * glm::vec4(x.p, 1.0f)), n_W);
+      }
+      std::vector<float> v;
+      v.reserve(verts.size() * 11);
+      for (const auto& x : verts)
+        v.insert(v.end(), {x.p.x, x.p.y, x.p.z, x.n.x, x.n.y, x.n.z, x.uv.x, x.uv.y, x.light.x, x.light.y, x.light.z});
+      internal::GpuMesh g;
+      g.mesh = static_cast<int>(mi);
+      g.count = static_cast<GLsizei>(indices.size());
+      glGenVertexArrays(1, &g.vao);
+      glBindVertexArray(g.vao);
+      glGenBuffers(1, &g.vbo);
+      glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+      glBufferData(GL_ARRAY_BUFFER, v.size() * sizeof(float), v.data(), GL_STATIC_DRAW);
+      glGenBuffers(1, &g.ebo);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * 4, indices.data(), GL_STATIC_DRAW);
+      for (int a = 0; a < 4; ++a) glEnableVertexAttribArray(a);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 44, reinterpret_cast<void*>(0));
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 44, reinterpret_cast<void*>(12));
+      glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 44, reinterpret_cast<void*>(24));
+      glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 44, reinterpret_cast<void*>(32));
+      // Coarse index buffer over the same vertices (Subdivide only appends vertices).
+      glGenVertexArrays(1, &g.vao_coarse);
+      glBindVertexArray(g.vao_coarse);
+      glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+      glGenBuffers(1, &g.ebo_coarse);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo_coarse);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, m.indices.size() * 4, m.indices.data(), GL_STATIC_DRAW);
+      for (int a = 0; a < 4; ++a) glEnableVertexAttribArray(a);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 44, reinterpret_cast<void*>(0));
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 44, reinterpret_cast<void*>(12));
+      glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 44, reinterpret_cast<void*>(24));
+      glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 44, reinterpret_cast<void*>(32));
+      g.count_coarse = static_cast<GLsizei>(m.indices.size());
+      // Bounding sphere (box centre, farthest vertex).
+      glm::vec3 lo(1e30f), hi(-1e30f);
+      for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+      g.centre_M = 0.5f * (lo + hi);
+      for (const auto& p : m.positions) g.radius = std::max(g.radius, glm::length(p - g.centre_M));
+      g.radius += 1e-3f;
+      meshes.push_back(g);
+    }
+    glBindVertexArray(0);
+    // Render targets, kept for the renderer's lifetime.
+    const auto& wc = options.webcam;
+    if (wc.high_res) hi = MakeTarget(wc.width_hi, wc.height_hi, false);
+    lo = MakeTarget(wc.width, wc.height, false);
+    depth = MakeTarget(options.depth.width, options.depth.height, true);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    // Prop poses by label.
+    for (const Prop& p : world.truth.props) {
+      if (p.label >= static_cast<int>(prop_pose.size())) prop_pose.resize(p.label + 1, glm::mat4(1.0f));
+      prop_pose[p.label] = PropPose(p);
+    }
+    if (glGetError() != GL_NO_ERROR) throw std::runtime_error("sim::Renderer: GL error during set-up");
+  }
+
+  // Pose of a mesh under a world state: doors by state, moved props rigidly.
+  bool MeshPose(const Mesh& m, const WorldState& s, glm::mat4* X) const {
+    *X = m.X_WM;
+    if (m.label > 0 && std::find(s.hidden_labels.begin(), s.hidden_labels.end(), m.label) != s.hidden_labels.end())
+      return false;
+    if (m.door >= 0) {
+      const DoorState ds = s.doors.empty() ? world.doors[m.door].state : s.doors.at(m.door);
+      *X = DoorLeafPose(world, m, ds);
+    }
+    if (m.label > 0)
+      for (const auto& [label, X_WP] : s.moved_props)
+        if (label == m.label && label < static_cast<int>(prop_pose.size()))
+          *X = X_WP * glm::inverse(prop_pose[label]) * *X;
+    return true;
+  }
+
+  void CheckState(const WorldState& s) const {
+    if (!s.doors.empty() && s.doors.size() != world.doors.size())
+      throw std::invalid_argument("WorldState.doors has " + std::to_string(s.doors.size()) +
+                                  " entries, world has " + std::to_string(world.doors.size()) + " doors");
+    if (!(s.light_level >= 0.0f && s.light_level <= 4.0f))
+      throw std::invalid_argument("WorldState.light_level = " + std::to_string(s.light_level) +
+                                  " is outside [0, 4]");
+  }
+
+  // Colour + label pass into target t from X_WC.
+  void DrawColor(const internal::Target& t, const glm::mat4& X_WC, const WorldState& s) {
+    draw_start = std::chrono::steady_clock::now();
+    const auto& wc = options.webcam;
+    const double fx = 0.5 * t.w / std::tan(0.5 * wc.hfov_rad);
+    const glm::mat4 VP = internal::Projection(fx, fx, t.w, t.h, wc.near_m, wc.far_m) * internal::ViewFromLink(X_WC);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, bufs);
+    glViewport(0, 0, t.w, t.h);
+    const float black[4] = {0, 0, 0, 1};
+    const GLuint zero[4] = {0, 0, 0, 0};
+    glClearBufferfv(GL_COLOR, 0, black);
+    glClearBufferuiv(GL_COLOR, 1, zero);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glUseProgram(color_prog);
+    glUniformMatrix4fv(cu.VP, 1, GL_FALSE, glm::value_ptr(VP));
+    glUniform1f(cu.level, s.light_level);
+    glUniform1f(cu.scale, wc.exposure * wc.gain);
+    glUniform1i(cu.tex, 0);
+    glActiveTexture(GL_TEXTURE0);
+    const auto planes = internal::FrustumPlanes(VP);
+    for (const auto& g : meshes) {
+      const Mesh& m = world.meshes[g.mesh];
+      glm::mat4 X;
+      if (!MeshPose(m, s, &X)) continue;
+      if (!internal::SphereVisible(planes, glm::vec3(X * glm::vec4(g.centre_M, 1.0f)), g.radius)) continue;
+      const Material* mat = m.material >= 0 ? &world.materials[m.material] : nullptr;
+      const GLuint tex = m.material >= 0 ? textures[m.material] : 0;
+      glUniformMatrix4fv(cu.M, 1, GL_FALSE, glm::value_ptr(X));
+      glUniform1i(cu.has_tex, tex != 0);
+      if (tex) glBindTexture(GL_TEXTURE_2D, tex);
+      const glm::vec3 col = mat ? mat->color : glm::vec3(0.8f);
+      glUniform3fv(cu.color, 1, glm::value_ptr(col));
+      glUniform1f(cu.emissive, mat ? mat->emissive : 0.0f);
+      glUniform1ui(cu.label, static_cast<GLuint>(std::clamp(m.label, 0, 65535)));
+      glBindVertexArray(g.vao);
+      glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+
+  void ReadColor(const internal::Target& t, cv::Mat* bgr, cv::Mat* labels) {
+    glFinish();
+    timings.color_draw_ms = Ms(draw_start);
+    auto t0 = std::chrono::steady_clock::now();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo);
+    if (bgr) {
+      bgr->create(t.h, t.w, CV_8UC3);
+      glReadBuffer(GL_COLOR_ATTACHMENT0);
+      glReadPixels(0, 0, t.w, t.h, GL_BGR, GL_UNSIGNED_BYTE, bgr->data);
+    }
+    if (labels) {
+      labels->create(t.h, t.w, CV_16UC1);
+      glReadBuffer(GL_COLOR_ATTACHMENT1);
+      glReadPixels(0, 0, t.w, t.h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, labels->data);
+    }
+    timings.color_read_ms = Ms(t0);
+  }
+
+  // Depth pass, then the Kinect model on the CPU.
+  cv::Mat Depth(const glm::mat4& X_WD, const WorldState& s, uint64_t seed) {
+    draw_start = std::chrono::steady_clock::now();
+    const auto& d = options.depth;
+    const double fx = 0.5 * d.width / std::tan(0.5 * d.hfov_rad);
+    const double fy = 0.5 * d.height / std::tan(0.5 * d.vfov_rad);
+    const glm::mat4 VP = internal::Projection(fx, fy, d.width, d.height, 0.05f, 60.0f) * internal::ViewFromLink(X_WD);
+    const glm::vec3 cam(X_WD[3]);
+    const glm::vec3 fwd = glm::normalize(glm::vec3(X_WD[0]));  // viewing direction x_D in W
+    glBindFramebuffer(GL_FRAMEBUFFER, depth.fbo);
+    const GLenum buf = GL_COLOR_ATTACHMENT0;
+    glDrawBuffers(1, &buf);
+    glViewport(0, 0, d.width, d.height);
+    const float zero[4] = {0, 0, 0, 0};
+    glClearBufferfv(GL_COLOR, 0, zero);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glUseProgram(depth_prog);
+    glUniformMatrix4fv(du.VP, 1, GL_FALSE, glm::value_ptr(VP));
+    glUniform3fv(du.cam, 1, glm::value_ptr(cam));
+    glUniform3fv(du.fwd, 1, glm::value_ptr(fwd));
+    const auto planes = internal::FrustumPlanes(VP);
+    for (const auto& g : meshes) {
+      glm::mat4 X;
+      if (!MeshPose(world.meshes[g.mesh], s, &X)) continue;
+      if (!internal::SphereVisible(planes, glm::vec3(X * glm::vec4(g.centre_M, 1.0f)), g.radius)) continue;
+      glUniformMatrix4fv(du.M, 1, GL_FALSE, glm::value_ptr(X));
+      glBindVertexArray(g.vao_coarse);
+      glDrawElements(GL_TRIANGLES, g.count_coarse, GL_UNSIGNED_INT, nullptr);
+    }
+    glFinish();
+    timings.depth_draw_ms = Ms(draw_start);
+    auto t0 = std::chrono::steady_clock::now();
+    cv::Mat zc(d.height, d.width, CV_32FC2);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, depth.fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, d.width, d.height, GL_RG, GL_FLOAT, zc.data);
+    timings.depth_read_ms = Ms(t0);
+    t0 = std::chrono::steady_clock::now();
+    cv::Mat out = KinectModel(zc, seed);
+    timings.kinect_ms = Ms(t0);
+    return out;
+  }
+
+  // Nguyen, Izadi & Lovell 2012: lateral jitter, axial σz(z), disparity quantisation,
+  // edge and grazing-angle dropout, valid range.
+  cv::Mat KinectModel(const cv::Mat& zc, uint64_t seed) const {
+    const auto& d = options.depth;
+    const int W = zc.cols, H = zc.rows;
+    cv::Mat out(H, W, CV_16UC1, cv::Scalar(0));
+    const float cos_min = static_cast<float>(std::cos(d.grazing_max_rad));
+    const double fb = d.disparity_focal_px * d.baseline_m;
+    const float lateral = static_cast<float>(d.lateral_sigma_px);
+    const auto* zc_data = zc.ptr<cv::Vec2f>(0);
+    auto z_at = [&](int x, int y) { return zc_data[y * W + x][0]; };
+    // Rows in parallel, each with its own stream seeded by (seed, row): the result does
+    // not depend on the thread count.
+    cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      internal::NormalStream normal((seed ^ 0xD1B54A32D192ED03ull) + 0x9E3779B97F4A7C15ull * static_cast<uint64_t>(y + 1));
+      uint16_t* row = out.ptr<uint16_t>(y);
+      for (int x = 0; x < W; ++x) {
+        // Lateral noise: sample a jittered neighbour (three draws per pixel, always taken
+        // so the stream does not depend on the scene).
+        int sx = x, sy = y;
+        float axial = 0.0f;
+        if (d.noise) {
+          sx = std::clamp(x + cvRound(lateral * normal.Next()), 0, W - 1);
+          sy = std::clamp(y + cvRound(lateral * normal.Next()), 0, H - 1);
+          axial = normal.Next();
+        }
+        const cv::Vec2f v = zc_data[sy * W + sx];
+        const float z0 = v[0];
+        if (z0 <= 0.0f || z0 < d.min_m - 0.1f || z0 > d.max_m + 0.1f) continue;
+        // Dropout at depth discontinuities and grazing incidence.
+        if (d.dropout) {
+          if (v[1] < cos_min) continue;
+          const float jump = static_cast<float>(d.edge_jump_m) * z0 * z0;
+          if ((sx > 0 && std::fabs(z_at(sx - 1, sy) - z0) > jump) ||
+              (sx < W - 1 && std::fabs(z_at(sx + 1, sy) - z0) > jump) ||
+              (sy > 0 && std::fabs(z_at(sx, sy - 1) - z0) > jump) ||
+              (sy < H - 1 && std::fabs(z_at(sx, sy + 1) - z0) > jump))
+            continue;
+        }
+        double z = z0;
+        if (z < d.min_m || z > d.max_m) continue;
+        // Axial noise σz = a + b (z − c)².
+        if (d.noise) z += (d.axial_a + d.axial_b * (z - d.axial_c) * (z - d.axial_c)) * axial;
+        // Disparity quantisation: d = f b / z in steps of disparity_step_px.
+        if (d.quantise) {
+          const double disp = cvRound(fb / z / d.disparity_step_px) * d.disparity_step_px;
+          z = disp > 0 ? fb / disp : 0.0;
+        }
+        row[x] = cv::saturate_cast<uint16_t>(z * 1000.0);  // rounds to nearest
+      }
+    }
+    });
+    return out;
+  }
+
+  // Seeded Gaussian sensor noise on an 8-bit image, per channel.
+  void AddNoise(cv::Mat& img, uint64_t seed) const {
+    if (options.webcam.noise_sigma <= 0) return;
+    const float sigma = static_cast<float>(options.webcam.noise_sigma);
+    const int rows = img.rows, cols = img.cols * img.channels();
+    cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& r) {
+      for (int y = r.start; y < r.end; ++y) {
+        internal::NormalStream normal((seed ^ 0x94D049BB133111EBull) + 0x9E3779B97F4A7C15ull * static_cast<uint64_t>(y + 1));
+        uint8_t* p = img.ptr<uint8_t>(y);
+        for (int i = 0; i < cols; ++i) p[i] = cv::saturate_cast<uint8_t>(p[i] + sigma * normal.Next());  // rounds
+      }
+    });
+  }
+};
+
+Renderer::Renderer(const World& world, const RendererOptions& options)
+    : impl_(std::make_unique<Impl>(world, options)) {
+  if (const std::string err = options.Validate(); !err.empty())
+    throw std::runtime_error("sim::Renderer: invalid options: " + err);
+  impl_->Init();
+}
+
+Renderer::~Renderer() {
+  if (impl_ && impl_->ctx) OSMesaDestroyContext(impl_->ctx);
+}
+
+const RendererOptions& Renderer::options() const { return impl_->options; }
+const RenderTimings& Renderer::last_timings() const { return impl_->timings; }
+
+Views Renderer::Capture(const glm::mat4& X_WC, const glm::mat4& X_WD, const WorldState& state,
+                        uint64_t noise_seed) {
+  impl_->CheckState(state);
+  impl_->MakeCurrent();
+  Views v;
+  const auto& wc = impl_->options.webcam;
+  if (wc.high_res) {
+    // High resolution, then INTER_AREA down; labels by nearest (centre-exact) sampling.
+    impl_->DrawColor(impl_->hi, X_WC, state);
+    cv::Mat labels_hi;
+    impl_->ReadColor(impl_->hi, &v.rgb_hi, &labels_hi);
+    const auto t0 = std::chrono::steady_clock::now();
+    impl_->AddNoise(v.rgb_hi, noise_seed);
+    cv::resize(v.rgb_hi, v.rgb, cv::Size(wc.width, wc.height), 0, 0, cv::INTER_AREA);
+    cv::resize(labels_hi, v.labels, cv::Size(wc.width, wc.height), 0, 0, cv::INTER_NEAREST_EXACT);
+    impl_->timings.downsample_ms = Ms(t0);
+  } else {
+    impl_->DrawColor(impl_->lo, X_WC, state);
+    impl_->ReadColor(impl_->lo, &v.rgb, &v.labels);
+    const auto t0 = std::chrono::steady_clock::now();
+    impl_->AddNoise(v.rgb, noise_seed);
+    impl_->timings.downsample_ms = Ms(t0);
+  }
+  v.depth_mm = impl_->Depth(X_WD, state, noise_seed);
+  return v;
+}
+
+cv::Mat Renderer::RenderDepth(const glm::mat4& X_WD, const WorldState& state, uint64_t noise_seed) {
+  impl_->CheckState(state);
+  impl_->MakeCurrent();
+  return impl_->Depth(X_WD, state, noise_seed);
+}
+
+}  // namespace sim

@@ -1,0 +1,325 @@
+// Behaviours: closed-loop moves and turns on odometry, the capture routine, routes, explore.
+#include "sim/robot_create/behaviours.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "yaml_fields.h"
+
+namespace sim {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+double TickSeconds(const CreateSim& robot) { return 1.0 / robot.options().control_rate_hz; }
+
+// Stops and waits until the encoders stop counting (wheels at rest), then `settle_s` more.
+void StopAndSettle(CreateSim& robot, const MotionOptions& o) {
+  robot.Stop();
+  for (int i = 0; i < 1000; ++i) {
+    const WheelEncoders before = robot.Encoders();
+    robot.Step();
+    const WheelEncoders after = robot.Encoders();
+    if (after.left_m == before.left_m && after.right_m == before.right_m) break;
+  }
+  robot.Run(o.settle_s);
+}
+
+// Planar pose composition a ∘ b and inverse.
+Pose2 Compose(const Pose2& a, const Pose2& b) {
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  return Pose2{a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, WrapAngle(a.yaw + b.yaw)};
+}
+Pose2 Inverse(const Pose2& a) {
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  return Pose2{-c * a.x - s * a.y, s * a.x - c * a.y, WrapAngle(-a.yaw)};
+}
+
+// Speed of a symmetric profile: accelerate from `v_prev` by `a·dt`, cruise at `v_max`,
+// brake so that v = sqrt(2·a·remaining) reaches zero at the goal, never below `v_min`.
+double ProfileSpeed(double remaining, double v_prev, double v_max, double v_min, double a,
+                    double dt) {
+  const double v = std::min({v_max, std::sqrt(2.0 * a * std::abs(remaining)),
+                             std::abs(v_prev) + a * dt});
+  return std::max(v, v_min);
+}
+}  // namespace
+
+const char* ToString(MotionStatus s) {
+  switch (s) {
+    case MotionStatus::kDone: return "done";
+    case MotionStatus::kBumped: return "bumped";
+    case MotionStatus::kTimedOut: return "timed_out";
+  }
+  return "?";
+}
+
+const char* ToString(View v) {
+  switch (v) {
+    case View::kFront: return "front";
+    case View::kLeft: return "left";
+    case View::kBack: return "back";
+    case View::kRight: return "right";
+  }
+  return "?";
+}
+
+std::string MotionOptions::Validate() const {
+  using internal::CheckRange;
+  std::string m;
+  CheckRange(&m, "cruise_speed_mps", cruise_speed_mps, 1e-3, 0.5);
+  CheckRange(&m, "accel_mps2", accel_mps2, 1e-3, 5.0);
+  CheckRange(&m, "turn_rate_radps", turn_rate_radps, 1e-3, 3.8);
+  CheckRange(&m, "turn_accel_radps2", turn_accel_radps2, 1e-3, 40.0);
+  CheckRange(&m, "min_speed_mps", min_speed_mps, 1e-4, cruise_speed_mps);
+  CheckRange(&m, "min_turn_rate_radps", min_turn_rate_radps, 1e-4, turn_rate_radps);
+  CheckRange(&m, "distance_tolerance_m", distance_tolerance_m, 1e-5, 0.1);
+  CheckRange(&m, "angle_tolerance_rad", angle_tolerance_rad, 1e-5, 0.1);
+  CheckRange(&m, "heading_gain", heading_gain, 0.0, 20.0);
+  CheckRange(&m, "timeout_s", timeout_s, 1e-3, 3600.0);
+  CheckRange(&m, "settle_s", settle_s, 0.0, 10.0);
+  return m;
+}
+
+std::string CaptureOptions::Validate() const {
+  using internal::CheckRange;
+  std::string m;
+  CheckRange(&m, "turn_rad", turn_rad, 1e-3, kPi);
+  CheckRange(&m, "advance_m", advance_m, 0.0, 20.0);
+  return m;
+}
+
+// ---------------------------------------------------------------------------------------
+// Move a distance: speed profile on the odometry distance along the start heading, with
+// heading hold on the odometry yaw.
+
+MotionResult MoveDistance(CreateSim& robot, double distance_m, const MotionOptions& o) {
+  if (const std::string e = o.Validate(); !e.empty())
+    throw std::invalid_argument("MotionOptions: " + e);
+  const double dt = TickSeconds(robot);
+  const double t0 = robot.Time();
+  const Pose2 p0 = robot.OdometryPose();
+  const double cx = std::cos(p0.yaw), cy = std::sin(p0.yaw);
+  auto progress = [&] {
+    const Pose2& p = robot.OdometryPose();
+    return (p.x - p0.x) * cx + (p.y - p0.y) * cy;
+  };
+  MotionResult result;
+  double v_prev = 0.0;
+  while (true) {
+    const double remaining = distance_m - progress();
+    if (std::abs(remaining) <= o.distance_tolerance_m) break;
+    if (robot.Time() - t0 > o.timeout_s) {
+      result.status = MotionStatus::kTimedOut;
+      break;
+    }
+    if (o.stop_on_bump && remaining > 0.0 && robot.Bump().any()) {
+      result.status = MotionStatus::kBumped;
+      break;
+    }
+    const double v = std::copysign(
+        ProfileSpeed(remaining, v_prev, o.cruise_speed_mps, o.min_speed_mps, o.accel_mps2, dt),
+        remaining);
+    const double omega = std::clamp(o.heading_gain * WrapAngle(p0.yaw - robot.OdometryPose().yaw),
+                                    -o.turn_rate_radps, o.turn_rate_radps);
+    robot.Drive(v, omega);
+    robot.Step();
+    v_prev = v;
+  }
+  StopAndSettle(robot, o);
+  result.achieved = progress();
+  result.seconds = robot.Time() - t0;
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------
+// Rotate an angle: turn-rate profile on the accumulated (unwrapped) odometry yaw.
+
+MotionResult RotateAngle(CreateSim& robot, double angle_rad, const MotionOptions& o) {
+  if (const std::string e = o.Validate(); !e.empty())
+    throw std::invalid_argument("MotionOptions: " + e);
+  const double dt = TickSeconds(robot);
+  const double t0 = robot.Time();
+  double turned = 0.0;
+  double yaw_prev = robot.OdometryPose().yaw;
+  auto accumulate = [&] {
+    const double yaw = robot.OdometryPose().yaw;
+    turned += WrapAngle(yaw - yaw_prev);
+    yaw_prev = yaw;
+  };
+  MotionResult result;
+  double w_prev = 0.0;
+  while (true) {
+    const double remaining = angle_rad - turned;
+    if (std::abs(remaining) <= o.angle_tolerance_rad) break;
+    if (robot.Time() - t0 > o.timeout_s) {
+      result.status = MotionStatus::kTimedOut;
+      break;
+    }
+    const double w = std::copysign(ProfileSpeed(remaining, w_prev, o.turn_rate_radps,
+                                                o.min_turn_rate_radps, o.turn_accel_radps2, dt),
+                                   remaining);
+    robot.Drive(0.0, w);
+    robot.Step();
+    accumulate();
+    w_prev = w;
+  }
+  StopAndSettle(robot, o);
+  accumulate();
+  result.achieved = turned;
+  result.seconds = robot.Time() - t0;
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------
+// Capture routine (thesis §5.2.6).
+
+MotionResult CaptureRoutine(CreateSim& robot, const CaptureOptions& c, const MotionOptions& o,
+                            const TakeView& take_view) {
+  if (const std::string e = c.Validate(); !e.empty())
+    throw std::invalid_argument("CaptureOptions: " + e);
+  MotionResult last;
+  const double t0 = robot.Time();
+  for (int k = 0; k < 4; ++k) {
+    if (take_view) take_view(static_cast<View>(k), robot);
+    last = RotateAngle(robot, c.turn_rad, o);  // the 4th turn faces forward again
+  }
+  if (c.advance_m > 0.0) last = MoveDistance(robot, c.advance_m, o);
+  last.seconds = robot.Time() - t0;
+  return last;
+}
+
+// ---------------------------------------------------------------------------------------
+// Routes.
+
+RouteResult RunRoute(CreateSim& robot, const Route& route, const MotionOptions& o,
+                     const CaptureOptions& capture, const OnStop& on_stop,
+                     const TakeView& take_view) {
+  constexpr double kArrive = 0.05;   // m: a waypoint this close (by odometry) is reached
+  constexpr double kTurnMin = 0.01;  // rad: smaller heading errors are not turned
+  CaptureOptions at_stop = capture;
+  at_stop.advance_m = 0.0;           // the route moves the robot on
+  RouteResult result;
+  const double t0 = robot.Time();
+  auto stop_here = [&](int item, bool kidnapped, MotionStatus leg) {
+    if (on_stop) on_stop(RouteEvent{result.stops, item, kidnapped, leg});
+    CaptureRoutine(robot, at_stop, o, take_view);
+    ++result.stops;
+  };
+
+  // X_WO: where the route believes the odometry frame lies. Identity until a kidnap, then
+  // re-based from the known kidnap pose (the experimenter knows where the robot was put;
+  // the robot's odometry is not corrected).
+  Pose2 X_WO{0.0, 0.0, 0.0};
+
+  stop_here(-1, false, MotionStatus::kDone);
+  for (size_t i = 0; i < route.items.size(); ++i) {
+    const RouteItem& item = route.items[i];
+    // Kidnap: teleport and capture where the robot now is.
+    if (item.kind == RouteItem::Kind::kKidnap) {
+      X_WO = Compose(item.pose, Inverse(robot.OdometryPose()));
+      robot.Teleport(item.pose);
+      robot.Run(o.settle_s);
+      stop_here(static_cast<int>(i), true, MotionStatus::kDone);
+      continue;
+    }
+    // Waypoint: turn toward it, move at most step_m, capture; repeat until there.
+    const int max_stops = static_cast<int>(std::ceil(100.0 / route.step_m)) + 3;
+    for (int n = 0; n < max_stops; ++n) {
+      const Pose2 p = Compose(X_WO, robot.OdometryPose());
+      const double dx = item.pose.x - p.x, dy = item.pose.y - p.y;
+      const double dist = std::hypot(dx, dy);
+      if (dist < kArrive) break;
+      const double turn = WrapAngle(std::atan2(dy, dx) - p.yaw);
+      if (std::abs(turn) > kTurnMin) RotateAngle(robot, turn, o);
+      const MotionResult m = MoveDistance(robot, std::min(route.step_m, dist), o);
+      if (m.status != MotionStatus::kDone) {
+        ++result.blocked_legs;
+        MotionOptions back = o;
+        back.stop_on_bump = false;
+        MoveDistance(robot, -0.1, back);
+        stop_here(static_cast<int>(i), false, m.status);
+        break;
+      }
+      stop_here(static_cast<int>(i), false, m.status);
+    }
+  }
+  result.seconds = robot.Time() - t0;
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------
+// Explore.
+
+ExploreCommand ExploreStep(CreateSim& robot, const cv::Mat& depth_mm, const ExploreOptions& e,
+                           const ExploreCommand* previous) {
+  ExploreCommand cmd = ExploreFromDepth(depth_mm, e, previous);
+  robot.Drive(cmd.v_mps, cmd.omega_radps);
+  robot.Step();
+  return cmd;
+}
+
+// ---------------------------------------------------------------------------------------
+// YAML.
+
+namespace {
+// Every field by YAML key (shared by loading and saving); booleans travel as 0/1 doubles.
+std::vector<internal::Field> FieldsOf(MotionOptions& o, double* stop_on_bump) {
+  return {
+      {"cruise_speed_mps", &o.cruise_speed_mps},
+      {"accel_mps2", &o.accel_mps2},
+      {"turn_rate_radps", &o.turn_rate_radps},
+      {"turn_accel_radps2", &o.turn_accel_radps2},
+      {"min_speed_mps", &o.min_speed_mps},
+      {"min_turn_rate_radps", &o.min_turn_rate_radps},
+      {"distance_tolerance_m", &o.distance_tolerance_m},
+      {"angle_tolerance_rad", &o.angle_tolerance_rad},
+      {"heading_gain", &o.heading_gain},
+      {"timeout_s", &o.timeout_s},
+      {"settle_s", &o.settle_s},
+      {"stop_on_bump", stop_on_bump},
+  };
+}
+std::vector<internal::Field> FieldsOf(CaptureOptions& o) {
+  return {
+      {"turn_rad", &o.turn_rad},
+      {"advance_m", &o.advance_m},
+  };
+}
+}  // namespace
+
+MotionOptions MotionOptionsFromYaml(const YAML::Node& node, const std::string& context) {
+  MotionOptions o;
+  double stop_on_bump = o.stop_on_bump ? 1.0 : 0.0;
+  internal::LoadFields(node, context, FieldsOf(o, &stop_on_bump));
+  o.stop_on_bump = stop_on_bump != 0.0;
+  if (const std::string err = o.Validate(); !err.empty())
+    throw std::runtime_error(context + ": motion: " + err);
+  return o;
+}
+
+CaptureOptions CaptureOptionsFromYaml(const YAML::Node& node, const std::string& context) {
+  CaptureOptions o;
+  internal::LoadFields(node, context, FieldsOf(o));
+  if (const std::string err = o.Validate(); !err.empty())
+    throw std::runtime_error(context + ": capture: " + err);
+  return o;
+}
+
+YAML::Node ToYaml(const MotionOptions& options) {
+  MotionOptions o = options;
+  double stop_on_bump = o.stop_on_bump ? 1.0 : 0.0;
+  YAML::Node n = internal::SaveFields(FieldsOf(o, &stop_on_bump));
+  n["stop_on_bump"] = o.stop_on_bump;
+  return n;
+}
+
+YAML::Node ToYaml(const CaptureOptions& options) {
+  CaptureOptions o = options;
+  return internal::SaveFields(FieldsOf(o));
+}
+
+}  // namespace sim

@@ -1,0 +1,17 @@
+# sim/world: floor-plan building, glTF/assimp loading, ground truth, static collision.
+# Depends on OpenCV (textures, freetype text), tinygltf, assimp, yaml-cpp, GLM — never splintr/.
+add_library(sim_world STATIC
+  src/world.cpp
+  src/textures.cpp
+  src/plan.cpp
+  src/gltf_io.cpp
+  src/assimp_io.cpp
+  src/ground_truth_io.cpp
+)
+target_include_directories(sim_world PUBLIC include PRIVATE src)
+if(TARGET glm::glm)
+  target_link_libraries(sim_world PUBLIC glm::glm)
+endif()
+target_link_libraries(sim_world
+  PUBLIC ${OpenCV_LIBS}
+  PRIVATE yaml-cpp TinyGLTF::TinyGLTF assimp::assimp)

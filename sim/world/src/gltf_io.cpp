@@ -1,0 +1,326 @@
+// glTF 2.0 reading and writing through tinygltf. W is REP-103 (+z up); glTF is +y up, so
+// written scenes hang under a root node rotating W into glTF (-90° about x), and read
+// scenes are rotated back (+90° about x). Mesh metadata (prop label, door index,
+// collision) rides in node extras; material colour and emissive in material extras.
+#include <cstring>
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <tiny_gltf.h>
+
+#include "internal.h"
+
+namespace fs = std::filesystem;
+
+namespace sim::internal {
+namespace {
+
+// glTF (+y up) -> W (+z up): +90° about x.
+glm::mat4 GltfToW() { return glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}); }
+
+bool IsIdentity(const glm::mat4& m) { return m == glm::mat4(1.0f); }
+
+// Appends raw bytes to the buffer and returns a new bufferView index.
+int AddView(tinygltf::Model& model, const void* data, size_t bytes, int target) {
+  auto& buf = model.buffers[0].data;
+  const size_t offset = buf.size();
+  buf.resize(offset + bytes);
+  std::memcpy(buf.data() + offset, data, bytes);
+  tinygltf::BufferView v;
+  v.buffer = 0;
+  v.byteOffset = offset;
+  v.byteLength = bytes;
+  v.target = target;
+  model.bufferViews.push_back(v);
+  return static_cast<int>(model.bufferViews.size()) - 1;
+}
+
+int AddAccessor(tinygltf::Model& model, int view, int component, int type, size_t count) {
+  tinygltf::Accessor a;
+  a.bufferView = view;
+  a.componentType = component;
+  a.type = type;
+  a.count = count;
+  model.accessors.push_back(a);
+  return static_cast<int>(model.accessors.size()) - 1;
+}
+
+// Image loader callback: decode with OpenCV into 8-bit BGR (3 components).
+bool LoadImageCv(tinygltf::Image* image, const int index, std::string* err, std::string*, int,
+                 int, const unsigned char* bytes, int size, void*) {
+  cv::Mat img = cv::imdecode(cv::Mat(1, size, CV_8U, const_cast<unsigned char*>(bytes)),
+                             cv::IMREAD_COLOR);
+  if (img.empty()) {
+    if (err) *err += "image " + std::to_string(index) + " (" + image->uri + ") cannot be decoded";
+    return false;
+  }
+  image->width = img.cols;
+  image->height = img.rows;
+  image->component = 3;
+  image->bits = 8;
+  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image->image.assign(img.data, img.data + img.total() * 3);
+  return true;
+}
+
+// Image writer callback: PNGs are written by WriteWorld; keep the uri as is.
+bool NoImageWrite(const std::string*, const std::string*, const tinygltf::Image*, bool,
+                  std::string*, void*) {
+  return false;
+}
+
+// Reads `count` elements of an accessor as floats (VEC2/VEC3) into `out`.
+template <int N>
+std::vector<glm::vec<N, float>> ReadFloats(const tinygltf::Model& model, int accessor_index,
+                                           const std::string& path) {
+  const auto& acc = model.accessors.at(accessor_index);
+  if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || acc.bufferView < 0)
+    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "expected float data");
+  const auto& view = model.bufferViews.at(acc.bufferView);
+  const auto& buf = model.buffers.at(view.buffer).data;
+  const size_t stride = view.byteStride ? view.byteStride : sizeof(float) * N;
+  const size_t start = view.byteOffset + acc.byteOffset;
+  if (acc.count > 0 && start + stride * (acc.count - 1) + sizeof(float) * N > buf.size())
+    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "runs past its buffer");
+  std::vector<glm::vec<N, float>> out(acc.count);
+  for (size_t i = 0; i < acc.count; ++i) std::memcpy(&out[i], buf.data() + start + i * stride, sizeof(float) * N);
+  return out;
+}
+
+std::vector<uint32_t> ReadIndices(const tinygltf::Model& model, int accessor_index,
+                                  const std::string& path) {
+  const auto& acc = model.accessors.at(accessor_index);
+  const auto& view = model.bufferViews.at(acc.bufferView);
+  const auto& buf = model.buffers.at(view.buffer).data;
+  const int size = tinygltf::GetComponentSizeInBytes(acc.componentType);
+  if (size != 1 && size != 2 && size != 4)
+    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "bad index type");
+  const size_t stride = view.byteStride ? view.byteStride : size;
+  const size_t start = view.byteOffset + acc.byteOffset;
+  if (acc.count > 0 && start + stride * (acc.count - 1) + size > buf.size())
+    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "runs past its buffer");
+  std::vector<uint32_t> out(acc.count);
+  for (size_t i = 0; i < acc.count; ++i) {
+    const unsigned char* p = buf.data() + start + i * stride;
+    if (size == 1) out[i] = *p;
+    else if (size == 2) { uint16_t v; std::memcpy(&v, p, 2); out[i] = v; }
+    else std::memcpy(&out[i], p, 4);
+  }
+  return out;
+}
+
+glm::mat4 NodeMatrix(const tinygltf::Node& n) {
+  if (n.matrix.size() == 16) {
+    glm::mat4 m;
+    for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(n.matrix[i]);
+    return m;
+  }
+  glm::mat4 m(1.0f);
+  if (n.translation.size() == 3)
+    m = glm::translate(m, glm::vec3(n.translation[0], n.translation[1], n.translation[2]));
+  if (n.rotation.size() == 4)
+    m = m * glm::mat4_cast(glm::quat(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
+                                     static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2])));
+  if (n.scale.size() == 3) m = glm::scale(m, glm::vec3(n.scale[0], n.scale[1], n.scale[2]));
+  return m;
+}
+
+}  // namespace
+
+void WriteGltf(const World& world, const std::string& gltf_path, const std::string& bin_name) {
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "splintr-sim build-world";
+  model.buffers.resize(1);
+  model.buffers[0].uri = bin_name;
+  // One sampler: repeat, trilinear mipmaps.
+  tinygltf::Sampler sampler;
+  sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+  sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+  sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_REPEAT;
+  model.samplers.push_back(sampler);
+  // Materials (+ images and textures).
+  for (const Material& m : world.materials) {
+    tinygltf::Material gm;
+    gm.name = m.name;
+    gm.pbrMetallicRoughness.metallicFactor = 0.0;
+    gm.pbrMetallicRoughness.roughnessFactor = 1.0;
+    if (!m.texture_bgr.empty()) {
+      tinygltf::Image img;
+      img.uri = m.texture_path;
+      img.mimeType = "image/png";
+      model.images.push_back(img);
+      tinygltf::Texture tex;
+      tex.sampler = 0;
+      tex.source = static_cast<int>(model.images.size()) - 1;
+      model.textures.push_back(tex);
+      gm.pbrMetallicRoughness.baseColorTexture.index = static_cast<int>(model.textures.size()) - 1;
+      gm.pbrMetallicRoughness.baseColorFactor = {1, 1, 1, 1};
+      if (m.emissive > 0) gm.emissiveTexture.index = gm.pbrMetallicRoughness.baseColorTexture.index;
+    } else {
+      gm.pbrMetallicRoughness.baseColorFactor = {m.color.x, m.color.y, m.color.z, 1.0};
+    }
+    gm.emissiveFactor = {m.emissive, m.emissive, m.emissive};
+    gm.doubleSided = true;
+    tinygltf::Value::Object ex;
+    ex["color"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(double(m.color.x)),
+                                                         tinygltf::Value(double(m.color.y)),
+                                                         tinygltf::Value(double(m.color.z))});
+    ex["emissive"] = tinygltf::Value(double(m.emissive));
+    gm.extras = tinygltf::Value(ex);
+    model.materials.push_back(gm);
+  }
+  // Root node: W (+z up) into glTF (+y up).
+  tinygltf::Node root;
+  root.name = "W_z_up";
+  const glm::quat q = glm::angleAxis(-glm::half_pi<float>(), glm::vec3(1, 0, 0));
+  root.rotation = {q.x, q.y, q.z, q.w};
+  model.nodes.push_back(root);
+  // One glTF mesh + node per sim::Mesh.
+  for (const Mesh& m : world.meshes) {
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    prim.material = m.material;
+    const int pv = AddView(model, m.positions.data(), m.positions.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER);
+    const int pa = AddAccessor(model, pv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, m.positions.size());
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    model.accessors[pa].minValues = {lo.x, lo.y, lo.z};
+    model.accessors[pa].maxValues = {hi.x, hi.y, hi.z};
+    prim.attributes["POSITION"] = pa;
+    if (m.normals.size() == m.positions.size()) {
+      const int nv = AddView(model, m.normals.data(), m.normals.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER);
+      prim.attributes["NORMAL"] =
+          AddAccessor(model, nv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, m.normals.size());
+    }
+    if (m.uvs.size() == m.positions.size()) {
+      const int uv = AddView(model, m.uvs.data(), m.uvs.size() * 8, TINYGLTF_TARGET_ARRAY_BUFFER);
+      prim.attributes["TEXCOORD_0"] =
+          AddAccessor(model, uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, m.uvs.size());
+    }
+    const int iv = AddView(model, m.indices.data(), m.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    prim.indices = AddAccessor(model, iv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                               m.indices.size());
+    tinygltf::Mesh gmesh;
+    gmesh.name = m.name;
+    gmesh.primitives.push_back(prim);
+    model.meshes.push_back(gmesh);
+    tinygltf::Node node;
+    node.name = m.name;
+    node.mesh = static_cast<int>(model.meshes.size()) - 1;
+    if (!IsIdentity(m.X_WM)) {
+      node.matrix.resize(16);
+      for (int i = 0; i < 16; ++i) node.matrix[i] = glm::value_ptr(m.X_WM)[i];
+    }
+    tinygltf::Value::Object ex;
+    ex["label"] = tinygltf::Value(m.label);
+    ex["door"] = tinygltf::Value(m.door);
+    ex["collides"] = tinygltf::Value(m.collides);
+    node.extras = tinygltf::Value(ex);
+    model.nodes.push_back(node);
+    model.nodes[0].children.push_back(static_cast<int>(model.nodes.size()) - 1);
+  }
+  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4);
+  tinygltf::Scene scene;
+  scene.name = world.name;
+  scene.nodes = {0};
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageWriter(&NoImageWrite, nullptr);
+  if (!gltf.WriteGltfSceneToFile(&model, gltf_path, false, false, true, false))
+    Fail(gltf_path, "(file)", "tinygltf could not write");
+}
+
+void ReadGltf(const std::string& path, World* world) {
+  tinygltf::Model model;
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(&LoadImageCv, nullptr);
+  std::string err, warn;
+  const bool binary = fs::path(path).extension() == ".glb";
+  const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
+                         : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+  if (!ok) {
+    for (auto& c : err) if (c == '\n') c = ' ';
+    Fail(path, "(glTF)", "tinygltf: " + (err.empty() ? std::string("cannot load") : err));
+  }
+  try {
+    // Materials: base colour texture as BGR, colour/emissive from extras or PBR factors.
+    const size_t mat_base = world->materials.size();
+    for (const auto& gm : model.materials) {
+      Material m;
+      m.name = gm.name;
+      const auto& f = gm.pbrMetallicRoughness.baseColorFactor;
+      if (f.size() >= 3) m.color = {f[0], f[1], f[2]};
+      if (gm.emissiveFactor.size() == 3) m.emissive = static_cast<float>(gm.emissiveFactor[0]);
+      if (gm.extras.Has("color")) {
+        const auto& c = gm.extras.Get("color");
+        if (c.IsArray() && c.ArrayLen() == 3)
+          m.color = {c.Get(0).GetNumberAsDouble(), c.Get(1).GetNumberAsDouble(), c.Get(2).GetNumberAsDouble()};
+      }
+      const int ti = gm.pbrMetallicRoughness.baseColorTexture.index;
+      if (ti >= 0) {
+        const auto& tex = model.textures.at(ti);
+        const auto& img = model.images.at(tex.source);
+        if (img.image.empty() || img.component != 3)
+          Fail(path, "images[" + std::to_string(tex.source) + "]", "no decoded image data", img.uri);
+        m.texture_bgr = cv::Mat(img.height, img.width, CV_8UC3, const_cast<unsigned char*>(img.image.data())).clone();
+        m.texture_path = img.uri;
+      }
+      world->materials.push_back(std::move(m));
+    }
+    // Nodes, depth-first from the scene roots, accumulating transforms.
+    const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+    if (model.scenes.empty()) Fail(path, "scenes", "no scene");
+    std::vector<std::pair<int, glm::mat4>> stack;
+    for (int n : model.scenes.at(scene).nodes) stack.emplace_back(n, GltfToW());
+    while (!stack.empty()) {
+      auto [ni, parent] = stack.back();
+      stack.pop_back();
+      const auto& node = model.nodes.at(ni);
+      const glm::mat4 X = parent * NodeMatrix(node);
+      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.emplace_back(*it, X);
+      if (node.mesh < 0) continue;
+      const auto& gmesh = model.meshes.at(node.mesh);
+      for (size_t pi = 0; pi < gmesh.primitives.size(); ++pi) {
+        const auto& prim = gmesh.primitives[pi];
+        if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) continue;
+        const std::string f = "meshes[" + std::to_string(node.mesh) + "]";
+        Mesh m;
+        m.name = node.name.empty() ? gmesh.name : node.name;
+        m.X_WM = X;
+        if (!prim.attributes.count("POSITION")) Fail(path, f, "primitive without POSITION");
+        m.positions = ReadFloats<3>(model, prim.attributes.at("POSITION"), path);
+        if (prim.attributes.count("NORMAL")) m.normals = ReadFloats<3>(model, prim.attributes.at("NORMAL"), path);
+        if (prim.attributes.count("TEXCOORD_0")) m.uvs = ReadFloats<2>(model, prim.attributes.at("TEXCOORD_0"), path);
+        if (prim.indices >= 0) {
+          m.indices = ReadIndices(model, prim.indices, path);
+        } else {
+          for (uint32_t i = 0; i < m.positions.size(); ++i) m.indices.push_back(i);
+        }
+        for (uint32_t i : m.indices)
+          if (i >= m.positions.size()) Fail(path, f, "index out of range", std::to_string(i));
+        if (m.indices.size() % 3) Fail(path, f, "index count not a multiple of 3");
+        if (m.normals.size() != m.positions.size()) m.normals.assign(m.positions.size(), glm::vec3(0, 0, 1));
+        if (m.uvs.size() != m.positions.size()) m.uvs.assign(m.positions.size(), glm::vec2(0));
+        m.material = prim.material >= 0 ? static_cast<int>(mat_base) + prim.material : -1;
+        if (prim.material >= static_cast<int>(model.materials.size()))
+          Fail(path, f, "material index out of range", std::to_string(prim.material));
+        if (node.extras.Has("label")) m.label = node.extras.Get("label").GetNumberAsInt();
+        if (node.extras.Has("door")) m.door = node.extras.Get("door").GetNumberAsInt();
+        if (node.extras.Has("collides")) m.collides = node.extras.Get("collides").Get<bool>();
+        if (m.door >= static_cast<int>(world->doors.size()))
+          Fail(path, "nodes[" + std::to_string(ni) + "].extras.door", "no such door in the ground truth",
+               std::to_string(m.door));
+        world->meshes.push_back(std::move(m));
+      }
+    }
+  } catch (const std::out_of_range& e) {
+    Fail(path, "(glTF)", std::string("index out of range: ") + e.what());
+  }
+}
+
+}  // namespace sim::internal

@@ -1,0 +1,190 @@
+// ground_truth.yaml: places, edges, props, doors, lights and ambient of a world. Also the
+// sidecar format for a foreign mesh (with `up_axis: y|z`).
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "internal.h"
+#include "sim/world/build.h"
+
+namespace sim {
+namespace {
+
+const char* StateName(DoorState s) {
+  return s == DoorState::kOpen ? "open" : s == DoorState::kAjar ? "ajar" : "closed";
+}
+
+void Vec(YAML::Emitter& e, std::initializer_list<double> v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (double x : v) e << x;
+  e << YAML::EndSeq;
+}
+
+}  // namespace
+
+void WriteGroundTruthYaml(const World& world, const std::string& path) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(7);
+  e.SetFloatPrecision(7);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << world.name;
+  e << YAML::Key << "ambient" << YAML::Value << world.ambient;
+  e << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
+  for (const auto& l : world.lights) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "p" << YAML::Value;
+    Vec(e, {l.p_W.x, l.p_W.y, l.p_W.z});
+    e << YAML::Key << "color" << YAML::Value;
+    Vec(e, {l.color.x, l.color.y, l.color.z});
+    e << YAML::Key << "intensity" << YAML::Value << l.intensity << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "doors" << YAML::Value << YAML::BeginSeq;
+  for (const auto& d : world.doors) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << d.id;
+    e << YAML::Key << "room_number" << YAML::Value << d.room_number;
+    e << YAML::Key << "hinge" << YAML::Value;
+    Vec(e, {d.hinge_W.x, d.hinge_W.y, d.hinge_W.z});
+    e << YAML::Key << "open_sign" << YAML::Value << d.open_sign;
+    e << YAML::Key << "state" << YAML::Value << StateName(d.state) << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "props" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : world.truth.props) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "label" << YAML::Value << p.label;
+    e << YAML::Key << "name" << YAML::Value << p.name;
+    e << YAML::Key << "kind" << YAML::Value << p.kind;
+    e << YAML::Key << "p" << YAML::Value;
+    Vec(e, {p.p_W.x, p.p_W.y, p.p_W.z});
+    e << YAML::Key << "yaw" << YAML::Value << p.yaw;
+    e << YAML::Key << "size" << YAML::Value;
+    Vec(e, {p.size.x, p.size.y});
+    e << YAML::Key << "text" << YAML::Value << YAML::DoubleQuoted << p.text << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "places" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : world.truth.places) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << p.id;
+    e << YAML::Key << "x" << YAML::Value << p.x << YAML::Key << "y" << YAML::Value << p.y;
+    e << YAML::Key << "yaw" << YAML::Value << p.yaw;
+    e << YAML::Key << "corridor" << YAML::Value << p.corridor << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "edges" << YAML::Value << YAML::BeginSeq;
+  for (const auto& [a, b] : world.truth.edges) Vec(e, {double(a), double(b)});
+  e << YAML::EndSeq << YAML::EndMap;
+  internal::WriteFileAtomic(path, std::string(e.c_str()) + "\n");
+}
+
+namespace internal {
+namespace {
+
+struct GtReader {
+  std::string path;
+  template <typename T>
+  T Get(const YAML::Node& n, const std::string& key, const std::string& field, T def) const {
+    if (!n[key]) return def;
+    try {
+      return n[key].as<T>();
+    } catch (const YAML::Exception&) {
+      YAML::Emitter e;
+      e << YAML::Flow << n[key];
+      Fail(path, field + "." + key, "wrong type", e.c_str());
+    }
+  }
+  glm::vec3 Vec3(const YAML::Node& n, const std::string& key, const std::string& field) const {
+    const auto v = Get<std::vector<double>>(n, key, field, {0, 0, 0});
+    if (v.size() != 3) Fail(path, field + "." + key, "expected [x, y, z]");
+    return {v[0], v[1], v[2]};
+  }
+};
+
+}  // namespace
+
+void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    Fail(path, "(yaml)", "parse error: " + std::string(e.what()));
+  }
+  if (!root.IsMap()) Fail(path, "(root)", "expected a map");
+  const GtReader r{path};
+  if (root["name"]) world->name = r.Get<std::string>(root, "name", "(root)", world->name);
+  world->ambient = r.Get<float>(root, "ambient", "(root)", world->ambient);
+  if (y_up) {
+    const std::string up = r.Get<std::string>(root, "up_axis", "(root)", "z");
+    if (up != "y" && up != "z") Fail(path, "up_axis", "expected y or z", up);
+    *y_up = up == "y";
+  }
+  // Lights.
+  for (size_t i = 0; i < root["lights"].size(); ++i) {
+    const auto n = root["lights"][i];
+    const std::string f = "lights[" + std::to_string(i) + "]";
+    Light l;
+    l.p_W = r.Vec3(n, "p", f);
+    if (n["color"]) l.color = r.Vec3(n, "color", f);
+    l.intensity = r.Get<float>(n, "intensity", f, 1.0f);
+    world->lights.push_back(l);
+  }
+  // Doors.
+  for (size_t i = 0; i < root["doors"].size(); ++i) {
+    const auto n = root["doors"][i];
+    const std::string f = "doors[" + std::to_string(i) + "]";
+    Door d;
+    d.id = r.Get<std::string>(n, "id", f, "");
+    d.room_number = r.Get<std::string>(n, "room_number", f, "");
+    d.hinge_W = r.Vec3(n, "hinge", f);
+    d.open_sign = r.Get<float>(n, "open_sign", f, 1.0f);
+    const std::string s = r.Get<std::string>(n, "state", f, "closed");
+    if (s == "closed") d.state = DoorState::kClosed;
+    else if (s == "ajar") d.state = DoorState::kAjar;
+    else if (s == "open") d.state = DoorState::kOpen;
+    else Fail(path, f + ".state", "expected closed, ajar or open", s);
+    world->doors.push_back(d);
+  }
+  // Props.
+  for (size_t i = 0; i < root["props"].size(); ++i) {
+    const auto n = root["props"][i];
+    const std::string f = "props[" + std::to_string(i) + "]";
+    Prop p;
+    p.label = r.Get<int>(n, "label", f, 0);
+    if (p.label <= 0 || p.label > 65535) Fail(path, f + ".label", "must be in [1, 65535]", std::to_string(p.label));
+    p.name = r.Get<std::string>(n, "name", f, "");
+    p.kind = r.Get<std::string>(n, "kind", f, "");
+    p.p_W = r.Vec3(n, "p", f);
+    p.yaw = r.Get<float>(n, "yaw", f, 0.0f);
+    const auto sz = r.Get<std::vector<float>>(n, "size", f, {0, 0});
+    if (sz.size() != 2) Fail(path, f + ".size", "expected [width, height]");
+    p.size = {sz[0], sz[1]};
+    p.text = r.Get<std::string>(n, "text", f, "");
+    world->truth.props.push_back(p);
+  }
+  // Places and edges.
+  for (size_t i = 0; i < root["places"].size(); ++i) {
+    const auto n = root["places"][i];
+    const std::string f = "places[" + std::to_string(i) + "]";
+    Place p;
+    p.id = r.Get<int>(n, "id", f, static_cast<int>(i));
+    p.x = r.Get<double>(n, "x", f, 0.0);
+    p.y = r.Get<double>(n, "y", f, 0.0);
+    p.yaw = r.Get<double>(n, "yaw", f, 0.0);
+    p.corridor = r.Get<std::string>(n, "corridor", f, "");
+    world->truth.places.push_back(p);
+  }
+  for (size_t i = 0; i < root["edges"].size(); ++i) {
+    const auto n = root["edges"][i];
+    const std::string f = "edges[" + std::to_string(i) + "]";
+    std::vector<int> e;
+    try {
+      e = n.as<std::vector<int>>();
+    } catch (const YAML::Exception&) {
+      Fail(path, f, "expected [a, b]");
+    }
+    if (e.size() != 2) Fail(path, f, "expected [a, b]");
+    world->truth.edges.emplace_back(e[0], e[1]);
+  }
+}
+
+}  // namespace internal
+}  // namespace sim

@@ -1,0 +1,155 @@
+// World queries (nearest place, door poses, static collision), loading dispatch and
+// writing of built worlds.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "internal.h"
+#include "sim/world/build.h"
+#include "sim/world/load.h"
+
+namespace fs = std::filesystem;
+
+namespace sim {
+
+// Linear scan: worlds have at most a few hundred places.
+int GroundTruth::NearestPlace(double x, double y) const {
+  int best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (const auto& p : places) {
+    const double d2 = (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y);
+    if (d2 < best_d2) best_d2 = d2, best = p.id;
+  }
+  return best;
+}
+
+float DoorOpenAngle(DoorState state) {
+  switch (state) {
+    case DoorState::kClosed: return 0.0f;
+    case DoorState::kAjar: return glm::radians(20.0f);
+    case DoorState::kOpen: return glm::radians(90.0f);
+  }
+  return 0.0f;
+}
+
+// The leaf's frame is rotated about the vertical hinge axis: X_WM' = T(h) Rz(θ) T(-h) X_WM.
+glm::mat4 DoorLeafPose(const World& world, const Mesh& leaf, DoorState state) {
+  if (leaf.door < 0 || leaf.door >= static_cast<int>(world.doors.size())) return leaf.X_WM;
+  const Door& d = world.doors[leaf.door];
+  const float angle = d.open_sign * DoorOpenAngle(state);
+  glm::mat4 r = glm::translate(glm::mat4(1.0f), d.hinge_W);
+  r = glm::rotate(r, angle, glm::vec3(0, 0, 1));
+  r = glm::translate(r, -d.hinge_W);
+  return r * leaf.X_WM;
+}
+
+CollisionTriangles StaticCollision(const World& world, const std::vector<DoorState>& doors) {
+  if (!doors.empty() && doors.size() != world.doors.size())
+    throw std::invalid_argument("StaticCollision: doors has " + std::to_string(doors.size()) +
+                                " states, world " + world.name + " has " +
+                                std::to_string(world.doors.size()) + " doors");
+  CollisionTriangles out;
+  for (const Mesh& m : world.meshes) {
+    if (!m.collides) continue;
+    glm::mat4 X_WM = m.X_WM;
+    if (m.door >= 0)
+      X_WM = DoorLeafPose(world, m, doors.empty() ? world.doors[m.door].state : doors[m.door]);
+    const uint32_t base = static_cast<uint32_t>(out.vertices_W.size());
+    for (const auto& p : m.positions) out.vertices_W.push_back(glm::vec3(X_WM * glm::vec4(p, 1.0f)));
+    for (uint32_t i : m.indices) out.indices.push_back(base + i);
+  }
+  return out;
+}
+
+size_t TriangleCount(const World& world) {
+  size_t n = 0;
+  for (const auto& m : world.meshes) n += m.indices.size() / 3;
+  return n;
+}
+
+namespace internal {
+
+void WriteFileAtomic(const std::string& path, const std::string& bytes) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) Fail(path, "(file)", "cannot write");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out) Fail(path, "(file)", "write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace internal
+
+// world.gltf + world.bin + textures/*.png + ground_truth.yaml. The glTF pair is written
+// into a temporary sub-directory and renamed into place; PNGs and YAML atomically.
+void WriteWorld(const World& world, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "textures", ec);
+  if (ec) internal::Fail(dir, "(directory)", "cannot create: " + ec.message());
+  // Textures, each once; stale PNGs from an earlier build are removed.
+  std::vector<std::string> written;
+  for (const Material& m : world.materials) {
+    if (m.texture_bgr.empty()) continue;
+    std::vector<uchar> png;
+    cv::imencode(".png", m.texture_bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
+    internal::WriteFileAtomic((fs::path(dir) / m.texture_path).string(),
+                              std::string(png.begin(), png.end()));
+    written.push_back(fs::path(m.texture_path).filename().string());
+  }
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "textures"))
+    if (std::find(written.begin(), written.end(), e.path().filename().string()) == written.end())
+      fs::remove(e.path());
+  // glTF + bin via a temporary directory.
+  const fs::path tmp = fs::path(dir) / ".tmp_gltf";
+  fs::create_directories(tmp);
+  internal::WriteGltf(world, (tmp / "world.gltf").string(), "world.bin");
+  fs::rename(tmp / "world.bin", fs::path(dir) / "world.bin");
+  fs::rename(tmp / "world.gltf", fs::path(dir) / "world.gltf");
+  fs::remove_all(tmp);
+  WriteGroundTruthYaml(world, (fs::path(dir) / "ground_truth.yaml").string());
+}
+
+// name -> <source>/assets/hallways/<name>/; directory -> its world.gltf; file -> by
+// extension (.gltf/.glb tinygltf, else assimp) with an optional sidecar YAML.
+World LoadWorld(const std::string& name_or_path) {
+  fs::path p(name_or_path);
+  if (!fs::exists(p) && p.is_relative() && !name_or_path.empty() &&
+      name_or_path.find('/') == std::string::npos)
+    p = fs::path(SPLINTR_SOURCE_DIR) / "assets" / "hallways" / name_or_path;
+  if (!fs::exists(p))
+    internal::Fail(name_or_path, "(world)", "no such world name, directory or file");
+  World world;
+  fs::path mesh_file = p, truth_file;
+  if (fs::is_directory(p)) {
+    mesh_file = p / "world.gltf";
+    if (fs::exists(p / "ground_truth.yaml")) truth_file = p / "ground_truth.yaml";
+    if (!fs::exists(mesh_file)) internal::Fail(mesh_file.string(), "(file)", "missing");
+  } else {
+    for (fs::path cand : {fs::path(p).replace_extension(".yaml"), fs::path(p.string() + ".yaml"),
+                          p.parent_path() / "ground_truth.yaml"})
+      if (fs::exists(cand) && cand != p) { truth_file = cand; break; }
+  }
+  world.directory = mesh_file.parent_path().string();
+  world.name = fs::is_directory(p) ? fs::path(p).lexically_normal().filename().string()
+                                   : p.stem().string();
+  if (world.name.empty()) world.name = p.parent_path().filename().string();
+  std::string ext = mesh_file.extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(c));
+  bool y_up = false;  // a sidecar may state a foreign mesh's up axis
+  if (!truth_file.empty()) internal::ReadGroundTruthYaml(truth_file.string(), &world, &y_up);
+  if (ext == ".gltf" || ext == ".glb") {
+    internal::ReadGltf(mesh_file.string(), &world);
+  } else {
+    internal::ReadAssimp(mesh_file.string(), y_up, &world);
+  }
+  return world;
+}
+
+}  // namespace sim

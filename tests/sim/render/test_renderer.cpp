@@ -1,0 +1,242 @@
+// sim/render with real OSMesa rendering: depth accuracy and range, label alignment with
+// projected prop corners, determinism, world state (lights, hidden/moved props, doors).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/render/renderer.h"
+#include "sim/world/build.h"
+#include "sim/world/load.h"
+
+namespace {
+
+// A 10 m corridor along +x (end wall at x = 11), a door on the left (plate on the latch
+// side) and a poster on the right.
+const char* kPlan = R"(
+name: render_corridor
+seed: 9
+materials:
+  wall: {kind: cinder_block, color: "#d0ccc0"}
+  floor: {kind: floor_tile, color: [0.6, 0.6, 0.6]}
+  ceil: {kind: ceiling_tile, color: [0.9, 0.9, 0.9]}
+corridors:
+  - {name: hall, points: [[0, 0], [10, 0]], width: 2.0, height: 2.8,
+     left: wall, right: wall, floor: floor, ceiling: ceil}
+doors:
+  - {corridor: hall, side: left, at: 5.0, number: "101"}
+props:
+  - {kind: poster, corridor: hall, side: right, at: 3.0, name: "poster A", title: "HELLO"}
+)";
+
+const sim::World& TestWorld() {
+  static const sim::World w = sim::BuildWorldFromPlanText(kPlan, "inline");
+  return w;
+}
+
+// Depth camera at (x, 0, 0.3) looking along +x at the end wall (x = 11).
+glm::mat4 DepthAt(float x) { return sim::BasePose(x, 0, 0) * glm::translate(glm::mat4(1.0f), {0, 0, 0.3f}); }
+
+// Disparity quantisation half-step at depth z plus millimetre rounding: the largest error
+// of a noise-free Kinect reading (Δz = z² · step / (f · b)).
+double QuantTolerance(const sim::DepthCameraOptions& d, double z) {
+  return 0.5 * z * z * d.disparity_step_px / (d.disparity_focal_px * d.baseline_m) + 0.0005 + 1e-6;
+}
+
+cv::Mat Centre(const cv::Mat& m, int half) {
+  return m(cv::Rect(m.cols / 2 - half, m.rows / 2 - half, 2 * half, 2 * half));
+}
+
+const sim::Prop& Plate(const sim::World& w) {
+  for (const auto& p : w.truth.props)
+    if (p.kind == "room_plate") return p;
+  FAIL("no room plate");
+  return w.truth.props.front();
+}
+
+}  // namespace
+
+TEST_CASE("depth of a wall at a known distance reads back within quantisation", "[render][depth]") {
+  sim::RendererOptions o;
+  o.depth.noise = false;
+  o.webcam.high_res = false;
+  sim::Renderer r(TestWorld(), o);
+  for (const double z : {0.8, 2.0, 3.5, 4.4}) {
+    INFO("z = " << z);
+    const cv::Mat d = r.RenderDepth(DepthAt(static_cast<float>(11.0 - z)), {}, 0);
+    REQUIRE(d.type() == CV_16UC1);
+    REQUIRE(d.size() == cv::Size(640, 480));
+    const cv::Mat c = Centre(d, 40);
+    double lo, hi;
+    cv::minMaxLoc(c, &lo, &hi);
+    CHECK(std::fabs(lo / 1000.0 - z) <= QuantTolerance(o.depth, z));
+    CHECK(std::fabs(hi / 1000.0 - z) <= QuantTolerance(o.depth, z));
+  }
+}
+
+TEST_CASE("walls out of the valid range read 0", "[render][depth]") {
+  sim::RendererOptions o;
+  o.depth.noise = false;
+  sim::Renderer r(TestWorld(), o);
+  // 7 m (beyond 4.5 m) and 0.3 m (nearer than 0.5 m).
+  for (const double z : {7.0, 0.3}) {
+    INFO("z = " << z);
+    const cv::Mat d = r.RenderDepth(DepthAt(static_cast<float>(11.0 - z)), {}, 0);
+    CHECK(cv::countNonZero(Centre(d, 20)) == 0);
+  }
+  // The floor nearer than 4.5 m is still seen in the bottom rows at 7 m.
+  const cv::Mat far = r.RenderDepth(DepthAt(4.0f), {}, 0);
+  CHECK(cv::countNonZero(far.rowRange(470, 480)) > 0);
+}
+
+TEST_CASE("depth noise follows the axial model's size", "[render][depth]") {
+  sim::RendererOptions o;
+  sim::Renderer r(TestWorld(), o);
+  const cv::Mat d = r.RenderDepth(DepthAt(9.0f), {}, 42);
+  cv::Mat c;
+  Centre(d, 60).convertTo(c, CV_64F, 1e-3);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(c, mean, sd, c > 0);
+  // σz(2 m) = 0.0012 + 0.0019 · 1.6² = 6.1 mm, quantised in 11.5 mm steps: sqrt(6.1² + 11.5²/12) ≈ 6.9 mm.
+  CHECK(mean[0] == Approx(2.0).margin(0.005));
+  CHECK(sd[0] > 0.0035);
+  CHECK(sd[0] < 0.014);
+}
+
+TEST_CASE("depth pixels at a depth discontinuity are dropped", "[render][depth]") {
+  // Facing an open doorway 1 m away: the jamb edges jump from the wall (1 m) to the
+  // closet's back wall (2.5 m). Rows at the camera's height cross both jambs.
+  const glm::mat4 X_WD = sim::BasePose(5.0, 0.0, M_PI / 2) * glm::translate(glm::mat4(1.0f), {0, 0, 1.0f});
+  sim::WorldState open;
+  open.doors = {sim::DoorState::kOpen};
+  auto zeros_in_band = [&](bool dropout) {
+    sim::RendererOptions o;
+    o.depth.noise = false;
+    o.depth.dropout = dropout;
+    sim::Renderer r(TestWorld(), o);
+    const cv::Mat d = r.RenderDepth(X_WD, open, 0);
+    const cv::Mat band = d.rowRange(220, 260);
+    return band.rows * band.cols - cv::countNonZero(band);
+  };
+  CHECK(zeros_in_band(false) == 0);
+  CHECK(zeros_in_band(true) >= 2 * 40);  // at least one column per jamb
+}
+
+TEST_CASE("a door plate lands where its projected corners say", "[render][labels]") {
+  const sim::World& w = TestWorld();
+  const sim::Prop& plate = Plate(w);
+  for (const bool high_res : {true, false}) {
+    INFO("high_res = " << high_res);
+    sim::RendererOptions o;
+    o.webcam.high_res = high_res;
+    sim::Renderer r(w, o);
+    // Robot at the plate's x on the corridor centre, facing the left wall (+y).
+    const glm::mat4 X_WB = sim::BasePose(plate.p_W.x - 0.1, 0.0, M_PI / 2);
+    const glm::mat4 X_WC = X_WB * o.mount.X_BC();
+    const sim::Views v = r.Capture(X_WC, X_WB * o.mount.X_BD(), {}, 0);
+    REQUIRE(v.labels.size() == cv::Size(640, 480));
+    REQUIRE(v.rgb.size() == cv::Size(640, 480));
+    CHECK(v.rgb_hi.empty() == !high_res);
+    // Projected corners of the plate (right of a viewer facing it, upright).
+    const glm::vec3 n(std::cos(plate.yaw), std::sin(plate.yaw), 0), right(n.y, -n.x, 0), up(0, 0, 1);
+    std::vector<cv::Point2f> poly;
+    for (const glm::vec2 c : {glm::vec2(-1, 1), glm::vec2(1, 1), glm::vec2(1, -1), glm::vec2(-1, -1)}) {
+      glm::vec2 uv;
+      REQUIRE(sim::ProjectToWebcam(plate.p_W + right * (c.x * plate.size.x / 2) + up * (c.y * plate.size.y / 2),
+                                   X_WC, o.webcam, &uv));
+      poly.emplace_back(uv.x, uv.y);
+    }
+    const cv::Rect box = cv::boundingRect(poly);
+    REQUIRE((box & cv::Rect(0, 0, 640, 480)) == box);  // fully in view
+    CHECK(box.width > 40);                             // 15 cm at ~1 m: a readable size
+    // Pixels 1.5 px inside carry the label; pixels 1.5 px outside do not.
+    constexpr double kMargin = 1.5;  // px: rasterisation + nearest downsampling
+    int inside = 0, outside = 0, bad_in = 0, bad_out = 0;
+    for (int y = box.y - 5; y < box.y + box.height + 5; ++y)
+      for (int x = box.x - 5; x < box.x + box.width + 5; ++x) {
+        const double dist = cv::pointPolygonTest(poly, cv::Point2f(x + 0.5f, y + 0.5f), true);
+        const bool is_plate = v.labels.at<uint16_t>(y, x) == plate.label;
+        if (dist > kMargin) ++inside, bad_in += !is_plate;
+        if (dist < -kMargin) ++outside, bad_out += is_plate;
+      }
+    CHECK(inside > 500);
+    CHECK(outside > 100);
+    CHECK(bad_in == 0);
+    CHECK(bad_out == 0);
+    // PropsInView agrees: box within 2 px, fully visible.
+    const auto seen = sim::PropsInView(v.labels, w, X_WC, o.webcam);
+    const auto it = std::find_if(seen.begin(), seen.end(), [&](const sim::PropInView& p) { return p.label == plate.label; });
+    REQUIRE(it != seen.end());
+    CHECK(std::abs(it->box.x - box.x) <= 2);
+    CHECK(std::abs(it->box.y - box.y) <= 2);
+    CHECK(std::abs(it->box.width - box.width) <= 3);
+    CHECK(it->visible_fraction > 0.9);
+    CHECK(it->visible_fraction <= 1.0);
+  }
+}
+
+TEST_CASE("same pose and seed give byte-identical images and seeds change the noise", "[render][determinism]") {
+  sim::RendererOptions o;
+  o.webcam.noise_sigma = 2.0;
+  const glm::mat4 X_WB = sim::BasePose(4.0, 0.2, 0.7);
+  const glm::mat4 X_WC = X_WB * o.mount.X_BC(), X_WD = X_WB * o.mount.X_BD();
+  sim::Renderer a(TestWorld(), o);
+  const sim::Views v1 = a.Capture(X_WC, X_WD, {}, 7);
+  const sim::Views v2 = a.Capture(X_WC, X_WD, {}, 7);
+  sim::Renderer b(TestWorld(), o);
+  const sim::Views v3 = b.Capture(X_WC, X_WD, {}, 7);
+  for (const sim::Views* v : {&v2, &v3}) {
+    CHECK(cv::norm(v1.rgb_hi, v->rgb_hi, cv::NORM_INF) == 0);
+    CHECK(cv::norm(v1.rgb, v->rgb, cv::NORM_INF) == 0);
+    CHECK(cv::norm(v1.depth_mm, v->depth_mm, cv::NORM_INF) == 0);
+    CHECK(cv::norm(v1.labels, v->labels, cv::NORM_INF) == 0);
+  }
+  const sim::Views v4 = a.Capture(X_WC, X_WD, {}, 8);
+  CHECK(cv::norm(v1.rgb, v4.rgb, cv::NORM_INF) > 0);
+  CHECK(cv::norm(v1.depth_mm, v4.depth_mm, cv::NORM_INF) > 0);
+  CHECK(cv::norm(v1.labels, v4.labels, cv::NORM_INF) == 0);  // labels carry no noise
+  // Not a black frame.
+  CHECK(cv::mean(v1.rgb)[1] > 40);
+}
+
+TEST_CASE("world state - light level and hidden and moved props and door states", "[render][state]") {
+  const sim::World& w = TestWorld();
+  const sim::Prop& plate = Plate(w);
+  sim::RendererOptions o;
+  o.webcam.high_res = false;
+  sim::Renderer r(w, o);
+  const glm::mat4 X_WB = sim::BasePose(plate.p_W.x - 0.1, 0.0, M_PI / 2);
+  const glm::mat4 X_WC = X_WB * o.mount.X_BC(), X_WD = X_WB * o.mount.X_BD();
+  const sim::Views base = r.Capture(X_WC, X_WD, {}, 0);
+  const int plate_px = cv::countNonZero(base.labels == plate.label);
+  REQUIRE(plate_px > 500);
+  // Dimmer light, darker image.
+  sim::WorldState dim;
+  dim.light_level = 0.5f;
+  CHECK(cv::mean(r.Capture(X_WC, X_WD, dim, 0).rgb)[1] < 0.8 * cv::mean(base.rgb)[1]);
+  // Hidden plate: no pixel of it.
+  sim::WorldState hidden;
+  hidden.hidden_labels = {plate.label};
+  CHECK(cv::countNonZero(r.Capture(X_WC, X_WD, hidden, 0).labels == plate.label) == 0);
+  // Plate moved 0.2 m to the viewer's left (-x in W here): its box moves left.
+  sim::WorldState moved;
+  moved.moved_props = {{plate.label, glm::translate(glm::mat4(1.0f), glm::vec3(-0.2f, 0, 0)) * sim::PropPose(plate)}};
+  const cv::Rect b0 = cv::boundingRect(base.labels == plate.label);
+  const cv::Rect b1 = cv::boundingRect(r.Capture(X_WC, X_WD, moved, 0).labels == plate.label);
+  CHECK(b1.x < b0.x - 40);
+  CHECK(std::abs(b1.y - b0.y) <= 2);
+  // Opening the door changes what the depth camera sees through the doorway.
+  const glm::mat4 X_WD_door = sim::BasePose(5.0, 0.0, M_PI / 2) * glm::translate(glm::mat4(1.0f), {0, 0, 0.3f});
+  sim::WorldState open;
+  open.doors = {sim::DoorState::kOpen};
+  const cv::Mat closed_d = r.RenderDepth(X_WD_door, {}, 0), open_d = r.RenderDepth(X_WD_door, open, 0);
+  cv::Scalar mc = cv::mean(Centre(closed_d, 20)), mo = cv::mean(Centre(open_d, 20));
+  CHECK(mc[0] == Approx(1000 + 30).margin(40));  // leaf just behind the wall plane, 1 m away
+  CHECK(mo[0] > mc[0] + 1000);                    // closet back wall 1.5 m further
+  // Wrong number of door states is an error.
+  sim::WorldState bad;
+  bad.doors = {sim::DoorState::kOpen, sim::DoorState::kOpen};
+  CHECK_THROWS_AS(r.RenderDepth(X_WD_door, bad, 0), std::invalid_argument);
+}
