@@ -83,21 +83,41 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
   if (ec) throw InputError(args.out_dir, "", "", "cannot create output directory: " + ec.message());
+  if (args.localize && args.map_path.empty()) throw InputError("<arguments>", "--localize", "", "needs --map");
+  if (args.localize && args.resume) throw InputError("<arguments>", "--resume", "", "cannot be used with --localize");
   const std::string map_path = args.map_path.empty() ? (fs::path(args.out_dir) / "map.db").string() : args.map_path;
-  slam::MapStore store(map_path, slam::MapStore::Mode::kReadWrite, config.core);
+  const auto mode = args.localize ? slam::MapStore::Mode::kReadOnly : slam::MapStore::Mode::kReadWrite;
+  slam::MapStore store(map_path, mode, config.core);
   slam::SlamState state = store.Load();
-  store.SetMeta("config", config.ToYaml());
+  slam::SlamOptions options = config.slam;
+  if (args.localize) {
+    // Localizing: the map stays as it is; the robot starts lost and searches the whole map.
+    options.localize_only = true;
+    state.belief.current = -1;
+    state.belief.behaviour = slam::Behaviour::kLoopDetection;
+    state.belief.candidates.clear();
+    state.belief.accumulated.clear();
+  } else {
+    store.SetMeta("config", config.ToYaml());
+  }
   WriteFileAtomic((fs::path(args.out_dir) / "config.yaml").string(), config.ToYaml());
 
   // Map every step (skipping those a resumed map holds), committing each.
   const slam::FingerprintSimilarity similarity(config.core);
   const size_t first = args.resume ? static_cast<size_t>(state.belief.step + 1) : 0;
+  std::vector<std::string> localized;  // events when localizing (nothing is committed)
   const bool progress = ::isatty(2);
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = first; i < steps.size(); ++i) {
     const Fingerprint fp = config.core.Extract(LoadScene(steps[i]));
-    const slam::Event e = slam::Step(config.slam, similarity, &state, fp, steps[i].front());
-    store.Commit(state, e);
+    const slam::Event e = slam::Step(options, similarity, &state, fp, steps[i].front());
+    if (args.localize) {
+      nlohmann::json j;
+      e.ToJson(&j);
+      localized.push_back(j.dump());
+    } else {
+      store.Commit(state, e);
+    }
     if (progress) {
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double per = dt / static_cast<double>(i - first + 1);
@@ -108,7 +128,7 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
   if (progress) std::fprintf(stderr, "\n");
 
   // Events, the map pictures and the summary.
-  const std::vector<std::string> events = store.EventLines();
+  const std::vector<std::string> events = args.localize ? localized : store.EventLines();
   std::string jsonl;
   for (const std::string& l : events) jsonl += l + "\n";
   const fs::path out(args.out_dir);

@@ -12,6 +12,7 @@ struct SlamArgs {
   std::string out_dir;      // map.db, map.dot, map.svg, events.jsonl, config.yaml, summary.json
   std::string map_path;     // default OUT/map.db; an existing map is continued
   bool resume = false;      // skip the steps the map already holds
+  bool localize = false;    // open --map read-only and only localize in it (no map changes)
   std::string config_file;  // for messages
 };
 

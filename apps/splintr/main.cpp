@@ -128,6 +128,7 @@ int Run(int argc, char** argv) {
   slm->add_option("--out", slam_args.out_dir, "output folder: map.db, map.dot, map.svg, events.jsonl")->required();
   slm->add_option("--map", slam_args.map_path, "map store (default OUT/map.db); an existing map is continued");
   slm->add_flag("--resume", slam_args.resume, "skip the steps the map already holds (continue a killed run)");
+  slm->add_flag("--localize", slam_args.localize, "open --map read-only and localize in it; the map is not changed");
   slam_cfg.Add(slm, true);
 
   // splintr config

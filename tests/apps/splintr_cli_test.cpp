@@ -218,6 +218,18 @@ TEST_CASE("slam maps an image sequence, closes the loop, and is deterministic") 
   REQUIRE(Splintr("slam --steps " + steps + " --out " + dir / "run3 --resume", dir).code == 0);
   CHECK(Slurp(dir / "run3/events.jsonl") == events);
   CHECK(Slurp(dir / "run3/map.dot") == Slurp(dir / "run1/map.dot"));
+  // Localizing the revisits in the finished map: found at nodes 0 and 1, the map untouched.
+  const std::string revisits = dir.Write("revisits.txt", "s6_l.png s6_r.png\ns7_l.png s7_r.png\n");
+  const std::string map_before = Slurp(dir / "run1/map.db");
+  const Result loc = Splintr("slam --localize --map " + dir / "run1/map.db" + " --steps " + revisits + " --out " + dir / "loc", dir);
+  REQUIRE(loc.code == 0);
+  const std::string loc_events = Slurp(dir / "loc/events.jsonl");
+  REQUIRE(Lines(loc_events) == 2);
+  const nlohmann::json first = nlohmann::json::parse(loc_events.substr(0, loc_events.find('\n')));
+  CHECK(first["decision"] == "loop_closed");
+  CHECK(first["node"] == 0);
+  CHECK(first["step"] == 8);
+  CHECK(Slurp(dir / "run1/map.db") == map_before);
 }
 
 TEST_CASE("slam: bad steps files and maps give one line and exit 2") {
