@@ -1,17 +1,14 @@
 #include <catch2/catch.hpp>
 
 #include "splintr/color_ridge.h"
+#include "../support/scenes.h"
 #include "splintr/scene.h"
 #include "splintr/synthetic.h"
 
 namespace splintr {
 namespace {
 
-FusedScene FusedOf(const cv::Mat& img) {
-  Scene s;
-  s.views.push_back({img, cv::Mat()});
-  return Fuse(s);
-}
+using testing::FusedOf;
 
 TEST_CASE("Eq. 4.4 correlation is clamped to [0, 1]") {
   const cv::Mat a = (cv::Mat_<float>(1, 4) << 1, 0, 0, 0);

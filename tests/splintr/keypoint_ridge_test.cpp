@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "splintr/keypoint_ridge.h"
+#include "../support/scenes.h"
 #include "splintr/scene.h"
 #include "splintr/synthetic.h"
 
@@ -24,11 +25,7 @@ std::shared_ptr<KeypointRidgeData> Hand(const std::vector<cv::Mat>& rows, const 
   return std::make_shared<KeypointRidgeData>(kps, desc, KdTreeOptions{});
 }
 
-FusedScene FusedOf(const cv::Mat& img) {
-  Scene s;
-  s.views.push_back({img, cv::Mat()});
-  return Fuse(s);
-}
+using testing::FusedOf;
 
 TEST_CASE("Eq. 4.1 counts good matches over ratio-test matches") {
   // Map: four orthogonal descriptors at 10, 20, 30, 40 degrees.

@@ -1,17 +1,14 @@
 #include <catch2/catch.hpp>
 
 #include "splintr/line_ridge.h"
+#include "../support/scenes.h"
 #include "splintr/scene.h"
 #include "splintr/synthetic.h"
 
 namespace splintr {
 namespace {
 
-FusedScene FusedOf(const cv::Mat& img) {
-  Scene s;
-  s.views.push_back({img, cv::Mat()});
-  return Fuse(s);
-}
+using testing::FusedOf;
 
 double Part(const RidgeSimilarity& s, const std::string& name) {
   for (const auto& [n, v] : s.parts) {

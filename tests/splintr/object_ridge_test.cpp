@@ -5,17 +5,14 @@
 #include "../support/temp_dir.h"
 #include "splintr/errors.h"
 #include "splintr/object_ridge.h"
+#include "../support/scenes.h"
 #include "splintr/scene.h"
 #include "splintr/synthetic.h"
 
 namespace splintr {
 namespace {
 
-FusedScene FusedOf(const cv::Mat& img) {
-  Scene s;
-  s.views.push_back({img, cv::Mat()});
-  return Fuse(s);
-}
+using testing::FusedOf;
 
 double IoU(const cv::Rect2f& a, const cv::Rect2f& b) {
   const float inter = (a & b).area();
