@@ -82,8 +82,13 @@ void LineRidge::DescribeOptions(OptionsVisitor& v) const {
 
 std::vector<cv::Vec4i> LineRidge::DetectLines(const cv::Mat& gray) const {
   // grey -> equalise -> smooth -> Canny -> probabilistic Hough (§3.6).
-  cv::Mat g = gray;
-  if (options_.equalize) cv::equalizeHist(g, g);
+  // Never in place: `gray` belongs to the scene and the other ridges read it after us.
+  cv::Mat g;
+  if (options_.equalize) {
+    cv::equalizeHist(gray, g);
+  } else {
+    g = gray.clone();
+  }
   cv::GaussianBlur(g, g, cv::Size(options_.blur_kernel, options_.blur_kernel), options_.blur_sigma);
   cv::Mat edges;
   cv::Canny(g, edges, options_.canny_low, options_.canny_high, 3);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "splintr/config.h"
 #include "splintr/line_ridge.h"
 #include "../support/scenes.h"
 #include "splintr/scene.h"
@@ -57,6 +58,30 @@ TEST_CASE("A blank wall has no lines") {
   CHECK(ridge.Extract(FusedOf(cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 120, 150))))->FeatureCount() == 0);
   CHECK(LineRidgeOptions{.blur_kernel = 4}.Validate().find("odd") != std::string::npos);
   CHECK_FALSE(LineRidgeOptions{.use_orientation = false, .use_color = false}.Validate().empty());
+}
+
+}  // namespace
+}  // namespace splintr
+
+namespace splintr {
+namespace {
+
+TEST_CASE("Extraction leaves the scene untouched and repeats exactly") {
+  // The ridges share one fused scene: none may change its pixels (regression: the line
+  // ridge once equalised and blurred the scene's grey image in place).
+  const FusedScene fused = FusedOf(synthetic::Place({640, 480}, 900));
+  const cv::Mat gray = fused.gray.clone(), bgr = fused.bgr.clone();
+  const Config config = Config::Defaults();
+  std::vector<int> counts;
+  for (const RidgeSlot& slot : config.ridges) {
+    for (int i = 0; i < 3; ++i) counts.push_back(slot.ridge->Extract(fused)->FeatureCount());
+  }
+  CHECK(cv::norm(gray, fused.gray, cv::NORM_INF) == 0);
+  CHECK(cv::norm(bgr, fused.bgr, cv::NORM_INF) == 0);
+  for (size_t i = 0; i < counts.size(); i += 3) {
+    CHECK(counts[i] == counts[i + 1]);
+    CHECK(counts[i] == counts[i + 2]);
+  }
 }
 
 }  // namespace
