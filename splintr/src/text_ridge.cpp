@@ -4,13 +4,42 @@
 #include <limits>
 #include <numeric>
 
+#include <sys/stat.h>
+
 #include <nlohmann/json.hpp>
 
 #include "splintr/bytes.h"
+#include "splintr/errors.h"
+#include "splintr/scene.h"
+#include "splintr/text/pipeline.h"
 
 namespace splintr {
 
-void TextRidgeOptions::Visit(OptionsVisitor&) {}
+// ---- Options ----------------------------------------------------------------------------
+void TextRidgeOptions::Visit(OptionsVisitor& v) {
+  v.Field("equalize", &equalize, "histogram equalisation before detection (thesis 3.4.1: on)");
+  v.Field("gaussian_kernel", &gaussian_kernel, "Gaussian smoothing before detection, odd px kernel, 0 = none, [0, 15]");
+  v.Field("use_high_resolution", &use_high_resolution,
+          "focus of attention on the high-resolution companion when present (thesis 3.4.2)");
+  v.Field("rotate", &rotate, "also recognise the orientation-corrected sub-image (thesis 3.4.2)");
+  v.Section("detector", "edge-based text detection, Samarabandu & Liu 2007 (thesis 3.4.1)",
+            [this](OptionsVisitor& s) { detector.Visit(s); });
+  v.Section("focus", "multi-resolution focus of attention (thesis 3.4.2)", [this](OptionsVisitor& s) { focus.Visit(s); });
+  v.Section("ocr", "Tesseract 5 LSTM recognition (thesis 3.4.3)", [this](OptionsVisitor& s) { ocr.Visit(s); });
+  v.Section("validation", "garbage detector, dictionary and word rules (thesis 3.4.3)",
+            [this](OptionsVisitor& s) { validation.Visit(s); });
+}
+
+std::string TextRidgeOptions::Validate() const {
+  if (gaussian_kernel != 0 && (gaussian_kernel < 1 || gaussian_kernel > 15 || gaussian_kernel % 2 == 0)) {
+    return "gaussian_kernel = " + std::to_string(gaussian_kernel) + ": must be 0 or odd in [1, 15]";
+  }
+  if (std::string m = detector.Validate(); !m.empty()) return "detector." + m;
+  if (std::string m = focus.Validate(); !m.empty()) return "focus." + m;
+  if (std::string m = ocr.Validate(); !m.empty()) return "ocr." + m;
+  if (std::string m = validation.Validate(); !m.empty()) return "validation." + m;
+  return "";
+}
 
 TextRidgeData::TextRidgeData(std::vector<std::string> sentences) : sentences_(std::move(sentences)) {}
 
@@ -21,16 +50,27 @@ void TextRidgeData::Serialize(ByteWriter& out) const {
 
 void TextRidgeData::ToJson(nlohmann::json* out) const { (*out)["text"] = sentences_; }
 
-TextRidge::TextRidge(const TextRidgeOptions& options) : options_(options) {}
+TextRidge::TextRidge(const TextRidgeOptions& options) : options_(options) {
+  // Cheap checks only: the files exist. The dictionary loads on first extraction.
+  text::CheckTessdata(options_.ocr);
+  struct stat st {};
+  if (stat(options_.validation.dictionary.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
+    throw InputError(options_.validation.dictionary, "ridges.text.validation.dictionary", options_.validation.dictionary,
+                     "dictionary file not found (install pocketsphinx-en-us)");
+  }
+}
 
 void TextRidge::DescribeOptions(OptionsVisitor& v) const {
   TextRidgeOptions copy = options_;
   copy.Visit(v);
 }
 
-std::shared_ptr<const RidgeData> TextRidge::Extract(const FusedScene&) const {
-  // The recognition pipeline of §3.4 is not built yet: no sentences.
-  return std::make_shared<TextRidgeData>(std::vector<std::string>{});
+std::shared_ptr<const RidgeData> TextRidge::Extract(const FusedScene& scene) const {
+  // The pipeline of §3.4 on the fused views; the companion when every view has one.
+  const auto dictionary = text::Dictionary::Load(options_.validation.dictionary, options_.validation.user_words);
+  const int views = std::max<int>(1, static_cast<int>(scene.views.size()));
+  text::TextPipelineResult r = text::RunTextPipeline(scene.bgr, scene.bgr_hi, views, options_, *dictionary);
+  return std::make_shared<TextRidgeData>(std::move(r.sentences));
 }
 
 int Levenshtein(const std::string& a, const std::string& b) {

@@ -27,7 +27,7 @@ TEST_CASE("Eq. 4.3 on hand-made sentence lists") {
   CHECK(TextSimilarity({"ROBOTICS LAB"}, {"LAB"}) == Approx(1.0 - 9.0 / 12));
 }
 
-TEST_CASE("Text ridge data round-trips; extraction is empty until the pipeline exists") {
+TEST_CASE("Text ridge data round-trips through serialisation") {
   TextRidge ridge;
   TextRidgeData d({"CONFERENCE ROOM 210", "412B"});
   ByteWriter w;

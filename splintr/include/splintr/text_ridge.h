@@ -1,21 +1,34 @@
 // Recognized text ridge (thesis §3.4, similarity §4.1.3): the array of validated
-// sentences read in the scene. This file holds the ridge's slot in the fingerprint, its
-// similarity measure (eq. 4.3) and its serialisation. The recognition pipeline (text
-// detection, multi-resolution focus of attention, Tesseract, validation) is not built yet:
-// until then extraction yields no sentences, so the ridge is excluded by the fallback
-// procedure whenever both sides are empty.
+// sentences read in the scene. The pipeline lives in splintr/text/: pre-processing,
+// Samarabandu & Liu text detection on the low-resolution image (text/detector.h),
+// multi-resolution focus of attention on the high-resolution companion (text/focus.h),
+// Tesseract (text/ocr.h) and the garbage, dictionary and word rules (text/validation.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "splintr/ridge.h"
+#include "splintr/text/detector.h"
+#include "splintr/text/focus.h"
+#include "splintr/text/ocr.h"
+#include "splintr/text/validation.h"
 
 namespace splintr {
 
 struct TextRidgeOptions {
+  // Pre-processing before detection (§3.4.1, on by default): histogram equalisation, then
+  // a Gaussian blur of this odd kernel size (0 = no blur).
+  bool equalize = true;                 // histogram equalisation of the grey image
+  int gaussian_kernel = 3;              // odd px kernel, 0 = none, [0, 15]
+  bool use_high_resolution = true;      // focus on the 1600x1200 companion when present (§3.4.2)
+  bool rotate = true;                   // also OCR the orientation-corrected copy (§3.4.2)
+  text::TextDetectorOptions detector{};
+  text::FocusOptions focus{};
+  text::OcrOptions ocr{};
+  text::TextValidationOptions validation{};
   void Visit(OptionsVisitor& v);
-  std::string Validate() const { return ""; }
+  std::string Validate() const;
 };
 
 class TextRidgeData : public RidgeData {
@@ -32,6 +45,8 @@ class TextRidgeData : public RidgeData {
 
 class TextRidge : public Ridge {
  public:
+  // Throws InputError when the tessdata or the dictionary file is missing. The dictionary
+  // itself is loaded (once per process) on the first extraction.
   explicit TextRidge(const TextRidgeOptions& options = {});
   const char* Name() const override { return "text"; }
   const char* ReportName() const override { return "text"; }
@@ -39,6 +54,7 @@ class TextRidge : public Ridge {
   RidgeSimilarity Compare(const RidgeData& input, const RidgeData& map) const override;
   std::shared_ptr<const RidgeData> Deserialize(ByteReader& in) const override;
   void DescribeOptions(OptionsVisitor& v) const override;
+  const TextRidgeOptions& options() const { return options_; }
 
  private:
   TextRidgeOptions options_;

@@ -1,0 +1,165 @@
+// bench_text: the recognized-text ridge (thesis §3.4) on rendered signs. Prints markdown
+// tables: word recall and false sentences of the pipeline (multi-resolution and
+// low-resolution only) against Tesseract on the whole image, and ms per scene by stage.
+//   bench_text [--signs N] [--walls N] [--seed S] [--verbose] [--no-baseline] [--dump DIR]
+//              [--median-factor X] [--min-feature X] [--no-equalize]   (ablations)
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sign_scenes.h"
+#include "splintr/text/pipeline.h"
+#include "splintr/text_ridge.h"
+
+using namespace splintr;
+using namespace splintr::text;
+using namespace splintr::text::testing;
+
+namespace {
+
+double Ms(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : " | ") + x;
+  return s;
+}
+
+struct Mode {
+  const char* name;
+  int kind;  // 0 pipeline hi, 1 pipeline lo only, 2 baseline hi, 3 baseline lo
+  RecallCount recall;
+  int false_sentences = 0, false_scenes = 0, false_raw = 0;
+  int last_raw = 0;  // raw (unvalidated) sentences of the last scene
+  double detect_ms = 0, focus_ms = 0, ocr_ms = 0, total_ms = 0;
+};
+
+// Detection boxes on the low-res image and every focus sub-image, as PNGs.
+void DumpScene(const std::string& prefix, const SignScene& sc, const TextRidgeOptions& o) {
+  cv::Mat gray, pre;
+  cv::cvtColor(sc.lo, gray, cv::COLOR_BGR2GRAY);
+  cv::equalizeHist(gray, pre);
+  cv::GaussianBlur(pre, pre, {o.gaussian_kernel, o.gaussian_kernel}, 0);
+  const TextDetection det = DetectText(pre, o.detector, gray.total());
+  cv::Mat vis = sc.lo.clone();
+  for (const TextBlob& b : det.blobs) cv::rectangle(vis, b.box, {0, 0, 255}, 1);
+  cv::imwrite(prefix + "_det.png", vis);
+  cv::Mat f8;
+  det.feature.convertTo(f8, CV_8U, 128.0 / std::max(1.0, det.threshold));
+  cv::imwrite(prefix + "_feat.png", f8);
+  cv::imwrite(prefix + "_pre.png", pre);
+  std::printf("%s threshold %.1f\n", prefix.c_str(), det.threshold);
+  cv::Mat hig;
+  cv::cvtColor(sc.hi, hig, cv::COLOR_BGR2GRAY);
+  for (size_t b = 0; b < det.blobs.size(); ++b) {
+    const FocusImages f = FocusOfAttention(hig, gray.size(), det, static_cast<int>(b), o.focus);
+    if (!f.unrotated.empty()) cv::imwrite(prefix + "_b" + std::to_string(b) + ".png", f.unrotated);
+    if (!f.rotated.empty()) cv::imwrite(prefix + "_b" + std::to_string(b) + "r.png", f.rotated);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int signs = 24, walls = 6;
+  uint64_t seed = 5;
+  bool verbose = false, baseline = true;
+  std::string dump;  // directory for detection and sub-image PNGs (debugging)
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--signs") && i + 1 < argc) signs = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--walls") && i + 1 < argc) walls = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
+    else if (!std::strcmp(argv[i], "--no-baseline")) baseline = false;
+    else if (!std::strcmp(argv[i], "--dump") && i + 1 < argc) dump = argv[++i];
+  }
+  TextRidgeOptions hi_opt;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--median-factor") && i + 1 < argc) hi_opt.detector.median_factor = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--min-feature") && i + 1 < argc) hi_opt.detector.min_feature = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--no-equalize")) hi_opt.equalize = false;
+  }
+  TextRidgeOptions lo_opt = hi_opt;
+  lo_opt.use_high_resolution = false;
+  const auto dict = Dictionary::Load(hi_opt.validation.dictionary, hi_opt.validation.user_words);
+
+  std::vector<Mode> modes = {{"SPLINTR, multi-resolution (640x480 + 1600x1200)", 0, {}},
+                             {"SPLINTR, low resolution only (640x480)", 1, {}},
+                             {"Tesseract whole image, 1600x1200 (baseline)", 2, {}},
+                             {"Tesseract whole image, 640x480 (baseline)", 3, {}}};
+  if (!baseline) modes.resize(2);
+
+  // Run one mode on one scene: the validated sentences, timings accumulated.
+  auto run = [&](Mode& m, const SignScene& sc) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::string> out;
+    std::vector<std::string> raw;
+    if (m.kind <= 1) {
+      TextPipelineResult r = RunTextPipeline(sc.lo, sc.hi, 1, m.kind == 0 ? hi_opt : lo_opt, *dict);
+      m.detect_ms += r.detect_ms;
+      m.focus_ms += r.focus_ms;
+      m.ocr_ms += r.ocr_ms;
+      out = r.sentences;
+      raw = r.raw;
+    } else {
+      out = WholeImageBaseline(m.kind == 2 ? sc.hi : sc.lo, hi_opt, *dict, &raw);
+      m.ocr_ms += Ms(t0);
+    }
+    m.total_ms += Ms(t0);
+    m.last_raw = static_cast<int>(raw.size());
+    if (verbose) std::printf("    %-12.12s raw [%s] -> [%s]\n", m.name + 9, Join(raw).c_str(), Join(out).c_str());
+    return out;
+  };
+
+  // Signs: word recall.
+  const std::vector<SignSpec> set = TextSet(signs, seed);
+  for (size_t i = 0; i < set.size(); ++i) {
+    const SignScene sc = RenderSign(set[i]);
+    const TruthWords truth = KeepableWords(set[i], *dict);
+    if (verbose) std::printf("sign %zu '%s' %s w=%.2f a=%.0f blur=%.1f noise=%.1f light=%.2f\n", i,
+                             Join(set[i].lines).c_str(), BackgroundName(set[i].background), set[i].width_frac,
+                             set[i].angle_deg, set[i].blur_sigma, set[i].noise_sigma, set[i].light);
+    for (Mode& m : modes) m.recall.Add(truth, run(m, sc));
+    if (!dump.empty()) DumpScene(dump + "/sign" + std::to_string(i), sc, hi_opt);
+  }
+  // No-text scenes: false sentences.
+  const std::vector<SignScene> none = NoTextSet(walls, seed + 1);
+  for (size_t i = 0; i < none.size(); ++i) {
+    if (verbose) std::printf("no-text %zu\n", i);
+    for (Mode& m : modes) {
+      const auto out = run(m, none[i]);
+      m.false_sentences += static_cast<int>(out.size());
+      m.false_scenes += out.empty() ? 0 : 1;
+      m.false_raw += m.last_raw;
+    }
+  }
+
+  // Tables.
+  const double n_scenes = static_cast<double>(set.size() + none.size());
+  std::printf("\n%zu signs (seed %llu), %zu no-text scenes (paint, cinder block, carpet, door)\n\n", set.size(),
+              static_cast<unsigned long long>(seed), none.size());
+  std::printf("| method | number recall | word recall | false sentences | no-text scenes with text | raw OCR sentences on no-text scenes (before validation) |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const Mode& m : modes) {
+    std::printf("| %s | %.2f (%d/%d) | %.2f (%d/%d) | %d | %d/%zu | %d |\n", m.name, m.recall.NumberRecall(),
+                m.recall.numbers_found, m.recall.numbers, m.recall.WordRecall(), m.recall.words_found, m.recall.words,
+                m.false_sentences, m.false_scenes, none.size(), m.false_raw);
+  }
+  std::printf("\n| method | detection ms | focus of attention ms | recognition + validation ms | total ms / scene |\n");
+  std::printf("|---|---|---|---|---|\n");
+  for (const Mode& m : modes) {
+    if (m.kind <= 1) {
+      std::printf("| %s | %.1f | %.1f | %.1f | %.1f |\n", m.name, m.detect_ms / n_scenes, m.focus_ms / n_scenes,
+                  m.ocr_ms / n_scenes, m.total_ms / n_scenes);
+    } else {
+      std::printf("| %s | - | - | %.1f | %.1f |\n", m.name, m.ocr_ms / n_scenes, m.total_ms / n_scenes);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,41 @@
+// The recognized-text pipeline of thesis §3.4 on one fused scene: pre-processing,
+// detection on the low-resolution image, focus of attention on the high-resolution
+// companion (or the low-resolution image without one), Tesseract on the rotated and
+// unrotated sub-images, validation. Also the whole-image baseline used by tests and the
+// benchmark (Tesseract with no detection).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace splintr {
+struct TextRidgeOptions;
+}
+
+namespace splintr::text {
+
+class Dictionary;
+
+// What the pipeline found, with timings for the benchmark.
+struct TextPipelineResult {
+  std::vector<std::string> sentences;  // validated sentences (the ridge)
+  std::vector<std::string> raw;        // Tesseract's sentences before validation, per sub-image kept
+  int blobs = 0;                       // text blobs detected
+  double detect_ms = 0;                // pre-processing + detection
+  double focus_ms = 0;                 // focus of attention (all blobs)
+  double ocr_ms = 0;                   // recognition + validation
+};
+
+// Runs the pipeline. `bgr_lo`: fused low-resolution image (CV_8UC3); `bgr_hi`: its
+// companion or empty; `views`: how many views are fused (one view's area bounds blobs).
+TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi, int views,
+                                   const TextRidgeOptions& options, const Dictionary& dictionary);
+
+// Baseline: Tesseract in automatic page segmentation on the whole grey image (no
+// detection), each returned line validated as a sentence. `raw` receives the lines.
+std::vector<std::string> WholeImageBaseline(const cv::Mat& bgr, const TextRidgeOptions& options,
+                                            const Dictionary& dictionary, std::vector<std::string>* raw = nullptr);
+
+}  // namespace splintr::text

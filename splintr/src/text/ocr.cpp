@@ -1,0 +1,143 @@
+#include "splintr/text/ocr.h"
+
+#include <cstdlib>
+#include <dlfcn.h>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sys/stat.h>
+#include <tuple>
+
+#include <leptonica/allheaders.h>
+#include <tesseract/baseapi.h>
+
+#include "splintr/errors.h"
+
+namespace splintr::text {
+
+// ---- Options ----------------------------------------------------------------------------
+void OcrOptions::Visit(OptionsVisitor& v) {
+  v.Field("tessdata", &tessdata, "directory with <language>.traineddata (tesseract-ocr-eng)");
+  v.Field("language", &language, "Tesseract language / traineddata name");
+  v.Field("whitelist", &whitelist, "characters Tesseract may return (thesis 3.4.3)");
+  v.Field("page_seg_mode", &page_seg_mode,
+          "Tesseract page segmentation mode, -1 = per sub-image (7 one line, 6 block), else [3, 13]");
+}
+
+std::string OcrOptions::Validate() const {
+  if (page_seg_mode != -1 && (page_seg_mode < 3 || page_seg_mode > 13)) {
+    return "page_seg_mode = " + std::to_string(page_seg_mode) + ": must be -1 or in [3, 13]";
+  }
+  if (language.empty()) return "language = '': must name a traineddata file";
+  if (whitelist.empty()) return "whitelist = '': must allow some characters";
+  return "";
+}
+
+void CheckTessdata(const OcrOptions& o) {
+  const std::string file = o.tessdata + "/" + o.language + ".traineddata";
+  struct stat st {};
+  if (stat(file.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
+    throw InputError(file, "ridges.text.ocr.tessdata", o.tessdata, "Tesseract language data not found (install tesseract-ocr-eng)");
+  }
+}
+
+// ---- Engine -----------------------------------------------------------------------------
+namespace {
+
+struct EngineDeleter {
+  void operator()(tesseract::TessBaseAPI* api) const {
+    api->End();
+    delete api;
+  }
+};
+using Engine = std::unique_ptr<tesseract::TessBaseAPI, EngineDeleter>;
+
+// This thread's engine for the given data, language and whitelist; created once.
+tesseract::TessBaseAPI& ThreadEngine(const OcrOptions& o) {
+  thread_local std::map<std::tuple<std::string, std::string, std::string>, Engine> engines;
+  auto key = std::make_tuple(o.tessdata, o.language, o.whitelist);
+  auto it = engines.find(key);
+  if (it != engines.end()) return *it->second;
+
+  // Single-threaded OpenMP inside Tesseract: faster here and deterministic. libgomp reads
+  // OMP_THREAD_LIMIT when it loads (before main), so besides exporting the variable (for
+  // child processes) the running runtime is told directly: no nested-active parallel
+  // regions, i.e. one thread each. Both only when the user has not set the variable.
+  static std::once_flag env_once;
+  std::call_once(env_once, [] {
+    if (std::getenv("OMP_THREAD_LIMIT") != nullptr) return;
+    setenv("OMP_THREAD_LIMIT", "1", /*overwrite=*/0);
+    using SetLevels = void (*)(int);
+    if (auto set = reinterpret_cast<SetLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"))) set(0);
+  });
+  // Leptonica's internal messages ("Error in boxClipToRectangle" on empty layouts) are
+  // not errors of ours; keep stderr for SPLINTR's own messages.
+  static std::once_flag lept_once;
+  std::call_once(lept_once, [] { setMsgSeverity(L_SEVERITY_NONE); });
+  CheckTessdata(o);
+  Engine api(new tesseract::TessBaseAPI());
+  if (api->Init(o.tessdata.c_str(), o.language.c_str(), tesseract::OEM_LSTM_ONLY) != 0) {
+    throw InputError(o.tessdata + "/" + o.language + ".traineddata", "ridges.text.ocr.tessdata", o.tessdata,
+                     "Tesseract could not initialise with this language data");
+  }
+  api->SetVariable("tessedit_char_whitelist", o.whitelist.c_str());
+  api->SetVariable("debug_file", "/dev/null");
+  return *engines.emplace(std::move(key), std::move(api)).first->second;
+}
+
+}  // namespace
+
+namespace {
+
+// Whitespace runs collapsed to single spaces, trimmed.
+std::string Normalize(const std::string& text) {
+  std::string out;
+  bool space = false;
+  for (char c : text) {
+    const bool ws = c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f';
+    if (ws) {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += c;
+  }
+  return out;
+}
+
+// Tesseract's UTF-8 text of `image` with this thread's engine.
+std::string RawText(const cv::Mat& image, int psm, const OcrOptions& o) {
+  CV_Assert(image.type() == CV_8UC1);
+  if (image.empty()) return "";
+  tesseract::TessBaseAPI& api = ThreadEngine(o);
+  api.SetPageSegMode(static_cast<tesseract::PageSegMode>(psm));
+  const cv::Mat img = image.isContinuous() ? image : image.clone();
+  api.SetImage(img.data, img.cols, img.rows, 1, static_cast<int>(img.step));
+  api.SetSourceResolution(300);
+  std::unique_ptr<char[]> text(api.GetUTF8Text());
+  api.Clear();
+  return text ? std::string(text.get()) : std::string();
+}
+
+}  // namespace
+
+std::string Recognize(const cv::Mat& image, int psm, const OcrOptions& o) {
+  return Normalize(RawText(image, psm, o));
+}
+
+std::vector<std::string> RecognizeLines(const cv::Mat& image, int psm, const OcrOptions& o) {
+  std::vector<std::string> lines;
+  const std::string text = RawText(image, psm, o);
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = Normalize(text.substr(start, end - start));
+    if (!line.empty()) lines.push_back(std::move(line));
+    start = end + 1;
+  }
+  return lines;
+}
+
+}  // namespace splintr::text
