@@ -7,3 +7,4 @@
 void AddBuildWorldCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddDriveCommand(CLI::App& app);  // apps/splintr-sim/cmd_drive.cpp (sim/robot_create)
+void AddRunCommand(CLI::App& app);    // apps/splintr-sim/cmd_run.cpp (testbed)

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
 #ifdef SPLINTR_HAVE_DRIVE
   AddDriveCommand(app);
 #endif
+#ifdef SPLINTR_HAVE_RUN
+  AddRunCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

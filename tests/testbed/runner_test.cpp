@@ -1,0 +1,72 @@
+// The runner end to end on the default world: Bullet drives, OSMesa renders, SPLINTR maps.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "../support/temp_dir.h"
+#include "testbed/runner.h"
+
+namespace testbed {
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string ShortScenario(const splintr::testing::TempDir& dir) {
+  return dir.Write("short.yaml", std::string("seed: 2\nworld: boyd_floor1\nroute: ") + SPLINTR_SOURCE_DIR +
+                                     "/assets/routes/boyd_floor1_loop.yaml\nmax_stops: 4\n");
+}
+
+TEST_CASE("A short boyd_floor1 run writes its results and repeats byte for byte") {
+  splintr::testing::TempDir dir;
+  const Scenario s = LoadScenario(ShortScenario(dir));
+  RunOptions o;
+  o.out_dir = dir / "a";
+  const RunResult r = RunScenario(s, o);
+  REQUIRE(r.truth.size() == 4);
+  // Stops 1 m apart along the outer hallway's south leg, starting at (1, 0).
+  CHECK(r.truth[0].x == Approx(1.0).margin(0.05));
+  CHECK(r.truth[3].x == Approx(4.0).margin(0.1));
+  CHECK(r.truth[3].y == Approx(0.0).margin(0.1));
+  for (const char* f : {"scenario.yaml", "map.db", "map.dot", "map.svg", "events.jsonl", "truth.jsonl", "score.json",
+                        "frames/step_000_left.png", "frames/step_003_right.png"}) {
+    INFO(f);
+    CHECK(std::filesystem::exists(dir / ("a/" + std::string(f))));
+  }
+  const nlohmann::json score = nlohmann::json::parse(Slurp(dir / "a/score.json"));
+  CHECK(score["steps"] == 4);
+  CHECK(score["nodes"].get<int>() >= 1);
+  CHECK(score["nodes"].get<int>() + score["matches"].get<int>() == 4);  // every step is a node or a visit
+  // The expanded scenario replays to the same events and score.
+  o.out_dir = dir / "b";
+  RunScenario(LoadScenario(dir / "a/scenario.yaml"), o);
+  CHECK(Slurp(dir / "b/events.jsonl") == Slurp(dir / "a/events.jsonl"));
+  CHECK(Slurp(dir / "b/score.json") == Slurp(dir / "a/score.json"));
+  CHECK(Slurp(dir / "b/truth.jsonl") == Slurp(dir / "a/truth.jsonl"));
+}
+
+TEST_CASE("splintr-sim run: a bad scenario is one line and exit 2") {
+  splintr::testing::TempDir dir;
+  const std::string bad = dir.Write("bad.yaml", "route: r.yaml\nwordl: boyd_floor1\n");
+  const std::string cmd = std::string(SPLINTR_BIN_DIR) + "/splintr-sim run " + bad + " --out " + dir / "o" + " 2>" +
+                          dir / "err.txt";
+  const int status = std::system(cmd.c_str());
+  CHECK(WEXITSTATUS(status) == 2);
+  const std::string err = Slurp(dir / "err.txt");
+  CHECK(err.find("bad.yaml:2") != std::string::npos);
+  CHECK(err.find("wordl") != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+}
+
+}  // namespace
+}  // namespace testbed
