@@ -72,6 +72,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
   for (int v : wanted) last_view = std::max(last_view, v);
 
   RunResult result;
+  std::vector<splintr::slam::Event> events;
   std::vector<cv::Mat> lo(4), hi(4);
   StepTruth current;
   int stop = -1;
@@ -118,6 +119,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
     const splintr::Fingerprint fp = s.splintr.core.Extract(scene);
     const splintr::slam::Event e = splintr::slam::Step(s.splintr.slam, similarity, &state, fp, thumb);
     store.Commit(state, e);
+    events.push_back(e);
     current.step = step;
     result.truth.push_back(current);
     if (o.progress) {
@@ -130,19 +132,19 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
   sim::RunRoute(robot, route, sim::MotionOptions{}, sim::CaptureOptions{}, on_stop, take_view);
 
   // Events, ground truth, the map pictures and the score.
-  std::string events, truth;
-  for (const std::string& l : store.EventLines()) events += l + "\n";
+  std::string event_lines, truth;
+  for (const std::string& l : store.EventLines()) event_lines += l + "\n";
   for (const StepTruth& t : result.truth) {
     truth += nlohmann::json{{"step", t.step}, {"stop", t.stop}, {"x", t.x}, {"y", t.y}, {"yaw", t.yaw},
                             {"place", t.place}, {"kidnapped", t.kidnapped}}
                  .dump() +
              "\n";
   }
-  splintr::WriteFileAtomic((out / "events.jsonl").string(), events);
+  splintr::WriteFileAtomic((out / "events.jsonl").string(), event_lines);
   splintr::WriteFileAtomic((out / "truth.jsonl").string(), truth);
   splintr::slam::WriteDot(state, (out / "map.dot").string());
   splintr::slam::RenderDot((out / "map.dot").string(), (out / "map.svg").string(), "svg");
-  result.score = ScoreRun(state, result.truth, s.score);
+  result.score = ScoreRun(state, result.truth, s.score, events, world.truth.edges);
   nlohmann::json j;
   result.score.ToJson(&j);
   splintr::WriteFileAtomic((out / "score.json").string(), j.dump(2) + "\n");

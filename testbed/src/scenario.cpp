@@ -11,9 +11,14 @@ namespace testbed {
 
 void ScoreOptions::Visit(splintr::OptionsVisitor& v) {
   v.Field("tolerance_m", &tolerance_m, "a match is correct within this ground-truth distance, m, (0, 20]");
+  v.Field("exclude_recent_steps", &exclude_recent_steps,
+          "threshold sweep: nodes created in the last N steps are temporal neighbours, left out, [0, 1000]");
 }
 
-std::string ScoreOptions::Validate() const { return splintr::CheckRange("tolerance_m", tolerance_m, 1e-6, 20); }
+std::string ScoreOptions::Validate() const {
+  const std::string t = splintr::CheckRange("tolerance_m", tolerance_m, 1e-6, 20);
+  return t.empty() ? splintr::CheckRange("exclude_recent_steps", exclude_recent_steps, 0, 1000) : t;
+}
 
 void Scenario::Visit(splintr::OptionsVisitor& v) {
   v.Field("name", &name, "scenario name");

@@ -3,13 +3,31 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <functional>
+#include <limits>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 namespace testbed {
 
-Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTruth>& truth, const ScoreOptions& options) {
+namespace {
+
+using splintr::slam::Decision;
+
+// Decisions that put the robot at an existing node.
+bool MovesToExistingNode(Decision d) {
+  return d == Decision::kLoopClosed || d == Decision::kSelfLoop || d == Decision::kPathFollowed ||
+         d == Decision::kAmbiguousPath || d == Decision::kRelocalized || d == Decision::kSllResolved ||
+         d == Decision::kSllConsensus;
+}
+
+double Distance(const StepTruth& a, const StepTruth& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+}  // namespace
+
+Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTruth>& truth, const ScoreOptions& options,
+               const std::vector<splintr::slam::Event>& events, const std::vector<std::pair<int, int>>& place_edges) {
   Score s;
   s.steps = static_cast<int>(truth.size());
   s.nodes = state.map.size();
@@ -49,6 +67,122 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
   double nodes_sum = 0;
   for (const auto& [place, nodes] : nodes_of_place) nodes_sum += static_cast<double>(nodes.size());
   s.nodes_per_place = nodes_of_place.empty() ? 0 : nodes_sum / static_cast<double>(nodes_of_place.size());
+
+  const auto& nodes = state.map.nodes();
+  auto created_of = [&](int node) -> const StepTruth* {
+    return node >= 0 && node < static_cast<int>(nodes.size()) ? at(nodes[node].created_step) : nullptr;
+  };
+
+  // Threshold sweep: each step a query against the nodes older than the exclusion window.
+  struct Query {
+    double best = -1;
+    bool correct = false;
+  };
+  std::vector<Query> queries;
+  for (const splintr::slam::Event& e : events) {
+    const StepTruth* q = at(e.step);
+    if (!q) continue;
+    const int newest = e.step - 1 - options.exclude_recent_steps;  // youngest creation step allowed
+    bool positive = false;
+    for (const splintr::slam::MapNode& n : nodes) {
+      const StepTruth* c = at(n.created_step);
+      if (c && n.created_step <= newest && Distance(*q, *c) <= options.tolerance_m) positive = true;
+    }
+    s.queries_with_revisit += positive ? 1 : 0;
+    Query query;
+    for (const splintr::slam::NodeScore& ns : e.scores) {  // best first
+      const StepTruth* c = created_of(ns.node);
+      if (!c || nodes[ns.node].created_step > newest) continue;
+      query.best = ns.total;
+      query.correct = Distance(*q, *c) <= options.tolerance_m;
+      break;
+    }
+    if (query.best >= 0) queries.push_back(query);
+  }
+  std::set<double, std::greater<double>> thresholds;
+  for (const Query& q : queries) thresholds.insert(q.best);
+  for (double t : thresholds) {
+    int predicted = 0, tp = 0;
+    for (const Query& q : queries) {
+      if (q.best < t) continue;
+      ++predicted;
+      tp += q.correct ? 1 : 0;
+    }
+    PrPoint p{t, predicted ? static_cast<double>(tp) / predicted : 1.0,
+              s.queries_with_revisit ? static_cast<double>(tp) / s.queries_with_revisit : 0.0};
+    if (p.precision == 1.0) s.recall_at_100p = std::max(s.recall_at_100p, p.recall);
+    s.pr_curve.push_back(p);
+  }
+  // Area under the curve: trapezoids over recall, from recall 0 at the first point's precision.
+  double prev_r = 0, prev_p = s.pr_curve.empty() ? 1.0 : s.pr_curve.front().precision;
+  for (const PrPoint& p : s.pr_curve) {
+    s.pr_auc += (p.recall - prev_r) * (p.precision + prev_p) / 2;
+    prev_r = p.recall;
+    prev_p = p.precision;
+  }
+
+  // Edges: correct when their nodes' places are equal or neighbours.
+  std::set<std::pair<int, int>> adjacent;
+  for (const auto& [a, b] : place_edges) {
+    adjacent.insert({a, b});
+    adjacent.insert({b, a});
+  }
+  for (const splintr::slam::MapEdge& e : state.map.edges()) {
+    if (e.kind == splintr::slam::EdgeKind::kSelfLoop) continue;
+    const StepTruth *a = created_of(e.from), *b = created_of(e.to);
+    if (!a || !b) continue;
+    ++s.edges_scored;
+    s.edges_correct += (a->place == b->place || adjacent.count({a->place, b->place})) ? 1 : 0;
+  }
+  s.edge_precision = s.edges_scored ? static_cast<double>(s.edges_correct) / s.edges_scored : 1.0;
+
+  // Edge recall: adjacencies driven from one step to the next, joined by a map edge.
+  std::map<int, int> node_of_step;
+  for (const splintr::slam::MapNode& n : nodes) {
+    node_of_step[n.created_step] = n.id;
+    for (int a : n.absorbed_steps) node_of_step[a] = n.id;
+  }
+  std::map<std::pair<int, int>, bool> driven;
+  for (size_t i = 1; i < truth.size(); ++i) {
+    const StepTruth &p = truth[i - 1], &q = truth[i];
+    if (q.kidnapped || p.place == q.place || !adjacent.count({p.place, q.place})) continue;
+    const auto key = std::make_pair(std::min(p.place, q.place), std::max(p.place, q.place));
+    bool mapped = false;
+    if (node_of_step.count(p.step) && node_of_step.count(q.step)) {
+      const int a = node_of_step[p.step], b = node_of_step[q.step];
+      mapped = a != b && (state.map.HasEdge(a, b) || state.map.HasEdge(b, a));
+    }
+    driven[key] = driven[key] || mapped;
+  }
+  s.adjacencies_driven = static_cast<int>(driven.size());
+  for (const auto& [key, mapped] : driven) s.adjacencies_mapped += mapped ? 1 : 0;
+  s.edge_recall = s.adjacencies_driven ? static_cast<double>(s.adjacencies_mapped) / s.adjacencies_driven : 1.0;
+
+  // Kidnaps: the first correct match after each, and whether a wrong one came first.
+  for (size_t i = 0; i < truth.size(); ++i) {
+    if (!truth[i].kidnapped) continue;
+    KidnapScore k;
+    k.step = truth[i].step;
+    const int until = [&] {
+      for (size_t j = i + 1; j < truth.size(); ++j) {
+        if (truth[j].kidnapped) return truth[j].step;
+      }
+      return std::numeric_limits<int>::max();
+    }();
+    for (const splintr::slam::Event& e : events) {
+      if (e.step < k.step || e.step >= until || !MovesToExistingNode(e.decision)) continue;
+      // Only nodes mapped before the kidnap count: those mapped since are new territory.
+      const StepTruth *q = at(e.step), *c = created_of(e.node);
+      if (!q || !c || nodes[e.node].created_step >= k.step) continue;
+      if (Distance(*q, *c) <= options.tolerance_m) {
+        k.relocalized = true;
+        k.steps_to_relocalize = e.step - k.step;
+        break;
+      }
+      k.wrong_node_first = true;
+    }
+    s.kidnaps.push_back(k);
+  }
   return s;
 }
 
@@ -65,17 +199,43 @@ void Score::ToJson(nlohmann::json* out) const {
   j["places_per_node"] = places_per_node;
   j["max_places_per_node"] = max_places_per_node;
   j["nodes_per_place"] = nodes_per_place;
+  j["queries_with_revisit"] = queries_with_revisit;
+  j["pr_auc"] = pr_auc;
+  j["recall_at_100p"] = recall_at_100p;
+  j["pr_curve"] = nlohmann::json::array();
+  for (const PrPoint& p : pr_curve) j["pr_curve"].push_back({{"threshold", p.threshold}, {"precision", p.precision}, {"recall", p.recall}});
+  j["edges_scored"] = edges_scored;
+  j["edge_precision"] = edge_precision;
+  j["adjacencies_driven"] = adjacencies_driven;
+  j["adjacencies_mapped"] = adjacencies_mapped;
+  j["edge_recall"] = edge_recall;
+  j["kidnaps"] = nlohmann::json::array();
+  for (const KidnapScore& k : kidnaps) {
+    j["kidnaps"].push_back({{"step", k.step}, {"relocalized", k.relocalized}, {"steps_to_relocalize", k.steps_to_relocalize},
+                            {"wrong_node_first", k.wrong_node_first}});
+  }
 }
 
 std::string Score::Summary() const {
-  char buf[512];
+  char buf[1024];
   std::snprintf(buf, sizeof(buf),
                 "steps %d, nodes %d, edges %d\n"
                 "matches %d: %d correct, %zu false -> precision %.3f\n"
-                "places per node %.2f (max %d), nodes per place %.2f\n",
+                "places per node %.2f (max %d), nodes per place %.2f\n"
+                "threshold sweep: R@100P %.3f, PR AUC %.3f over %d queries with a revisit\n"
+                "edge precision %.3f (%d edges), edge recall %.3f (%d of %d driven adjacencies)\n",
                 steps, nodes, edges, matches, correct, false_matches.size(), precision, places_per_node,
-                max_places_per_node, nodes_per_place);
-  return buf;
+                max_places_per_node, nodes_per_place, recall_at_100p, pr_auc, queries_with_revisit, edge_precision,
+                edges_scored, edge_recall, adjacencies_mapped, adjacencies_driven);
+  std::string out = buf;
+  for (const KidnapScore& k : kidnaps) {
+    std::snprintf(buf, sizeof(buf), "kidnap at step %d: %s%s\n", k.step,
+                  k.relocalized ? ("relocalized after " + std::to_string(k.steps_to_relocalize) + " steps").c_str()
+                                : "not relocalized",
+                  k.wrong_node_first ? " (a wrong node first)" : "");
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace testbed

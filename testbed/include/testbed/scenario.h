@@ -18,6 +18,8 @@ namespace testbed {
 struct ScoreOptions {
   double tolerance_m = 1.5;  // a match is correct when the input step's pose and the matched
                              // node's creation pose are this close (ground truth), m, (0, 20]
+  int exclude_recent_steps = 5;  // the threshold sweep leaves out nodes created in the last
+                                 // this many steps (temporal neighbours), [0, 1000]; ours
   void Visit(splintr::OptionsVisitor& v);
   std::string Validate() const;
 };

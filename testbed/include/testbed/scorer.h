@@ -1,8 +1,14 @@
-// Ground-truth scoring of a SPLINTR map (first slice of issue 6): every visit a node
-// absorbed is a match, correct when the visit's ground-truth position is within
-// tolerance_m of the node's creation position; aliasing (places per node) and
-// fragmentation (nodes per place). Precision–recall sweeps, edge precision/recall and the
-// kidnap metrics are still to come.
+// Ground-truth scoring of a SPLINTR map (issue 6):
+// - matches: every visit a node absorbed is a match, correct when the visit's ground-truth
+//   position is within tolerance_m of the node's creation position;
+// - a precision–recall curve from sweeping the threshold over the similarities each event
+//   recorded (VPR-Bench style: each step is a query against the nodes that existed before
+//   it, nodes created in the last exclude_recent_steps steps left out), its AUC and the
+//   recall at 100% precision (R@100P);
+// - map structure: places per node (aliasing), nodes per place (fragmentation), edge
+//   precision (an edge is wrong when its nodes' places are neither equal nor neighbours)
+//   and edge recall (ground-truth adjacencies the robot drove along that the map joined);
+// - kidnaps: relocalized or not, steps until it was, and whether a wrong node came first.
 #pragma once
 
 #include <string>
@@ -29,6 +35,18 @@ struct FalseMatch {
   double distance_m = 0;      // between the step's pose and the node's creation pose
 };
 
+struct PrPoint {
+  double threshold = 0, precision = 1, recall = 0;
+};
+
+struct KidnapScore {
+  int step = 0;                 // the first step after the kidnap
+  bool relocalized = false;     // a later step matched a node mapped before the kidnap,
+                                // within tolerance
+  int steps_to_relocalize = -1; // 0 = the first step after the kidnap matched correctly
+  bool wrong_node_first = false;
+};
+
 struct Score {
   int steps = 0, nodes = 0, edges = 0;
   int matches = 0;            // visits absorbed into existing nodes
@@ -38,10 +56,25 @@ struct Score {
   double places_per_node = 0;     // mean distinct ground-truth places per node (aliasing, the "coil")
   int max_places_per_node = 0;
   double nodes_per_place = 0;     // mean distinct nodes per visited place (fragmentation)
+  // Threshold sweep over the recorded similarities.
+  int queries_with_revisit = 0;   // steps for which an old-enough node lies within tolerance
+  std::vector<PrPoint> pr_curve;  // by decreasing threshold
+  double pr_auc = 0;              // area under the curve (trapezoids over recall)
+  double recall_at_100p = 0;      // best recall with no false prediction (R@100P)
+  // Map edges (self-loops left out).
+  int edges_scored = 0, edges_correct = 0;
+  double edge_precision = 1.0;
+  int adjacencies_driven = 0, adjacencies_mapped = 0;
+  double edge_recall = 1.0;
+  std::vector<KidnapScore> kidnaps;
   void ToJson(nlohmann::json* out) const;
   std::string Summary() const;    // a few human-readable lines
 };
 
-Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTruth>& truth, const ScoreOptions& options);
+// `events` (one per step, as Step returned them) feed the threshold sweep; `place_edges` is
+// the world's ground-truth adjacency (undirected place-id pairs). Either may be empty.
+Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTruth>& truth, const ScoreOptions& options,
+               const std::vector<splintr::slam::Event>& events = {},
+               const std::vector<std::pair<int, int>>& place_edges = {});
 
 }  // namespace testbed
