@@ -23,7 +23,9 @@ void AddRunCommand(CLI::App& app) {
     o.frames = !*no_frames;
     o.progress = ::isatty(2);
     const testbed::RunResult r = testbed::RunScenario(s, o);
-    std::cout << "scenario " << s.name << " (seed " << s.seed << ", world " << s.world << ")\n"
-              << r.score.Summary() << "results in " << *out << " (score.json, map.svg, events.jsonl)\n";
+    std::cout << "scenario " << s.name << " (seed " << s.seed << ", world " << s.world << ")\n" << r.score.Summary();
+    std::cout << "seconds per step:";
+    for (const testbed::StageTiming& t : r.timing) std::printf(" %s %.3f", t.stage.c_str(), t.seconds_per_step);
+    std::cout << "\nresults in " << *out << " (score.json, timing.json, map.svg, events.jsonl)\n";
   });
 }

@@ -1,5 +1,6 @@
 #include "splintr/config.h"
 
+#include <chrono>
 #include <set>
 #include <sstream>
 
@@ -98,11 +99,18 @@ std::string Config::ToYaml() const {
   return out.str();
 }
 
-Fingerprint Config::Extract(const Scene& scene) const {
+Fingerprint Config::Extract(const Scene& scene, std::vector<std::pair<std::string, double>>* timings_ms) const {
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+  auto t = Clock::now();
   const FusedScene fused = Fuse(scene);
+  if (timings_ms) timings_ms->emplace_back("fuse", ms_since(t));
   Fingerprint fp;
   for (const RidgeSlot& s : ridges) {
-    if (s.ridge) fp.ridges.emplace_back(s.name, s.ridge->Extract(fused));
+    if (!s.ridge) continue;
+    t = Clock::now();
+    fp.ridges.emplace_back(s.name, s.ridge->Extract(fused));
+    if (timings_ms) timings_ms->emplace_back(s.name, ms_since(t));
   }
   return fp;
 }

@@ -73,6 +73,19 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
 
   RunResult result;
   std::vector<splintr::slam::Event> events;
+  // Stage timings, summed over the steps (ms), in first-seen order.
+  std::vector<std::pair<std::string, double>> stage_ms;
+  auto add_ms = [&stage_ms](const std::string& stage, double ms) {
+    for (auto& [name, total] : stage_ms) {
+      if (name == stage) {
+        total += ms;
+        return;
+      }
+    }
+    stage_ms.emplace_back(stage, ms);
+  };
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   std::vector<cv::Mat> lo(4), hi(4);
   StepTruth current;
   int stop = -1;
@@ -98,7 +111,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
     if (std::find(wanted.begin(), wanted.end(), v) != wanted.end()) {
       const glm::mat4 X_WR = r.X_WR();
       const uint64_t seed = static_cast<uint64_t>(s.seed) * 1000003ull + static_cast<uint64_t>(stop) * 4 + v;
+      const auto t_render = Clock::now();
       sim::Views views = renderer.Capture(sim::WebcamPose(mount, X_WR), sim::DepthCameraPose(mount, X_WR), {}, seed);
+      add_ms("render", ms_since(t_render));
       lo[v] = views.rgb;
       hi[v] = views.rgb_hi;
     }
@@ -116,9 +131,13 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
         if (k == 0) thumb = name;
       }
     }
-    const splintr::Fingerprint fp = s.splintr.core.Extract(scene);
+    std::vector<std::pair<std::string, double>> ridge_ms;
+    const splintr::Fingerprint fp = s.splintr.core.Extract(scene, &ridge_ms);
+    for (const auto& [stage, ms] : ridge_ms) add_ms(stage, ms);
+    const auto t_slam = Clock::now();
     const splintr::slam::Event e = splintr::slam::Step(s.splintr.slam, similarity, &state, fp, thumb);
     store.Commit(state, e);
+    add_ms("slam", ms_since(t_slam));
     events.push_back(e);
     current.step = step;
     result.truth.push_back(current);
@@ -148,6 +167,13 @@ RunResult RunScenario(const Scenario& s, const RunOptions& o) {
   nlohmann::json j;
   result.score.ToJson(&j);
   splintr::WriteFileAtomic((out / "score.json").string(), j.dump(2) + "\n");
+  nlohmann::json timing = nlohmann::json::object();
+  const double steps = std::max<size_t>(1, result.truth.size());
+  for (const auto& [stage, ms] : stage_ms) {
+    result.timing.push_back({stage, ms / 1000.0 / steps});
+    timing[stage] = ms / 1000.0 / steps;
+  }
+  splintr::WriteFileAtomic((out / "timing.json").string(), nlohmann::json{{"seconds_per_step", timing}}.dump(2) + "\n");
   return result;
 }
 

@@ -59,8 +59,9 @@ class Config {
   // Fully expanded YAML with comments.
   std::string ToYaml() const;
 
-  // Extracts every enabled ridge of a scene (fused first, thesis §4.2.1).
-  Fingerprint Extract(const Scene& scene) const;
+  // Extracts every enabled ridge of a scene (fused first, thesis §4.2.1). When `timings_ms`
+  // is given it receives the wall-clock milliseconds of fusing ("fuse") and of each ridge.
+  Fingerprint Extract(const Scene& scene, std::vector<std::pair<std::string, double>>* timings_ms = nullptr) const;
 };
 
 // Parses a YAML file; throws InputError naming the file and line on a syntax error.

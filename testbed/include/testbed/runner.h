@@ -18,9 +18,17 @@ struct RunOptions {
   bool progress = false;      // a progress line per step on stderr
 };
 
+// Mean wall-clock seconds per step of each stage ("render", "fuse", each ridge, "slam").
+// Kept out of score.json (timings differ from run to run; the score does not): timing.json.
+struct StageTiming {
+  std::string stage;
+  double seconds_per_step = 0;
+};
+
 struct RunResult {
   Score score;
   std::vector<StepTruth> truth;
+  std::vector<StageTiming> timing;
 };
 
 // Runs the scenario. Throws splintr::InputError on bad input (world, route, options).
