@@ -33,8 +33,8 @@ std::string Scalar(const YAML::Node& node) {
 // Loads YAML keys into the visited members, remembering which keys it knew.
 class YamlApplier : public OptionsVisitor {
  public:
-  YamlApplier(const YAML::Node& node, std::string file, std::string prefix)
-      : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {}
+  YamlApplier(const YAML::Node& node, std::string file, std::string prefix, const std::vector<std::string>& other_keys)
+      : node_(node), file_(std::move(file)), prefix_(std::move(prefix)), known_(other_keys.begin(), other_keys.end()) {}
 
   void Field(const char* key, double* value, const char*) override {
     if (const YAML::Node n = Get(key)) {
@@ -171,14 +171,14 @@ class YamlDumper : public OptionsVisitor {
 }  // namespace internal
 
 void ApplyYaml(const YAML::Node& node, const std::string& file, const std::string& prefix,
-               const VisitFn& visit) {
+               const VisitFn& visit, const std::vector<std::string>& other_keys) {
   if (node && !node.IsNull() && !node.IsMap()) {
     throw InputError(internal::Where(file, node), prefix, internal::Scalar(node),
                      "expected a mapping");
   }
   // A missing key arrives as an undefined ("zombie") node: treat it as an empty mapping.
   const YAML::Node defined = node ? node : YAML::Node();
-  internal::YamlApplier applier(defined, file, prefix);
+  internal::YamlApplier applier(defined, file, prefix, other_keys);
   visit(applier);
   applier.CheckUnknown();
 }

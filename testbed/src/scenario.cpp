@@ -1,6 +1,5 @@
 #include "testbed/scenario.h"
 
-#include <algorithm>
 #include <filesystem>
 
 #include <yaml-cpp/yaml.h>
@@ -62,23 +61,6 @@ std::string Scenario::ToYaml() const {
   return body + "splintr:  # SPLINTR core and SLAM options (see splintr config --dump)\n" + nested;
 }
 
-namespace {
-
-// The keys a Visit declares (to check a mapping's keys against them with line numbers).
-class KeyCollector : public splintr::OptionsVisitor {
- public:
-  void Field(const char* k, double*, const char*) override { keys.push_back(k); }
-  void Field(const char* k, int*, const char*) override { keys.push_back(k); }
-  void Field(const char* k, bool*, const char*) override { keys.push_back(k); }
-  void Field(const char* k, std::string*, const char*) override { keys.push_back(k); }
-  void Field(const char* k, std::vector<std::string>*, const char*) override { keys.push_back(k); }
-  void Field(const char* k, splintr::NamedPaths*, const char*) override { keys.push_back(k); }
-  void Section(const char* k, const char*, const splintr::VisitFn&) override { keys.push_back(k); }
-  std::vector<std::string> keys;
-};
-
-}  // namespace
-
 Scenario LoadScenario(const std::string& path) {
   const YAML::Node root = splintr::ReadYamlFile(path);
   if (!root.IsMap()) throw splintr::InputError(path, "", "", "a scenario is a YAML mapping");
@@ -86,18 +68,7 @@ Scenario LoadScenario(const std::string& path) {
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
   // Every key but `splintr` is a scenario member; `splintr` is the core's configuration.
-  KeyCollector known;
-  s.Visit(known);
-  known.keys.push_back("splintr");
-  YAML::Node scalars(YAML::NodeType::Map);
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(known.keys.begin(), known.keys.end(), key) == known.keys.end()) {
-      throw splintr::InputError(path + ":" + std::to_string(kv.first.Mark().line + 1), key, "", "unknown key");
-    }
-    if (key != "splintr") scalars[key] = kv.second;
-  }
-  splintr::ApplyYaml(scalars, path, "", [&s](splintr::OptionsVisitor& v) { s.Visit(v); });
+  splintr::ApplyYaml(root, path, "", [&s](splintr::OptionsVisitor& v) { s.Visit(v); }, {"splintr"});
   splintr::ThrowIfInvalid(s.Validate(), path, "");
   s.splintr = splintr::slam::SlamConfig::FromYaml(root["splintr"] ? root["splintr"] : YAML::Node(), path);
   // Paths relative to the scenario file.

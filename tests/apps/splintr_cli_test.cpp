@@ -164,12 +164,7 @@ TEST_CASE("Bad input: one line naming the file or value, exit code 2") {
   }
 }
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using splintr::testing::Slurp;
 
 // Six distinct places, then the first two revisited: a steps file of `lines` lines.
 std::string WriteSequence(const splintr::testing::TempDir& dir, int lines) {

@@ -15,12 +15,7 @@
 namespace testbed {
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using splintr::testing::Slurp;
 
 std::string ShortScenario(const splintr::testing::TempDir& dir) {
   return dir.Write("short.yaml", std::string("seed: 2\nworld: boyd_floor1\nroute: ") + SPLINTR_SOURCE_DIR +

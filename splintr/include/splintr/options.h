@@ -35,8 +35,9 @@ using VisitFn = std::function<void(OptionsVisitor&)>;
 // Applies the keys of `node` (a YAML mapping, may be null) to the members `visit` describes.
 // Throws InputError naming `file`, the line, the dotted key and the value on an unknown key
 // or a wrong type. `prefix` is prepended to keys in messages ("ridges.keypoint").
+// `other_keys` are accepted unvisited: sections the caller parses itself.
 void ApplyYaml(const YAML::Node& node, const std::string& file, const std::string& prefix,
-               const VisitFn& visit);
+               const VisitFn& visit, const std::vector<std::string>& other_keys = {});
 
 // Fully expanded YAML text of the members `visit` describes, each with its comment.
 std::string DumpYaml(const VisitFn& visit, int indent = 0);
