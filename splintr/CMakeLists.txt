@@ -26,3 +26,4 @@ add_subdirectory(synthetic)
 # The text recognition pipeline (thesis 3.4) adds its sources and Tesseract here.
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/text/sources.cmake OPTIONAL)
 add_subdirectory(slam)
+add_subdirectory(cascade)
