@@ -17,6 +17,7 @@
 #include "splintr/io.h"
 #include "splintr/scene.h"
 #include "splintr/slam/slam_config.h"
+#include "cmd_cascade.h"
 #include "cmd_slam.h"
 
 namespace {
@@ -131,6 +132,9 @@ int Run(int argc, char** argv) {
   slm->add_flag("--localize", slam_args.localize, "open --map read-only and localize in it; the map is not changed");
   slam_cfg.Add(slm, true);
 
+  // splintr train-cascade, splintr eval-cascade
+  splintr::cli::CascadeCommands cascade_cmds(&app);
+
   // splintr config
   CLI::App* cfg = app.add_subcommand("config", "show the configuration");
   bool dump = false;
@@ -199,6 +203,7 @@ int Run(int argc, char** argv) {
     slam_args.config_file = slam_cfg.config_path;
     return splintr::cli::RunSlam(slam_args, slam_cfg.Root());
   }
+  if (cascade_cmds.Parsed()) return cascade_cmds.Run();
   return 2;
 }
 
