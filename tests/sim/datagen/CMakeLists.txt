@@ -1,0 +1,15 @@
+splintr_add_test(test_sim_datagen_cascade_data integration
+  SOURCES test_cascade_data.cpp
+  LIBS sim_datagen sim_render splintr_cascade nlohmann_json::nlohmann_json)
+# The CLI maps bad input to exit code 2 (unknown world, unknown object, bad --window).
+if(TARGET splintr-sim)
+  foreach(bad "--world no_such_world --object logo"
+              "--world boyd_floor1 --object no_such_prop"
+              "--world boyd_floor1 --object logo --window 24by24"
+              "--world boyd_floor1 --object logo --positives 0")
+    string(MAKE_C_IDENTIFIER "${bad}" id)
+    add_test(NAME test_sim_datagen_cli_exit2_${id}
+      COMMAND sh -c "\"$<TARGET_FILE:splintr-sim>\" cascade-data ${bad} --out \"${CMAKE_CURRENT_BINARY_DIR}/cli_bad\"; test $? -eq 2")
+    set_tests_properties(test_sim_datagen_cli_exit2_${id} PROPERTIES LABELS integration TIMEOUT 120)
+  endforeach()
+endif()
