@@ -195,58 +195,92 @@ MotionResult CaptureRoutine(CreateSim& robot, const CaptureOptions& c, const Mot
 // ---------------------------------------------------------------------------------------
 // Routes.
 
+RouteDriver::RouteDriver(CreateSim& robot, const Route& route, const MotionOptions& motion)
+    : robot_(robot), route_(route), motion_(motion), t0_(robot.Time()) {}
+
+void RouteDriver::Kidnap(const Pose2& pose_W) {
+  pending_kidnap_ = true;
+  kidnap_pose_ = pose_W;
+}
+
+void RouteDriver::DoKidnap(const Pose2& pose_W) {
+  // Re-base from the known kidnap pose (the experimenter knows where the robot was put; the
+  // robot's odometry is not corrected).
+  X_WO_ = Compose(pose_W, Inverse(robot_.OdometryPose()));
+  robot_.Teleport(pose_W);
+  robot_.Run(motion_.settle_s);
+}
+
+bool RouteDriver::Next(RouteEvent* event) {
+  constexpr double kArrive = 0.05;   // m: a waypoint this close (by odometry) is reached
+  constexpr double kTurnMin = 0.01;  // rad: smaller heading errors are not turned
+  auto emit = [&](int item, bool kidnapped, MotionStatus leg) {
+    *event = RouteEvent{result_.stops, item, kidnapped, leg};
+    ++result_.stops;
+    result_.seconds = robot_.Time() - t0_;
+    return true;
+  };
+  if (!started_) {
+    started_ = true;
+    return emit(-1, false, MotionStatus::kDone);
+  }
+  if (pending_kidnap_) {
+    pending_kidnap_ = false;
+    DoKidnap(kidnap_pose_);
+    return emit(static_cast<int>(item_) - 1, true, MotionStatus::kDone);
+  }
+  const int max_stops = static_cast<int>(std::ceil(100.0 / route_.step_m)) + 3;
+  while (item_ < route_.items.size()) {
+    const RouteItem& item = route_.items[item_];
+    const int index = static_cast<int>(item_);
+    // Kidnap: teleport and capture where the robot now is.
+    if (item.kind == RouteItem::Kind::kKidnap) {
+      DoKidnap(item.pose);
+      ++item_;
+      leg_stops_ = 0;
+      return emit(index, true, MotionStatus::kDone);
+    }
+    // Waypoint: turn toward it, move at most step_m, stop; repeat until there.
+    const Pose2 p = Compose(X_WO_, robot_.OdometryPose());
+    const double dx = item.pose.x - p.x, dy = item.pose.y - p.y;
+    const double dist = std::hypot(dx, dy);
+    if (dist < kArrive || leg_stops_ >= max_stops) {
+      ++item_;
+      leg_stops_ = 0;
+      continue;
+    }
+    const double turn = WrapAngle(std::atan2(dy, dx) - p.yaw);
+    if (std::abs(turn) > kTurnMin) RotateAngle(robot_, turn, motion_);
+    const MotionResult m = MoveDistance(robot_, std::min(route_.step_m, dist), motion_);
+    ++leg_stops_;
+    if (m.status != MotionStatus::kDone) {
+      // A blocked leg backs off 0.1 m, stops there and goes on to the next item.
+      ++result_.blocked_legs;
+      MotionOptions back = motion_;
+      back.stop_on_bump = false;
+      MoveDistance(robot_, -0.1, back);
+      ++item_;
+      leg_stops_ = 0;
+    }
+    return emit(index, false, m.status);
+  }
+  result_.seconds = robot_.Time() - t0_;
+  return false;
+}
+
 RouteResult RunRoute(CreateSim& robot, const Route& route, const MotionOptions& o,
                      const CaptureOptions& capture, const OnStop& on_stop,
                      const TakeView& take_view) {
-  constexpr double kArrive = 0.05;   // m: a waypoint this close (by odometry) is reached
-  constexpr double kTurnMin = 0.01;  // rad: smaller heading errors are not turned
   CaptureOptions at_stop = capture;
   at_stop.advance_m = 0.0;           // the route moves the robot on
-  RouteResult result;
   const double t0 = robot.Time();
-  auto stop_here = [&](int item, bool kidnapped, MotionStatus leg) {
-    if (on_stop) on_stop(RouteEvent{result.stops, item, kidnapped, leg});
+  RouteDriver driver(robot, route, o);
+  RouteEvent e;
+  while (driver.Next(&e)) {
+    if (on_stop) on_stop(e);
     CaptureRoutine(robot, at_stop, o, take_view);
-    ++result.stops;
-  };
-
-  // X_WO: where the route believes the odometry frame lies. Identity until a kidnap, then
-  // re-based from the known kidnap pose (the experimenter knows where the robot was put;
-  // the robot's odometry is not corrected).
-  Pose2 X_WO{0.0, 0.0, 0.0};
-
-  stop_here(-1, false, MotionStatus::kDone);
-  for (size_t i = 0; i < route.items.size(); ++i) {
-    const RouteItem& item = route.items[i];
-    // Kidnap: teleport and capture where the robot now is.
-    if (item.kind == RouteItem::Kind::kKidnap) {
-      X_WO = Compose(item.pose, Inverse(robot.OdometryPose()));
-      robot.Teleport(item.pose);
-      robot.Run(o.settle_s);
-      stop_here(static_cast<int>(i), true, MotionStatus::kDone);
-      continue;
-    }
-    // Waypoint: turn toward it, move at most step_m, capture; repeat until there.
-    const int max_stops = static_cast<int>(std::ceil(100.0 / route.step_m)) + 3;
-    for (int n = 0; n < max_stops; ++n) {
-      const Pose2 p = Compose(X_WO, robot.OdometryPose());
-      const double dx = item.pose.x - p.x, dy = item.pose.y - p.y;
-      const double dist = std::hypot(dx, dy);
-      if (dist < kArrive) break;
-      const double turn = WrapAngle(std::atan2(dy, dx) - p.yaw);
-      if (std::abs(turn) > kTurnMin) RotateAngle(robot, turn, o);
-      const MotionResult m = MoveDistance(robot, std::min(route.step_m, dist), o);
-      if (m.status != MotionStatus::kDone) {
-        ++result.blocked_legs;
-        MotionOptions back = o;
-        back.stop_on_bump = false;
-        MoveDistance(robot, -0.1, back);
-        stop_here(static_cast<int>(i), false, m.status);
-        break;
-      }
-      stop_here(static_cast<int>(i), false, m.status);
-    }
   }
+  RouteResult result = driver.result();
   result.seconds = robot.Time() - t0;
   return result;
 }

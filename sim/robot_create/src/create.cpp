@@ -281,10 +281,25 @@ struct CreateSim::Impl {
 
   // Builds the static triangle mesh body.
   void BuildStatics(const CollisionTriangles& statics) {
+    // Checked before anything changes, so a bad replacement leaves the old world intact.
     if (statics.indices.empty() || statics.indices.size() % 3 != 0)
       throw std::invalid_argument("CreateSim: static collision has " +
                                   std::to_string(statics.indices.size()) +
                                   " indices (need a positive multiple of 3)");
+    for (uint32_t i : statics.indices) {
+      if (i >= statics.vertices_W.size())
+        throw std::invalid_argument("CreateSim: static collision index " + std::to_string(i) +
+                                    " >= vertex count " +
+                                    std::to_string(statics.vertices_W.size()));
+    }
+    if (static_body) {  // replacing: the old body leaves the world first
+      world->removeRigidBody(static_body.get());
+      static_body.reset();
+      static_shape.reset();
+      mesh.reset();
+    }
+    vertices.clear();
+    indices.clear();
     vertices.reserve(statics.vertices_W.size() * 3);
     for (const glm::vec3& p : statics.vertices_W) {
       vertices.push_back(p.x);
@@ -292,13 +307,7 @@ struct CreateSim::Impl {
       vertices.push_back(p.z);
     }
     indices.reserve(statics.indices.size());
-    for (uint32_t i : statics.indices) {
-      if (i >= statics.vertices_W.size())
-        throw std::invalid_argument("CreateSim: static collision index " + std::to_string(i) +
-                                    " >= vertex count " +
-                                    std::to_string(statics.vertices_W.size()));
-      indices.push_back(static_cast<int>(i));
-    }
+    for (uint32_t i : statics.indices) indices.push_back(static_cast<int>(i));
     mesh = std::make_unique<btTriangleIndexVertexArray>(
         static_cast<int>(indices.size() / 3), indices.data(), 3 * static_cast<int>(sizeof(int)),
         static_cast<int>(statics.vertices_W.size()), vertices.data(),
@@ -498,6 +507,15 @@ CreateSim::CreateSim(const CollisionTriangles& statics, const CreateOptions& opt
 }
 
 CreateSim::~CreateSim() = default;
+
+void CreateSim::SetStatics(const CollisionTriangles& statics) {
+  Impl& s = *impl_;
+  s.BuildStatics(statics);
+  // Contacts cached against the old mesh are stale.
+  s.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(s.robot->getBroadphaseHandle(),
+                                                                          s.dispatcher.get());
+  s.bump = BumpState{};  // a reading of the old world
+}
 
 void CreateSim::DriveWheels(double left, double right) {
   // Scale both wheels together to the cap so the commanded curvature is kept.

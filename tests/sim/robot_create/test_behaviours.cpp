@@ -92,6 +92,52 @@ waypoints:
   CHECK(robot.TruePose_W().x < kWallX - robot.options().body_radius_m);
 }
 
+TEST_CASE("a route driver's injected kidnap stops at the kidnap pose and the route goes on",
+          "[integration]") {
+  const Route route = ParseRoute(R"(
+start: {x: -4.0, y: 0.0, yaw: 0.0}
+step_m: 1.0
+waypoints:
+  - {x: -1.0, y: 0.0}
+)", "inline.yaml");
+  CreateSim robot(test::Floor(), CreateOptions{}, OdometryOptions{}, route.start, 1);
+  RouteDriver driver(robot, route, MotionOptions{});
+  RouteEvent e;
+  std::vector<RouteEvent> stops;
+  std::vector<Pose2> at;
+  while (driver.Next(&e)) {
+    stops.push_back(e);
+    at.push_back(robot.TruePose_W());
+    if (stops.size() == 2) driver.Kidnap(Pose2{2.0, 1.0, kPi / 2});
+  }
+  // Start, -3 m, the kidnap at (2, 1), then the leg resumes toward x = -1 from the kidnap
+  // pose: the re-based navigation reaches the waypoint in whole steps plus a remainder.
+  REQUIRE(stops.size() >= 4);
+  CHECK_FALSE(stops[1].kidnapped);
+  CHECK(stops[2].kidnapped);
+  CHECK(at[2].x == Approx(2.0).margin(1e-3));
+  CHECK(at[2].y == Approx(1.0).margin(1e-3));
+  CHECK(at.back().x == Approx(-1.0).margin(2 * kMoveTolerance));
+  CHECK(at.back().y == Approx(0.0).margin(2 * kMoveTolerance));
+  CHECK(driver.result().stops == static_cast<int>(stops.size()));
+}
+
+TEST_CASE("a wall put into the world with SetStatics stops the robot", "[integration]") {
+  constexpr float kWallX = 1.5f;
+  CreateSim robot(test::Floor(), CreateOptions{}, OdometryOptions{}, Pose2{0, 0, 0}, 1);
+  MoveDistance(robot, 0.5, MotionOptions{});
+  const double before = robot.TruePose_W().x;
+  robot.SetStatics(test::FloorAndWall(kWallX));
+  const MotionResult m = MoveDistance(robot, 2.0, MotionOptions{});
+  CHECK(before == Approx(0.5).margin(kMoveTolerance));
+  CHECK(m.status == MotionStatus::kBumped);
+  CHECK(robot.TruePose_W().x < kWallX - robot.options().body_radius_m + 0.01);
+  // And taken away again, the way is free.
+  robot.SetStatics(test::Floor());
+  CHECK(MoveDistance(robot, 2.0, MotionOptions{}).status == MotionStatus::kDone);
+  CHECK(robot.TruePose_W().x > kWallX + 0.3);
+}
+
 // A synthetic 64x48 Kinect image of the wall plane x = wall_x seen from the robot's true pose
 // (level camera 5 cm forward of the centre); floor and out-of-range pixels read 0.
 cv::Mat WallDepth(const Pose2& p, double wall_x, const ExploreOptions& o) {

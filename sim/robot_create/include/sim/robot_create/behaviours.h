@@ -88,6 +88,33 @@ RouteResult RunRoute(CreateSim& robot, const Route& route, const MotionOptions& 
                      const CaptureOptions& capture, const OnStop& on_stop,
                      const TakeView& take_view);
 
+// The same route, one stop at a time (RunRoute is a loop over it): Next() drives to the next
+// capture stop and describes it; the caller captures there (CaptureRoutine with advance_m 0).
+// Kidnap() is a scenario event: the next stop is at `pose_W` (teleported, navigation
+// re-based as for a route kidnap item), after which the route goes on where it was.
+// The robot and route must outlive the driver.
+class RouteDriver {
+ public:
+  RouteDriver(CreateSim& robot, const Route& route, const MotionOptions& motion);
+  bool Next(RouteEvent* event);        // false: the route is done
+  void Kidnap(const Pose2& pose_W);
+  const RouteResult& result() const { return result_; }
+
+ private:
+  void DoKidnap(const Pose2& pose_W);
+  CreateSim& robot_;
+  const Route& route_;
+  MotionOptions motion_;
+  double t0_ = 0;
+  Pose2 X_WO_{0.0, 0.0, 0.0};          // where the route believes the odometry frame lies
+  bool started_ = false;
+  size_t item_ = 0;                    // route item being driven
+  int leg_stops_ = 0;                  // stops made on it
+  bool pending_kidnap_ = false;
+  Pose2 kidnap_pose_;
+  RouteResult result_;
+};
+
 // One control tick of exploration from a depth image (Kinect at the robot's D mount);
 // `previous` is the command of the last tick (nullptr on the first).
 ExploreCommand ExploreStep(CreateSim& robot, const cv::Mat& depth_mm,

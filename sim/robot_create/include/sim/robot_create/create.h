@@ -176,6 +176,9 @@ class CreateSim {
 
   // Kidnap: teleports the robot (at rest) to `pose_W`. Odometry is not told.
   void Teleport(const Pose2& pose_W);
+  // Replaces the static world (a door opened or closed, a prop moved). Same checks as the
+  // constructor; the robot keeps its pose and velocity.
+  void SetStatics(const CollisionTriangles& statics);
 
   int64_t PhysicsSteps() const;             // Bullet steps taken so far
   const CreateOptions& options() const;
