@@ -1,6 +1,7 @@
 #include "splintr/config.h"
 
 #include <chrono>
+#include <future>
 #include <set>
 #include <sstream>
 
@@ -105,12 +106,33 @@ Fingerprint Config::Extract(const Scene& scene, std::vector<std::pair<std::strin
   auto t = Clock::now();
   const FusedScene fused = Fuse(scene);
   if (timings_ms) timings_ms->emplace_back("fuse", ms_since(t));
-  Fingerprint fp;
+  // The ridges are independent: each runs in its own task and its result goes to its own
+  // slot, so the fingerprint does not depend on scheduling. (Shared intermediate results,
+  // e.g. SIFT for the keypoint and object ridges, are computed once through the scene cache.)
+  std::vector<const RidgeSlot*> active;
   for (const RidgeSlot& s : ridges) {
-    if (!s.ridge) continue;
-    t = Clock::now();
-    fp.ridges.emplace_back(s.name, s.ridge->Extract(fused));
-    if (timings_ms) timings_ms->emplace_back(s.name, ms_since(t));
+    if (s.ridge) active.push_back(&s);
+  }
+  std::vector<std::shared_ptr<const RidgeData>> data(active.size());
+  std::vector<double> ms(active.size(), 0.0);
+  std::vector<std::future<void>> tasks;
+  for (size_t i = 0; i < active.size(); ++i) {
+    auto run = [&, i] {
+      const auto start = Clock::now();
+      data[i] = active[i]->ridge->Extract(fused);
+      ms[i] = ms_since(start);
+    };
+    if (i + 1 == active.size()) {
+      run();  // the last on this thread
+    } else {
+      tasks.push_back(std::async(std::launch::async, run));
+    }
+  }
+  for (std::future<void>& f : tasks) f.get();  // rethrows a ridge's exception
+  Fingerprint fp;
+  for (size_t i = 0; i < active.size(); ++i) {
+    fp.ridges.emplace_back(active[i]->name, data[i]);
+    if (timings_ms) timings_ms->emplace_back(active[i]->name, ms[i]);
   }
   return fp;
 }

@@ -11,10 +11,17 @@ namespace splintr {
 
 std::shared_ptr<const void> SceneCache::GetOrCompute(const std::string& key,
                                                      const std::function<std::shared_ptr<const void>()>& make) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  auto it = values_.find(key);
-  if (it == values_.end()) it = values_.emplace(key, make()).first;
-  return it->second;
+  std::shared_ptr<Entry> entry;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::shared_ptr<Entry>& slot = values_[key];
+    if (!slot) slot = std::make_shared<Entry>();
+    entry = slot;
+  }
+  // Outside the map's lock: other keys go on while this one is computed. A throwing `make`
+  // leaves the entry unset for the next caller.
+  std::call_once(entry->once, [&] { entry->value = make(); });
+  return entry->value;
 }
 
 cv::Mat ToBgr8(const cv::Mat& image, const std::string& what) {

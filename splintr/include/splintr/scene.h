@@ -28,13 +28,18 @@ struct Scene {
 // features of the keypoint and object ridges). Thread-safe.
 class SceneCache {
  public:
-  // The value stored under `key`, computed by `make` on first use.
+  // The value stored under `key`, computed by `make` on first use. Thread-safe; ridges
+  // extracting in parallel wait only for the key they need (each key computed once).
   std::shared_ptr<const void> GetOrCompute(const std::string& key,
                                            const std::function<std::shared_ptr<const void>()>& make);
 
  private:
+  struct Entry {
+    std::once_flag once;
+    std::shared_ptr<const void> value;
+  };
   std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const void>> values_;
+  std::map<std::string, std::shared_ptr<Entry>> values_;
 };
 
 // The views fused side by side (thesis §4.2.1, Fig. 4.7c), as the ridges consume them.
