@@ -62,6 +62,13 @@ const char* DecisionName(Decision d) {
   return "?";
 }
 
+std::optional<Decision> DecisionFromName(const std::string& name) {
+  for (int d = static_cast<int>(Decision::kFirstNode); d <= static_cast<int>(Decision::kUnknownPlace); ++d) {
+    if (name == DecisionName(static_cast<Decision>(d))) return static_cast<Decision>(d);
+  }
+  return std::nullopt;
+}
+
 bool Belief::operator==(const Belief& o) const {
   if (accumulated.size() != o.accumulated.size()) return false;
   for (size_t i = 0; i < accumulated.size(); ++i) {

@@ -118,6 +118,8 @@ MapStore::MapStore(const std::string& path, Mode mode, const Config& config) : p
         "CREATE TABLE state(id INTEGER PRIMARY KEY CHECK(id = 0), json TEXT NOT NULL);"
         "CREATE TABLE pending(idx INTEGER PRIMARY KEY, step INTEGER NOT NULL, thumbnail TEXT NOT NULL, data BLOB NOT NULL);"
         "CREATE TABLE events(step INTEGER PRIMARY KEY, json TEXT NOT NULL);"
+        "CREATE TABLE attachments(step INTEGER NOT NULL, key TEXT NOT NULL, data BLOB NOT NULL,"
+        "  PRIMARY KEY(step, key));"
         "COMMIT;");
     SetMeta("format", kFormat);
     SetMeta("version", std::to_string(kMapStoreVersion));
@@ -220,10 +222,17 @@ SlamState MapStore::Load() {
   return state;
 }
 
-void MapStore::Commit(const SlamState& state, const Event& event) {
+void MapStore::Commit(const SlamState& state, const Event& event, const Attachments& attachments) {
   if (mode_ == Mode::kReadOnly) Fail("map is open read-only");
   Exec("BEGIN IMMEDIATE");
   try {
+    if (!attachments.empty()) {
+      // Maps written before attachments existed gain the table on their first attached step.
+      Exec("CREATE TABLE IF NOT EXISTS attachments(step INTEGER NOT NULL, key TEXT NOT NULL, data BLOB NOT NULL,"
+           "  PRIMARY KEY(step, key))");
+      Stmt att(db_, "INSERT OR REPLACE INTO attachments(step, key, data) VALUES(?, ?, ?)", path_);
+      for (const auto& [key, data] : attachments) att.Int(1, event.step).Text(2, key).Blob(3, data).Run(path_);
+    }
     const SlamMap& map = state.map;
     // New nodes, and fingerprint sets that changed.
     Stmt node(db_, "INSERT INTO nodes(id, created_step, thumbnail) VALUES(?, ?, ?)", path_);
@@ -280,6 +289,17 @@ std::vector<std::string> MapStore::EventLines() {
   std::vector<std::string> out;
   Stmt s(db_, "SELECT json FROM events ORDER BY step", path_);
   while (s.Row(path_)) out.push_back(s.ColText(0));
+  return out;
+}
+
+std::vector<std::pair<int, std::string>> MapStore::Attached(const std::string& key) {
+  std::vector<std::pair<int, std::string>> out;
+  Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='attachments'", path_);
+  t.Row(path_);
+  if (t.ColInt(0) == 0) return out;
+  Stmt s(db_, "SELECT step, data FROM attachments WHERE key = ? ORDER BY step", path_);
+  s.Text(1, key);
+  while (s.Row(path_)) out.emplace_back(static_cast<int>(s.ColInt(0)), s.ColBlob(1));
   return out;
 }
 

@@ -60,6 +60,7 @@ enum class Decision {
   kUnknownPlace,    // localize_only: the input matches nothing (no node is added)
 };
 const char* DecisionName(Decision d);
+std::optional<Decision> DecisionFromName(const std::string& name);  // nullopt: unknown
 
 // The similarity of the input to one map node.
 struct NodeScore {

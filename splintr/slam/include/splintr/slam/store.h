@@ -31,8 +31,13 @@ class MapStore {
 
   // The stored map and belief (empty for a new map).
   SlamState Load();
-  // Persists everything the step changed, with its event, in one transaction.
-  void Commit(const SlamState& state, const Event& event);
+  // Per-step data of the caller (e.g. the testbed's input fingerprint and ground truth),
+  // committed in the same transaction as the step: key -> bytes.
+  using Attachments = std::vector<std::pair<std::string, std::string>>;
+  // Persists everything the step changed, with its event and attachments, in one transaction.
+  void Commit(const SlamState& state, const Event& event, const Attachments& attachments = {});
+  // Every step's attachment under `key`, in step order: (step, bytes).
+  std::vector<std::pair<int, std::string>> Attached(const std::string& key);
   // Stored events as JSON lines, in step order.
   std::vector<std::string> EventLines();
   int StepCount();  // events stored
