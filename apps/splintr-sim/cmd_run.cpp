@@ -1,5 +1,7 @@
-// `splintr-sim run SCENARIO --out DIR`: simulate, render and fingerprint each step, step the
-// SLAM engine, and score the map against the world's ground truth.
+// `splintr-sim run SCENARIO --out DIR [--set key=value]... [--resume]`: simulate, render and
+// fingerprint each step, step the SLAM engine, run the baselines on the same steps, score the
+// maps against the world's ground truth, write report.html, and exit 1 when an expectation
+// of the scenario fails (2 on bad input).
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,23 +11,62 @@
 #include "testbed/runner.h"
 
 void AddRunCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "run a scenario: simulator -> SPLINTR -> map -> score");
+  auto* cmd = app.add_subcommand("run", "run a scenario: simulator -> SPLINTR -> map -> score -> report");
   auto scenario = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
   auto no_frames = std::make_shared<bool>(false);
+  auto resume = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  auto every = std::make_shared<int>(10);
   cmd->add_option("scenario", *scenario, "scenario YAML (scenarios/*.yaml)")->required();
   cmd->add_option("--out", *out, "output directory")->required();
+  cmd->add_option("--set", *sets, "override a scenario key, e.g. --set seed=4 --set splintr.compare.threshold=0.6");
   cmd->add_flag("--no-frames", *no_frames, "do not write each step's views into OUT/frames/");
-  cmd->callback([scenario, out, no_frames] {
-    const testbed::Scenario s = testbed::LoadScenario(*scenario);
+  cmd->add_flag("--resume", *resume, "continue the killed or finished run in OUT where its map.db stopped");
+  cmd->add_flag("--quiet", *quiet, "no progress on stderr");
+  cmd->add_option("--progress-every", *every, "without a terminal: a progress line every N steps")
+      ->check(CLI::Range(1, 100000));
+  cmd->callback([=] {
+    const testbed::Scenario s = testbed::LoadScenario(*scenario, *sets);
     testbed::RunOptions o;
     o.out_dir = *out;
     o.frames = !*no_frames;
-    o.progress = ::isatty(2);
+    o.resume = *resume;
+    o.progress = *quiet ? testbed::RunOptions::Progress::kNone
+                 : ::isatty(2) ? testbed::RunOptions::Progress::kBar
+                               : testbed::RunOptions::Progress::kLines;
+    o.progress_every = *every;
     const testbed::RunResult r = testbed::RunScenario(s, o);
-    std::cout << "scenario " << s.name << " (seed " << s.seed << ", world " << s.world << ")\n" << r.score.Summary();
-    std::cout << "seconds per step:";
+    std::printf("scenario %s (seed %d, world %s): %d steps in %.0f s", s.name.c_str(), s.seed, s.world.c_str(),
+                r.score.steps, r.wall_seconds);
+    if (r.resumed_steps > 0) std::printf(" (%d resumed)", r.resumed_steps);
+    std::printf("\n%s", r.score.Summary().c_str());
+    if (!r.baselines.empty()) {
+      std::printf("\n%-16s %7s %7s %7s %9s %9s %6s\n", "method", "R@100P", "PR-AUC", "prec", "edge-prec", "places/n",
+                  "nodes");
+      auto row = [](const std::string& name, const testbed::Score& sc) {
+        std::printf("%-16s %7.3f %7.3f %7.3f %9.3f %9.2f %6d\n", name.c_str(), sc.recall_at_100p, sc.pr_auc,
+                    sc.precision, sc.edge_precision, sc.places_per_node, sc.nodes);
+      };
+      row("splintr", r.score);
+      for (const testbed::BaselineResult& b : r.baselines) row(b.name, b.score);
+    }
+    std::printf("seconds per step:");
     for (const testbed::StageTiming& t : r.timing) std::printf(" %s %.3f", t.stage.c_str(), t.seconds_per_step);
-    std::cout << "\nresults in " << *out << " (score.json, timing.json, map.svg, events.jsonl)\n";
+    std::printf("\n");
+    for (const testbed::ExpectationResult& e : r.expectations) std::printf("expect: %s\n", e.text.c_str());
+    for (const testbed::ExpectationResult& e : r.goals) {
+      std::printf("goal:   %s\n", e.text.substr(0, e.text.rfind(':')).append(e.passed ? ": met" : ": NOT MET").c_str());
+    }
+    std::printf("report: %s/report.html (score.json, map.svg, events.jsonl beside it)\n", out->c_str());
+    if (!r.Passed()) {
+      std::fprintf(stderr, "splintr-sim: %s: expectations failed:", s.name.c_str());
+      for (const testbed::ExpectationResult& e : r.expectations) {
+        if (!e.passed) std::fprintf(stderr, " [%s]", e.text.c_str());
+      }
+      std::fprintf(stderr, "\n");
+      g_command_status = 1;
+    }
   });
 }

@@ -6,6 +6,8 @@
 
 #include "commands.h"
 
+int g_command_status = 0;
+
 int main(int argc, char** argv) {
   CLI::App app{"splintr-sim: the SPLINTR testbed's simulator (hallway worlds, OSMesa rendering, iRobot Create)"};
   app.require_subcommand(1);
@@ -16,6 +18,9 @@ int main(int argc, char** argv) {
 #endif
 #ifdef SPLINTR_HAVE_RUN
   AddRunCommand(app);
+#endif
+#ifdef SPLINTR_HAVE_CASCADE_DATA
+  AddCascadeDataCommand(app);
 #endif
   try {
     app.parse(argc, argv);
@@ -34,5 +39,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "splintr-sim: error: %s\n", msg.c_str());
     return 2;
   }
-  return 0;
+  return g_command_status;
 }

@@ -1,5 +1,7 @@
 #include "testbed/scenario.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include <yaml-cpp/yaml.h>
@@ -7,6 +9,168 @@
 #include "splintr/errors.h"
 
 namespace testbed {
+namespace {
+
+std::string Where(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line < 0 ? file : file + ":" + std::to_string(mark.line + 1);
+}
+
+std::string Scalar(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : std::string("<") + (n.IsMap() ? "map" : "list") + ">"; }
+
+double Number(const YAML::Node& n, const std::string& file, const std::string& key) {
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a number");
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw splintr::InputError(Where(file, n), key, Scalar(n), "must be a number");
+  }
+}
+
+int Integer(const YAML::Node& n, const std::string& file, const std::string& key) {
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not an integer");
+    return n.as<int>();
+  } catch (const YAML::Exception&) {
+    throw splintr::InputError(Where(file, n), key, Scalar(n), "must be an integer");
+  }
+}
+
+std::string Text(const YAML::Node& n, const std::string& file, const std::string& key) {
+  if (!n.IsScalar()) throw splintr::InputError(Where(file, n), key, Scalar(n), "must be a string");
+  return n.Scalar();
+}
+
+void OnlyKeys(const YAML::Node& n, const std::string& file, const std::string& prefix,
+              const std::vector<std::string>& allowed) {
+  if (!n.IsMap()) throw splintr::InputError(Where(file, n), prefix, Scalar(n), "must be a mapping");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      throw splintr::InputError(Where(file, kv.first), prefix + "." + key, "", "unknown key");
+    }
+  }
+}
+
+Pose2D PoseOf(const YAML::Node& n, const std::string& file, const std::string& key) {
+  OnlyKeys(n, file, key, {"x", "y", "yaw"});
+  if (!n["x"] || !n["y"]) throw splintr::InputError(Where(file, n), key, "", "needs x and y (metres, W)");
+  Pose2D p;
+  p.x = Number(n["x"], file, key + ".x");
+  p.y = Number(n["y"], file, key + ".y");
+  if (n["yaw"]) p.yaw = Number(n["yaw"], file, key + ".yaw");
+  if (std::abs(p.x) > 1e4 || std::abs(p.y) > 1e4 || std::abs(p.yaw) > 100) {
+    throw splintr::InputError(Where(file, n), key, "", "pose out of range (|x|, |y| <= 1e4 m, |yaw| <= 100 rad)");
+  }
+  return p;
+}
+
+ScenarioEvent EventOf(const YAML::Node& n, const std::string& file, int index) {
+  const std::string key = "events[" + std::to_string(index) + "]";
+  OnlyKeys(n, file, key, {"step", "kidnap", "light", "door", "state", "prop", "remove", "move"});
+  ScenarioEvent e;
+  e.line = n.Mark().line + 1;
+  if (!n["step"]) throw splintr::InputError(Where(file, n), key + ".step", "", "every event needs a step");
+  e.step = Integer(n["step"], file, key + ".step");
+  if (e.step < 0) throw splintr::InputError(Where(file, n["step"]), key + ".step", std::to_string(e.step), "must be >= 0");
+  const int kinds = (n["kidnap"] ? 1 : 0) + (n["light"] ? 1 : 0) + (n["door"] ? 1 : 0) + (n["prop"] ? 1 : 0);
+  if (kinds != 1) {
+    throw splintr::InputError(Where(file, n), key, "", "needs exactly one of kidnap, light, door, prop");
+  }
+  auto only_with = [&](const char* k, bool allowed) {
+    if (n[k] && !allowed) throw splintr::InputError(Where(file, n[k]), key + "." + k, Scalar(n[k]), "not allowed here");
+  };
+  only_with("state", static_cast<bool>(n["door"]));
+  only_with("remove", static_cast<bool>(n["prop"]));
+  only_with("move", static_cast<bool>(n["prop"]));
+  if (n["kidnap"]) {
+    e.kind = ScenarioEvent::Kind::kKidnap;
+    e.pose = PoseOf(n["kidnap"], file, key + ".kidnap");
+  } else if (n["light"]) {
+    e.kind = ScenarioEvent::Kind::kLight;
+    e.light_level = Number(n["light"], file, key + ".light");
+    if (!(e.light_level >= 0 && e.light_level <= 4)) {
+      throw splintr::InputError(Where(file, n["light"]), key + ".light", Scalar(n["light"]), "must be in [0, 4]");
+    }
+  } else if (n["door"]) {
+    e.kind = ScenarioEvent::Kind::kDoor;
+    e.door = Text(n["door"], file, key + ".door");
+    if (!n["state"]) throw splintr::InputError(Where(file, n), key + ".state", "", "a door event needs a state");
+    e.door_state = Text(n["state"], file, key + ".state");
+    if (e.door_state != "closed" && e.door_state != "ajar" && e.door_state != "open") {
+      throw splintr::InputError(Where(file, n["state"]), key + ".state", e.door_state, "must be closed, ajar or open");
+    }
+  } else {
+    e.prop = Text(n["prop"], file, key + ".prop");
+    const bool remove = n["remove"] && n["remove"].IsScalar() && n["remove"].Scalar() == "true";
+    if (n["remove"] && !remove) {
+      throw splintr::InputError(Where(file, n["remove"]), key + ".remove", Scalar(n["remove"]), "write remove: true");
+    }
+    if (remove == static_cast<bool>(n["move"])) {
+      throw splintr::InputError(Where(file, n), key, e.prop, "a prop event needs either remove: true or move: {x, y, yaw}");
+    }
+    if (remove) {
+      e.kind = ScenarioEvent::Kind::kPropRemove;
+    } else {
+      e.kind = ScenarioEvent::Kind::kPropMove;
+      e.pose = PoseOf(n["move"], file, key + ".move");
+    }
+  }
+  return e;
+}
+
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+std::string Quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string PoseYaml(const Pose2D& p) { return "{x: " + Num(p.x) + ", y: " + Num(p.y) + ", yaw: " + Num(p.yaw) + "}"; }
+
+// Applies "a.b.c=value" to the document (value parsed as YAML).
+void ApplySet(YAML::Node root, const std::string& set) {
+  const size_t eq = set.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw splintr::InputError("--set", "", set, "expected dotted.key=value");
+  }
+  const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw splintr::InputError("--set", key, text, "malformed YAML value: " + e.msg);
+  }
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node node = root;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (parts[i].empty()) throw splintr::InputError("--set", key, text, "empty key part");
+    if (node[parts[i]] && !node[parts[i]].IsMap()) {
+      throw splintr::InputError("--set", key, text, "'" + parts[i] + "' is not a section");
+    }
+    if (!node[parts[i]]) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = node[parts[i]];
+    node.reset(next);
+  }
+  node[parts.back()] = value;
+}
+
+}  // namespace
 
 void ScoreOptions::Visit(splintr::OptionsVisitor& v) {
   v.Field("tolerance_m", &tolerance_m, "a match is correct within this ground-truth distance, m, (0, 20]");
@@ -19,61 +183,170 @@ std::string ScoreOptions::Validate() const {
   return t.empty() ? splintr::CheckRange("exclude_recent_steps", exclude_recent_steps, 0, 1000) : t;
 }
 
+void ExploreSettings::Visit(splintr::OptionsVisitor& v) {
+  v.Field("steps", &steps, "capture stops of exploration (the step budget); 0 = follow the route, [0, 100000]");
+  v.Field("step_m", &step_m, "odometry distance between stops, m, (0.05, 20] (thesis 5.2.6: about 1 m)");
+  v.Field("timeout_s", &timeout_s, "simulated seconds allowed per step, (0, 3600]");
+}
+
+std::string ExploreSettings::Validate() const {
+  std::string e = splintr::CheckRange("steps", steps, 0, 100000);
+  if (e.empty()) e = splintr::CheckRange("step_m", step_m, 0.05, 20);
+  if (e.empty()) e = splintr::CheckRange("timeout_s", timeout_s, 1e-3, 3600);
+  return e;
+}
+
+void CaptureSettings::Visit(splintr::OptionsVisitor& v) {
+  v.Field("webcam_noise_sigma", &webcam_noise_sigma, "Gaussian webcam noise, 8-bit levels, [0, 50]");
+  v.Field("depth_noise", &depth_noise, "Kinect depth noise (Nguyen et al. 2012)");
+  v.Field("light_level", &light_level, "light level at the start, [0, 4] (1 = as built)");
+}
+
+std::string CaptureSettings::Validate() const {
+  std::string e = splintr::CheckRange("webcam_noise_sigma", webcam_noise_sigma, 0, 50);
+  if (e.empty()) e = splintr::CheckRange("light_level", light_level, 0, 4);
+  return e;
+}
+
+void Expectations::Visit(splintr::OptionsVisitor& v) {
+  v.Field("min_recall_at_100p", &min_recall_at_100p, "R@100P at least this, [0, 1]; < 0 = off");
+  v.Field("min_precision", &min_precision, "match precision at least this, [0, 1]; < 0 = off");
+  v.Field("min_edge_precision", &min_edge_precision, "edge precision at least this, [0, 1]; < 0 = off");
+  v.Field("min_edge_recall", &min_edge_recall, "edge recall at least this, [0, 1]; < 0 = off");
+  v.Field("max_false_closures", &max_false_closures, "at most this many false matches; < 0 = off");
+  v.Field("min_correct_loop_closures", &min_correct_loop_closures,
+          "at least this many loop closures within tolerance; < 0 = off");
+  v.Field("max_false_loop_closures", &max_false_loop_closures, "at most this many loop closures beyond tolerance; < 0 = off");
+  v.Field("relocalize_within_steps", &relocalize_within_steps,
+          "every kidnap relocalized within this many steps; < 0 = off");
+  v.Field("max_places_per_node", &max_places_per_node, "mean places per node at most this, >= 1; < 0 = off");
+  v.Field("min_recall_at_100p_over_keypoint_only", &min_recall_at_100p_over_keypoint_only,
+          "R@100P at least this many times the keypoint_only baseline's (runs it); < 0 = off");
+}
+
+std::string Expectations::Validate() const {
+  for (auto [key, value] : {std::pair{"min_recall_at_100p", min_recall_at_100p}, {"min_precision", min_precision},
+                            {"min_edge_precision", min_edge_precision}, {"min_edge_recall", min_edge_recall}}) {
+    if (value >= 0 && value > 1) return splintr::CheckRange(key, value, 0, 1);
+  }
+  if (max_places_per_node >= 0 && max_places_per_node < 1) {
+    return splintr::CheckRange("max_places_per_node", max_places_per_node, 1, 1e9);
+  }
+  return "";
+}
+
+const std::vector<std::string>& BaselineNames() {
+  static const std::vector<std::string> names = {"keypoint_only", "keypoint_count", "colour_only"};
+  return names;
+}
+
 void Scenario::Visit(splintr::OptionsVisitor& v) {
   v.Field("name", &name, "scenario name");
   v.Field("seed", &seed, "seed of every random draw, >= 0");
   v.Field("world", &world, "world name (assets/hallways/NAME) or directory");
-  v.Field("route", &route, "route YAML, relative to this file");
+  v.Field("route", &route, "route YAML, relative to this file (not needed when exploring)");
+  v.Section("explore", "exploration toward depth instead of the route (on when steps > 0)",
+            [this](splintr::OptionsVisitor& s) { explore.Visit(s); });
   v.Field("max_stops", &max_stops, "stop after this many capture stops, 0 = the whole route");
   v.Field("views", &views, "views fused left to right: front, left, back, right (thesis 4.2.1: left, right)");
   v.Field("high_resolution", &high_resolution, "give the ridges the 1600x1200 companions");
+  v.Field("frames", &frames, "write each step's views into frames/");
+  v.Section("capture", "sensor settings", [this](splintr::OptionsVisitor& s) { capture.Visit(s); });
   v.Section("score", "ground-truth scoring", [this](splintr::OptionsVisitor& s) { score.Visit(s); });
+  v.Section("expect", "expectations; a failed one makes the run exit 1",
+            [this](splintr::OptionsVisitor& s) { expect.Visit(s); });
+  v.Section("goals", "targets reported against (same keys as expect); never fail the run",
+            [this](splintr::OptionsVisitor& s) { goals.Visit(s); });
+  v.Field("baselines", &baselines, "baselines run on the same steps: keypoint_only, keypoint_count, colour_only");
 }
 
 std::string Scenario::Validate() const {
   if (seed < 0) return splintr::CheckMin("seed", seed, 0);
   if (max_stops < 0) return splintr::CheckMin("max_stops", max_stops, 0);
-  if (route.empty()) return "route: a route file is required";
+  if (explore.steps == 0 && route.empty()) return "route: a route file is required (or explore.steps > 0)";
+  if (explore.steps > 0 && !start) return "start: exploration needs a start pose";
   if (views.empty()) return "views: at least one view";
   for (const std::string& view : views) {
     if (view != "front" && view != "left" && view != "back" && view != "right") {
       return "views: '" + view + "' is not one of front, left, back, right";
     }
   }
-  const std::string s = score.Validate();
-  return s.empty() ? "" : "score." + s;
+  for (const std::string& b : baselines) {
+    const auto& names = BaselineNames();
+    if (std::find(names.begin(), names.end(), b) == names.end()) {
+      return "baselines: '" + b + "' is not one of keypoint_only, keypoint_count, colour_only";
+    }
+  }
+  for (const Expectations* x : {&expect, &goals}) {
+    if (x->min_recall_at_100p_over_keypoint_only >= 0 &&
+        std::find(baselines.begin(), baselines.end(), "keypoint_only") == baselines.end()) {
+      return std::string(x == &expect ? "expect" : "goals") +
+             ".min_recall_at_100p_over_keypoint_only: needs keypoint_only in baselines";
+    }
+  }
+  auto prefixed = [](const char* section, const std::string& e) { return e.empty() ? e : std::string(section) + "." + e; };
+  std::string e = prefixed("explore", explore.Validate());
+  if (e.empty()) e = prefixed("capture", capture.Validate());
+  if (e.empty()) e = prefixed("score", score.Validate());
+  if (e.empty()) e = prefixed("expect", expect.Validate());
+  if (e.empty()) e = prefixed("goals", goals.Validate());
+  return e;
 }
 
 std::string Scenario::ToYaml() const {
   // The dump visitor only reads the members (Visit is non-const because loading writes them).
   Scenario* self = const_cast<Scenario*>(this);
-  const std::string body = splintr::DumpYaml([self](splintr::OptionsVisitor& v) { self->Visit(v); });
+  std::string out = splintr::DumpYaml([self](splintr::OptionsVisitor& v) { self->Visit(v); });
+  if (start) out += "start: " + PoseYaml(*start) + "  # X_WR at the start (overrides the route's)\n";
+  out += events.empty() ? "events: []  # before the stop of each step\n" : "events:  # before the stop of each step\n";
+  for (const ScenarioEvent& e : events) {
+    out += "  - {step: " + std::to_string(e.step) + ", ";
+    switch (e.kind) {
+      case ScenarioEvent::Kind::kKidnap: out += "kidnap: " + PoseYaml(e.pose); break;
+      case ScenarioEvent::Kind::kLight: out += "light: " + Num(e.light_level); break;
+      case ScenarioEvent::Kind::kDoor: out += "door: " + Quoted(e.door) + ", state: " + e.door_state; break;
+      case ScenarioEvent::Kind::kPropRemove: out += "prop: " + Quoted(e.prop) + ", remove: true"; break;
+      case ScenarioEvent::Kind::kPropMove: out += "prop: " + Quoted(e.prop) + ", move: " + PoseYaml(e.pose); break;
+    }
+    out += "}\n";
+  }
   std::string nested;
   const std::string core = splintr.ToYaml();
   // The splintr section, indented under its key.
-  size_t start = 0;
-  while (start < core.size()) {
-    const size_t end = core.find('\n', start);
-    nested += "  " + core.substr(start, end - start) + "\n";
+  size_t pos = 0;
+  while (pos < core.size()) {
+    const size_t end = core.find('\n', pos);
+    nested += "  " + core.substr(pos, end - pos) + "\n";
     if (end == std::string::npos) break;
-    start = end + 1;
+    pos = end + 1;
   }
-  return body + "splintr:  # SPLINTR core and SLAM options (see splintr config --dump)\n" + nested;
+  return out + "splintr:  # SPLINTR core and SLAM options (see splintr config --dump)\n" + nested;
 }
 
-Scenario LoadScenario(const std::string& path) {
-  const YAML::Node root = splintr::ReadYamlFile(path);
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& sets) {
+  YAML::Node root = splintr::ReadYamlFile(path);
   if (!root.IsMap()) throw splintr::InputError(path, "", "", "a scenario is a YAML mapping");
+  for (const std::string& set : sets) ApplySet(root, set);
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
-  // Every key but `splintr` is a scenario member; `splintr` is the core's configuration.
-  splintr::ApplyYaml(root, path, "", [&s](splintr::OptionsVisitor& v) { s.Visit(v); }, {"splintr"});
+  // `start`, `events` and `splintr` are parsed here; every other key is a scenario member.
+  splintr::ApplyYaml(root, path, "", [&s](splintr::OptionsVisitor& v) { s.Visit(v); }, {"splintr", "start", "events"});
+  if (root["start"]) s.start = PoseOf(root["start"], path, "start");
+  if (root["events"]) {
+    const YAML::Node events = root["events"];
+    if (!events.IsSequence()) throw splintr::InputError(Where(path, events), "events", Scalar(events), "must be a list");
+    for (size_t i = 0; i < events.size(); ++i) s.events.push_back(EventOf(events[i], path, static_cast<int>(i)));
+    std::stable_sort(s.events.begin(), s.events.end(),
+                     [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.step < b.step; });
+  }
   splintr::ThrowIfInvalid(s.Validate(), path, "");
   s.splintr = splintr::slam::SlamConfig::FromYaml(root["splintr"] ? root["splintr"] : YAML::Node(), path);
   // Paths relative to the scenario file.
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  if (!std::filesystem::path(s.route).is_absolute()) s.route = (base / s.route).lexically_normal().string();
+  if (!s.route.empty() && !std::filesystem::path(s.route).is_absolute()) {
+    s.route = (base / s.route).lexically_normal().string();
+  }
   return s;
 }
 

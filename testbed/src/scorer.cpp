@@ -27,7 +27,8 @@ double Distance(const StepTruth& a, const StepTruth& b) { return std::hypot(a.x 
 }  // namespace
 
 Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTruth>& truth, const ScoreOptions& options,
-               const std::vector<splintr::slam::Event>& events, const std::vector<std::pair<int, int>>& place_edges) {
+               const std::vector<splintr::slam::Event>& events, const std::vector<std::pair<int, int>>& place_edges,
+               const std::vector<Retrieval>& retrievals) {
   Score s;
   s.steps = static_cast<int>(truth.size());
   s.nodes = state.map.size();
@@ -54,7 +55,7 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
       if (d <= options.tolerance_m) {
         ++s.correct;
       } else {
-        s.false_matches.push_back({step, n.id, d});
+        s.false_matches.push_back({step, n.id, d, visit->x, visit->y, created->x, created->y});
       }
       places.insert(visit->place);
       nodes_of_place[visit->place].insert(n.id);
@@ -79,25 +80,54 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
     bool correct = false;
   };
   std::vector<Query> queries;
-  for (const splintr::slam::Event& e : events) {
-    const StepTruth* q = at(e.step);
-    if (!q) continue;
-    const int newest = e.step - 1 - options.exclude_recent_steps;  // youngest creation step allowed
-    bool positive = false;
+  auto has_revisit = [&](const StepTruth& q, int newest) {
     for (const splintr::slam::MapNode& n : nodes) {
       const StepTruth* c = at(n.created_step);
-      if (c && n.created_step <= newest && Distance(*q, *c) <= options.tolerance_m) positive = true;
+      if (c && n.created_step <= newest && Distance(q, *c) <= options.tolerance_m) return true;
     }
-    s.queries_with_revisit += positive ? 1 : 0;
-    Query query;
-    for (const splintr::slam::NodeScore& ns : e.scores) {  // best first
-      const StepTruth* c = created_of(ns.node);
-      if (!c || nodes[ns.node].created_step > newest) continue;
-      query.best = ns.total;
-      query.correct = Distance(*q, *c) <= options.tolerance_m;
-      break;
+    return false;
+  };
+  if (!retrievals.empty()) {
+    for (const Retrieval& r : retrievals) {
+      const StepTruth* q = at(r.step);
+      if (!q) continue;
+      s.queries_with_revisit += has_revisit(*q, r.step - 1 - options.exclude_recent_steps) ? 1 : 0;
+      const StepTruth* c = created_of(r.node);
+      if (!c) continue;
+      queries.push_back({r.score, Distance(*q, *c) <= options.tolerance_m});
     }
-    if (query.best >= 0) queries.push_back(query);
+  } else {
+    for (const splintr::slam::Event& e : events) {
+      const StepTruth* q = at(e.step);
+      if (!q) continue;
+      const int newest = e.step - 1 - options.exclude_recent_steps;  // youngest creation step allowed
+      s.queries_with_revisit += has_revisit(*q, newest) ? 1 : 0;
+      Query query;
+      for (const splintr::slam::NodeScore& ns : e.scores) {  // best first
+        const StepTruth* c = created_of(ns.node);
+        if (!c || nodes[ns.node].created_step > newest) continue;
+        query.best = ns.total;
+        query.correct = Distance(*q, *c) <= options.tolerance_m;
+        break;
+      }
+      if (query.best >= 0) queries.push_back(query);
+    }
+  }
+  // Match recall: steps with any earlier node within tolerance, and whether SLAM put the step
+  // at a node within tolerance (its creation pose).
+  {
+    std::map<int, int> node_of_step;
+    for (const splintr::slam::MapNode& n : nodes) {
+      for (int a : n.absorbed_steps) node_of_step[a] = n.id;
+    }
+    for (const StepTruth& t : truth) {
+      if (!has_revisit(t, t.step - 1)) continue;
+      ++s.revisits;
+      const auto it = node_of_step.find(t.step);
+      const StepTruth* c = it == node_of_step.end() ? nullptr : created_of(it->second);
+      if (c && Distance(t, *c) <= options.tolerance_m) ++s.revisits_matched;
+    }
+    s.recall = s.revisits ? static_cast<double>(s.revisits_matched) / s.revisits : 0.0;
   }
   std::set<double, std::greater<double>> thresholds;
   for (const Query& q : queries) thresholds.insert(q.best);
@@ -132,7 +162,11 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
     const StepTruth *a = created_of(e.from), *b = created_of(e.to);
     if (!a || !b) continue;
     ++s.edges_scored;
-    s.edges_correct += (a->place == b->place || adjacent.count({a->place, b->place})) ? 1 : 0;
+    if (a->place == b->place || adjacent.count({a->place, b->place})) {
+      ++s.edges_correct;
+    } else {
+      s.wrong_edges.push_back({e.from, e.to, a->place, b->place});
+    }
   }
   s.edge_precision = s.edges_scored ? static_cast<double>(s.edges_correct) / s.edges_scored : 1.0;
 
@@ -157,6 +191,23 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
   s.adjacencies_driven = static_cast<int>(driven.size());
   for (const auto& [key, mapped] : driven) s.adjacencies_mapped += mapped ? 1 : 0;
   s.edge_recall = s.adjacencies_driven ? static_cast<double>(s.adjacencies_mapped) / s.adjacencies_driven : 1.0;
+
+  // Loop closures.
+  for (const splintr::slam::Event& e : events) {
+    if (e.decision != Decision::kLoopClosed && e.decision != Decision::kSllResolved &&
+        e.decision != Decision::kSllConsensus && e.decision != Decision::kRelocalized) {
+      continue;
+    }
+    const StepTruth *q = at(e.step), *c = created_of(e.node);
+    if (!q || !c) continue;
+    ++s.loop_closures;
+    const double d = Distance(*q, *c);
+    if (d <= options.tolerance_m) {
+      ++s.loop_closures_correct;
+    } else {
+      s.false_loop_closures.push_back({e.step, e.node, d, q->x, q->y, c->x, c->y});
+    }
+  }
 
   // Kidnaps: the first correct match after each, and whether a wrong one came first.
   for (size_t i = 0; i < truth.size(); ++i) {
@@ -194,8 +245,21 @@ void Score::ToJson(nlohmann::json* out) const {
   j["matches"] = matches;
   j["correct_matches"] = correct;
   j["precision"] = precision;
+  j["revisits"] = revisits;
+  j["revisits_matched"] = revisits_matched;
+  j["recall"] = recall;
   j["false_matches"] = nlohmann::json::array();
-  for (const FalseMatch& f : false_matches) j["false_matches"].push_back({{"step", f.step}, {"node", f.node}, {"distance_m", f.distance_m}});
+  for (const FalseMatch& f : false_matches) {
+    j["false_matches"].push_back({{"step", f.step}, {"node", f.node}, {"distance_m", f.distance_m},
+                                  {"step_xy", {f.step_x, f.step_y}}, {"node_xy", {f.node_x, f.node_y}}});
+  }
+  j["loop_closures"] = loop_closures;
+  j["loop_closures_correct"] = loop_closures_correct;
+  j["false_loop_closures"] = nlohmann::json::array();
+  for (const FalseMatch& f : false_loop_closures) {
+    j["false_loop_closures"].push_back({{"step", f.step}, {"node", f.node}, {"distance_m", f.distance_m},
+                                        {"step_xy", {f.step_x, f.step_y}}, {"node_xy", {f.node_x, f.node_y}}});
+  }
   j["places_per_node"] = places_per_node;
   j["max_places_per_node"] = max_places_per_node;
   j["nodes_per_place"] = nodes_per_place;
@@ -206,6 +270,10 @@ void Score::ToJson(nlohmann::json* out) const {
   for (const PrPoint& p : pr_curve) j["pr_curve"].push_back({{"threshold", p.threshold}, {"precision", p.precision}, {"recall", p.recall}});
   j["edges_scored"] = edges_scored;
   j["edge_precision"] = edge_precision;
+  j["wrong_edges"] = nlohmann::json::array();
+  for (const WrongEdge& w : wrong_edges) {
+    j["wrong_edges"].push_back({{"from", w.from}, {"to", w.to}, {"from_place", w.from_place}, {"to_place", w.to_place}});
+  }
   j["adjacencies_driven"] = adjacencies_driven;
   j["adjacencies_mapped"] = adjacencies_mapped;
   j["edge_recall"] = edge_recall;
@@ -220,11 +288,13 @@ std::string Score::Summary() const {
   char buf[1024];
   std::snprintf(buf, sizeof(buf),
                 "steps %d, nodes %d, edges %d\n"
-                "matches %d: %d correct, %zu false -> precision %.3f\n"
+                "matches %d: %d correct, %zu false -> precision %.3f; recall %.3f (%d of %d revisits)\n"
+                "loop closures %d: %d correct\n"
                 "places per node %.2f (max %d), nodes per place %.2f\n"
                 "threshold sweep: R@100P %.3f, PR AUC %.3f over %d queries with a revisit\n"
                 "edge precision %.3f (%d edges), edge recall %.3f (%d of %d driven adjacencies)\n",
-                steps, nodes, edges, matches, correct, false_matches.size(), precision, places_per_node,
+                steps, nodes, edges, matches, correct, false_matches.size(), precision, recall, revisits_matched,
+                revisits, loop_closures, loop_closures_correct, places_per_node,
                 max_places_per_node, nodes_per_place, recall_at_100p, pr_auc, queries_with_revisit, edge_precision,
                 edges_scored, edge_recall, adjacencies_mapped, adjacencies_driven);
   std::string out = buf;
@@ -234,6 +304,82 @@ std::string Score::Summary() const {
                                 : "not relocalized",
                   k.wrong_node_first ? " (a wrong node first)" : "");
     out += buf;
+  }
+  return out;
+}
+
+std::vector<ExpectationResult> CheckExpectations(const Expectations& x, const Score& s, const Score* keypoint_only) {
+  std::vector<ExpectationResult> out;
+  auto check = [&out](const char* name, const char* what, double wanted, double measured, bool at_least) {
+    ExpectationResult r;
+    r.name = name;
+    r.wanted = wanted;
+    r.measured = measured;
+    r.passed = at_least ? measured >= wanted - 1e-12 : measured <= wanted + 1e-12;
+    char buf[256];
+    std::snprintf(buf, sizeof(buf), "%s %.3f %s %.3f: %s", what, measured, at_least ? ">=" : "<=", wanted,
+                  r.passed ? "ok" : "FAILED");
+    r.text = buf;
+    out.push_back(r);
+  };
+  if (x.min_recall_at_100p >= 0) check("min_recall_at_100p", "R@100P", x.min_recall_at_100p, s.recall_at_100p, true);
+  if (x.min_precision >= 0) check("min_precision", "match precision", x.min_precision, s.precision, true);
+  if (x.min_edge_precision >= 0) check("min_edge_precision", "edge precision", x.min_edge_precision, s.edge_precision, true);
+  if (x.min_edge_recall >= 0) check("min_edge_recall", "edge recall", x.min_edge_recall, s.edge_recall, true);
+  if (x.max_false_closures >= 0) {
+    check("max_false_closures", "false closures", x.max_false_closures, static_cast<double>(s.false_matches.size()), false);
+  }
+  if (x.min_correct_loop_closures >= 0) {
+    check("min_correct_loop_closures", "correct loop closures", x.min_correct_loop_closures, s.loop_closures_correct, true);
+  }
+  if (x.max_false_loop_closures >= 0) {
+    check("max_false_loop_closures", "false loop closures", x.max_false_loop_closures,
+          static_cast<double>(s.false_loop_closures.size()), false);
+  }
+  if (x.max_places_per_node >= 0) check("max_places_per_node", "places per node", x.max_places_per_node, s.places_per_node, false);
+  if (x.min_recall_at_100p_over_keypoint_only >= 0) {
+    ExpectationResult r;
+    r.name = "min_recall_at_100p_over_keypoint_only";
+    r.wanted = x.min_recall_at_100p_over_keypoint_only;
+    char buf[256];
+    if (!keypoint_only) {
+      r.measured = -1;
+      std::snprintf(buf, sizeof(buf), "R@100P over keypoint_only: the baseline did not run: FAILED");
+    } else {
+      const double base = keypoint_only->recall_at_100p;
+      r.measured = base > 0 ? s.recall_at_100p / base : (s.recall_at_100p > 0 ? 1e9 : 0);
+      // Both at zero is no evidence of being better: it fails.
+      r.passed = s.recall_at_100p > 0 && s.recall_at_100p >= r.wanted * base - 1e-12;
+      std::snprintf(buf, sizeof(buf), "R@100P %.3f vs keypoint_only %.3f (wanted x%.2f): %s", s.recall_at_100p, base,
+                    r.wanted, r.passed ? "ok" : "FAILED");
+    }
+    r.text = buf;
+    out.push_back(r);
+  }
+  if (x.relocalize_within_steps >= 0) {
+    if (s.kidnaps.empty()) {
+      ExpectationResult r{"relocalize_within_steps", static_cast<double>(x.relocalize_within_steps), -1, false,
+                          "relocalized within steps: the run has no kidnap: FAILED"};
+      out.push_back(r);
+    }
+    for (const KidnapScore& k : s.kidnaps) {
+      const double measured = k.relocalized ? k.steps_to_relocalize : std::numeric_limits<double>::infinity();
+      ExpectationResult r;
+      r.name = "relocalize_within_steps";
+      r.wanted = x.relocalize_within_steps;
+      r.measured = k.relocalized ? k.steps_to_relocalize : -1;
+      r.passed = measured <= x.relocalize_within_steps;
+      char buf[256];
+      if (k.relocalized) {
+        std::snprintf(buf, sizeof(buf), "kidnap at step %d relocalized after %d steps <= %d: %s", k.step,
+                      k.steps_to_relocalize, x.relocalize_within_steps, r.passed ? "ok" : "FAILED");
+      } else {
+        std::snprintf(buf, sizeof(buf), "kidnap at step %d not relocalized (wanted within %d steps): FAILED", k.step,
+                      x.relocalize_within_steps);
+      }
+      r.text = buf;
+      out.push_back(r);
+    }
   }
   return out;
 }

@@ -1,6 +1,19 @@
 # Scenario loading, scoring and the runner end to end (real Bullet, OSMesa, SPLINTR, SQLite).
 splintr_add_test(testbed_tests scenario
-  SOURCES scenario_test.cpp runner_test.cpp
+  SOURCES scenario_test.cpp runner_test.cpp scenario_events_test.cpp runner_events_test.cpp
   LIBS splintr_testbed nlohmann_json::nlohmann_json)
 target_compile_definitions(testbed_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(testbed_tests splintr-sim)
+# report.html: structure on a short run and on hand-written run directories.
+splintr_add_test(testbed_report_tests integration
+  SOURCES report_test.cpp
+  LIBS splintr_testbed nlohmann_json::nlohmann_json)
+target_compile_definitions(testbed_report_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(testbed_report_tests splintr-sim)
+# report.html in headless Chromium through chromedriver (W3C WebDriver): no console errors,
+# one map element per node, a real click on a node shows its panel.
+find_program(SPLINTR_PYTHON3 python3 REQUIRED)
+add_test(NAME testbed_report_browser
+  COMMAND ${SPLINTR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
+          ${CMAKE_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(testbed_report_browser PROPERTIES LABELS scenario TIMEOUT 600)

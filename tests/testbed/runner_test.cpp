@@ -36,7 +36,7 @@ TEST_CASE("A short boyd_floor1 run writes its results and repeats byte for byte"
   // Every stage was timed: rendering, fusing, the five ridges, SLAM.
   std::vector<std::string> stages;
   for (const StageTiming& t : r.timing) stages.push_back(t.stage);
-  CHECK(stages == std::vector<std::string>{"render", "fuse", "keypoint", "object", "lines", "color", "text", "slam"});
+  CHECK(stages == std::vector<std::string>{"render", "fuse", "keypoint", "object", "lines", "color", "text", "retrieval", "slam"});
   for (const StageTiming& t : r.timing) CHECK(t.seconds_per_step >= 0);
   for (const char* f : {"scenario.yaml", "map.db", "map.dot", "map.svg", "events.jsonl", "truth.jsonl", "score.json",
                         "timing.json",

@@ -1,12 +1,16 @@
 // A scenario is data (thesis §5.2.6 run set-up as a struct with a seed): the world, the
-// robot's route, the capture settings and the SPLINTR options. A run saves it fully
-// expanded beside its results, so it can be replayed after defaults change.
+// robot's start and its route or an exploration budget, the capture settings, the SPLINTR
+// options, events at given steps (kidnap, light level, doors, props), the expectations the
+// run must meet and the baselines to run beside it. A run saves it fully expanded beside its
+// results, so it can be replayed after defaults change.
 //
-// First slice of issue 6: scripted routes only; explore mode, scenario events (light,
-// doors, props), expectations and baselines are still to come.
+// Steps are SPLINTR input steps, 0-based; one capture stop is one step. An event "at step k"
+// happens before the robot reaches stop k (a kidnap puts stop k at the kidnap pose; a light,
+// door or prop change is seen from stop k on).
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,11 +21,68 @@ namespace testbed {
 
 struct ScoreOptions {
   double tolerance_m = 1.5;  // a match is correct when the input step's pose and the matched
-                             // node's creation pose are this close (ground truth), m, (0, 20]
+                             // node's creation pose are this close (ground truth), m, (0, 20];
+                             // issue 6's default
   int exclude_recent_steps = 5;  // the threshold sweep leaves out nodes created in the last
                                  // this many steps (temporal neighbours), [0, 1000]; ours
   void Visit(splintr::OptionsVisitor& v);
   std::string Validate() const;
+};
+
+// Exploration instead of a route (thesis §5.2.6: "move toward depth ... using depth
+// information from the Kinect"); on when steps > 0.
+struct ExploreSettings {
+  int steps = 0;              // capture stops to make (the step budget), 0 = follow the route,
+                              // [0, 100000]
+  double step_m = 1.0;        // odometry distance between stops, m, (0.05, 20] (thesis ≈ 1 m)
+  double timeout_s = 60.0;    // simulated seconds allowed per step, (0, 3600]
+  void Visit(splintr::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+// Sensor settings of the capture (thesis §4.2.1: Logitech C910 at 1600x1200 → 640x480).
+struct CaptureSettings {
+  double webcam_noise_sigma = 0.0;  // Gaussian noise on the webcam, 8-bit levels, [0, 50]
+  bool depth_noise = true;          // Kinect noise (Nguyen et al. 2012) on the depth camera
+  double light_level = 1.0;         // light level at the start, [0, 4] (1 = as built)
+  void Visit(splintr::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+// What the run must meet; a negative value switches an expectation off.
+struct Expectations {
+  double min_recall_at_100p = -1;    // R@100P of the threshold sweep, [0, 1]
+  double min_precision = -1;         // match precision, [0, 1]
+  double min_edge_precision = -1;    // [0, 1]
+  double min_edge_recall = -1;       // [0, 1]
+  int max_false_closures = -1;       // false matches (absorbed visits beyond tolerance), >= 0
+  int min_correct_loop_closures = -1;  // loop closures (loop detection or SLL closing onto an
+                                       // older node) within tolerance, >= 0
+  int max_false_loop_closures = -1;  // loop closures beyond tolerance, >= 0
+  int relocalize_within_steps = -1;  // every kidnap relocalized within this many steps, >= 0
+  double max_places_per_node = -1;   // mean places per node (aliasing), >= 1
+  double min_recall_at_100p_over_keypoint_only = -1;  // SPLINTR's R@100P at least this many
+                                     // times the keypoint_only baseline's (which must run),
+                                     // > 0 (issue 6 on aliasing_corridor: 2)
+  void Visit(splintr::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+struct Pose2D {
+  double x = 0, y = 0, yaw = 0;  // X_WR: metres, radians, world frame W (REP-103)
+};
+
+struct ScenarioEvent {
+  enum class Kind { kKidnap, kLight, kDoor, kPropRemove, kPropMove };
+  Kind kind = Kind::kLight;
+  int step = 0;               // happens before stop `step`
+  Pose2D pose;                // kidnap: the robot's new pose; prop move: the prop's new centre
+                              // (x, y; z kept) and facing yaw (outward normal)
+  double light_level = 1.0;   // light: the new level, [0, 4]
+  std::string door;           // door: sim::Door::id, e.g. "door 1101"
+  std::string door_state;     // closed, ajar or open
+  std::string prop;           // prop: sim::Prop::name
+  int line = 0;               // 1-based line in the scenario file
 };
 
 struct Scenario {
@@ -30,22 +91,36 @@ struct Scenario {
   std::string world = "boyd_floor1";         // assets/hallways/NAME, or a world directory
   std::string route;                         // route YAML (see sim/robot_create/route.h);
                                              // relative paths are relative to the scenario
+  std::optional<Pose2D> start;               // overrides the route's start; explore: required
+  ExploreSettings explore;
   int max_stops = 0;                         // stop after this many capture stops, 0 = all
   std::vector<std::string> views = {"left", "right"};  // fused left to right (thesis §4.2.1)
   bool high_resolution = true;               // pass the 1600x1200 companions (text ridge)
+  bool frames = true;                        // write each step's views into frames/
+  CaptureSettings capture;
   ScoreOptions score;
+  Expectations expect;                       // a failed one makes the run exit 1
+  Expectations goals;                        // reported against, never fail the run
+  std::vector<std::string> baselines;        // keypoint_only, keypoint_count, colour_only
+  std::vector<ScenarioEvent> events;         // by step
   splintr::slam::SlamConfig splintr{splintr::Config::Defaults(), {}};
   std::string source;                        // the file it came from (not saved)
 
-  // Scalar members (not the splintr section) for YAML.
+  // Scalar members and sections (not start, events or splintr) for YAML.
   void Visit(splintr::OptionsVisitor& v);
   std::string Validate() const;
-  // Fully expanded YAML (the splintr section included).
+  // Fully expanded YAML (start, events and the splintr section included).
   std::string ToYaml() const;
 };
 
+// The baselines a scenario may ask for (issue 6), each run through the same runner and
+// scorer on the same steps.
+const std::vector<std::string>& BaselineNames();
+
 // Loads a scenario; unknown keys, wrong types and out-of-range values throw
-// splintr::InputError naming the file, line and key.
-Scenario LoadScenario(const std::string& path);
+// splintr::InputError naming the file, line and key. `sets` are "dotted.key=value"
+// overrides applied to the YAML before it is read (value parsed as YAML; `splintr.` keys
+// reach the core's options).
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace testbed

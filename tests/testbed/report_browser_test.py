@@ -1,0 +1,242 @@
+#!/usr/bin/env python3
+"""report.html in headless Chromium (issue 6): the page loads with no console error, the map
+has one element per node of score.json, and a real WebDriver click on a node shows that
+node's panel.
+
+Usage: report_browser_test.py SOURCE_DIR BIN_DIR [--run-dir DIR]
+
+Without --run-dir it runs `BIN_DIR/splintr-sim run` on a six-stop boyd_floor1 scenario in a
+temporary directory (the runner writes report.html). It drives Debian's chromium through
+chromedriver (W3C WebDriver over HTTP on localhost, Python stdlib only); every HTTP call has
+a timeout, and the session and chromedriver are always ended.
+"""
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.error
+import urllib.request
+
+CHROMIUM = "/usr/bin/chromium"
+CHROMEDRIVER = "/usr/bin/chromedriver"
+ELEMENT = "element-6066-11e4-a52e-4f735466cecf"  # W3C web element key
+HTTP_TIMEOUT_S = 60
+
+
+class Failure(Exception):
+    pass
+
+
+def check(cond, what):
+    if not cond:
+        raise Failure(what)
+    print("ok:", what)
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class WebDriver:
+    """A minimal W3C WebDriver client over urllib."""
+
+    def __init__(self, port):
+        self.base = "http://127.0.0.1:%d" % port
+        self.session = None
+
+    def call(self, method, path, body=None, timeout=HTTP_TIMEOUT_S):
+        data = None if body is None else json.dumps(body).encode()
+        req = urllib.request.Request(self.base + path, data=data, method=method,
+                                     headers={"Content-Type": "application/json"})
+        try:
+            with urllib.request.urlopen(req, timeout=timeout) as r:
+                return json.loads(r.read().decode() or "{}").get("value")
+        except urllib.error.HTTPError as e:
+            text = e.read().decode(errors="replace")
+            try:
+                v = json.loads(text).get("value", {})
+                raise Failure("%s %s: %s: %s" % (method, path, v.get("error"), v.get("message", "")[:300]))
+            except ValueError:
+                raise Failure("%s %s: HTTP %d %s" % (method, path, e.code, text[:300]))
+
+    def s(self, method, path, body=None):
+        return self.call(method, "/session/%s%s" % (self.session, path), body)
+
+    def wait_ready(self, deadline_s=30):
+        end = time.monotonic() + deadline_s
+        while time.monotonic() < end:
+            try:
+                v = self.call("GET", "/status", timeout=2)
+                if v and v.get("ready"):
+                    return
+            except (urllib.error.URLError, ConnectionError, OSError, Failure):
+                pass
+            time.sleep(0.2)
+        raise Failure("chromedriver did not become ready within %d s" % deadline_s)
+
+    def start(self, user_data_dir):
+        caps = {"capabilities": {"alwaysMatch": {
+            "browserName": "chrome",
+            "goog:chromeOptions": {
+                "binary": CHROMIUM,
+                "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                         "--window-size=1400,1000", "--user-data-dir=" + user_data_dir],
+            },
+            "goog:loggingPrefs": {"browser": "ALL"},
+            "timeouts": {"pageLoad": 60000, "script": 30000, "implicit": 0},
+        }}}
+        v = self.call("POST", "/session", caps, timeout=90)
+        self.session = v["sessionId"]
+
+    def quit(self):
+        if self.session:
+            try:
+                self.call("DELETE", "/session/" + self.session, timeout=20)
+            except Exception as e:  # the browser may be gone already
+                print("warning: ending the session:", e)
+            self.session = None
+
+    def find_all(self, css, root=None):
+        path = "/elements" if root is None else "/element/%s/elements" % root
+        return [e[ELEMENT] for e in self.s("POST", path, {"using": "css selector", "value": css})]
+
+    def find(self, css):
+        return self.s("POST", "/element", {"using": "css selector", "value": css})[ELEMENT]
+
+    def browser_log(self):
+        # chromedriver's legacy log endpoint (the W3C spec has none).
+        for path in ("/se/log", "/log"):
+            try:
+                return self.s("POST", path, {"type": "browser"}) or []
+            except Failure as e:
+                last = e
+        raise last
+
+
+def make_run(source_dir, bin_dir, tmp):
+    scenario = os.path.join(tmp, "short.yaml")
+    with open(scenario, "w") as f:
+        f.write("name: report_browser\nseed: 1\nworld: boyd_floor1\nroute: %s\nmax_stops: 6\n"
+                % os.path.join(os.path.abspath(source_dir), "assets/routes/boyd_floor1_loop.yaml"))
+    run = os.path.join(tmp, "run")
+    cmd = [os.path.join(bin_dir, "splintr-sim"), "run", scenario, "--out", run]
+    print("running:", " ".join(cmd), flush=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
+    print(p.stdout.decode(errors="replace"))
+    # A failed expectation exits non-zero but still writes the report; only a crash or bad
+    # input (exit 2) without a score is fatal.
+    check(os.path.exists(os.path.join(run, "score.json")), "splintr-sim run wrote score.json (exit %d)" % p.returncode)
+    return run
+
+
+def browser_test(run):
+    report = os.path.join(run, "report.html")
+    check(os.path.exists(report), "report.html exists in " + run)
+    with open(os.path.join(run, "score.json")) as f:
+        nodes = json.load(f)["nodes"]
+    check(nodes >= 1, "score.json has nodes (%d)" % nodes)
+
+    profile = tempfile.mkdtemp(prefix="splintr_chromium_")
+    port = free_port()
+    log = open(os.path.join(profile, "chromedriver.log"), "w+")
+    driver = subprocess.Popen([CHROMEDRIVER, "--port=%d" % port], stdout=log, stderr=subprocess.STDOUT)
+    wd = WebDriver(port)
+    try:
+        wd.wait_ready()
+        wd.start(os.path.join(profile, "profile"))
+        wd.s("POST", "/url", {"url": "file://" + os.path.abspath(report)})
+        check(wd.s("POST", "/execute/sync", {"script": "return document.readyState;", "args": []}) == "complete",
+              "the page loaded")
+        title = wd.s("GET", "/title")
+        check("SPLINTR" in title, "page title %r" % title)
+
+        # Nothing left the page: every resource it loaded is a file: or data: URL.
+        resources = wd.s("POST", "/execute/sync", {
+            "script": "return performance.getEntriesByType('resource').map(function(e){return e.name;});",
+            "args": []})
+        external = [r for r in resources if not (r.startswith("data:") or r.startswith("file:"))]
+        check(not external, "no external resource loaded %s" % external)
+
+        # One map element per node.
+        map_nodes = wd.find_all("svg#map .map-node")
+        check(len(map_nodes) == nodes, "%d map nodes for %d nodes in score.json" % (len(map_nodes), nodes))
+
+        # A real click on a node (the topmost drawn first, in case nodes overlap) shows its panel.
+        clicked = None
+        for i in reversed(range(nodes)):
+            panel = wd.find("#panel-%d" % i)
+            check(wd.s("GET", "/element/%s/displayed" % panel) is False, "panel %d hidden before the click" % i)
+            try:
+                wd.s("POST", "/element/%s/click" % wd.find("#node-%d" % i), {})
+            except Failure as e:
+                if "intercepted" in str(e):
+                    print("node %d is covered, trying another: %s" % (i, e))
+                    continue
+                raise
+            clicked = (i, panel)
+            break
+        check(clicked is not None, "a node could be clicked")
+        i, panel = clicked
+        check(wd.s("GET", "/element/%s/displayed" % panel) is True, "panel %d visible after the click" % i)
+        text = wd.s("GET", "/element/%s/text" % panel)
+        check(("Node %d" % i) in text, "the panel names node %d" % i)
+        check("Fingerprint of step" in text, "the panel shows the node's ridge data")
+        imgs = wd.find_all("img", root=panel)
+        check(len(imgs) >= 1, "the panel shows the node's frames (%d images)" % len(imgs))
+        others = [p for p in wd.find_all(".node-panel") if wd.s("GET", "/element/%s/displayed" % p)]
+        check(len(others) == 1, "exactly one panel visible")
+
+        # No console error at any point.
+        entries = wd.browser_log()
+        severe = [e for e in entries if e.get("level") == "SEVERE"]
+        for e in entries:
+            print("console:", e.get("level"), e.get("message", "")[:200])
+        check(not severe, "no SEVERE console entries %s" % severe)
+    finally:
+        wd.quit()
+        driver.terminate()
+        try:
+            driver.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            driver.kill()
+            driver.wait(timeout=10)
+        log.seek(0)
+        tail = log.read()[-2000:]
+        log.close()
+        shutil.rmtree(profile, ignore_errors=True)
+        if tail.strip():
+            print("chromedriver log tail:\n" + tail)
+
+
+def main(argv):
+    if len(argv) not in (3, 5) or (len(argv) == 5 and argv[3] != "--run-dir"):
+        print(__doc__)
+        return 2
+    source_dir, bin_dir = argv[1], argv[2]
+    for exe in (CHROMIUM, CHROMEDRIVER):
+        if not os.access(exe, os.X_OK):
+            print("FAIL: %s is missing (scripts/setup installs chromium and chromium-driver)" % exe)
+            return 1
+    tmp = tempfile.mkdtemp(prefix="splintr_report_browser_")
+    try:
+        run = argv[4] if len(argv) == 5 else make_run(source_dir, bin_dir, tmp)
+        browser_test(run)
+    except (Failure, subprocess.TimeoutExpired, OSError, KeyError, ValueError) as e:
+        print("FAIL:", e)
+        return 1
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print("PASS")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
