@@ -84,6 +84,7 @@ CompareReport Combine(const CompareOptions& options, std::vector<RidgeOutcome> o
       rep.warnings.push_back(Warning::kSimilarTextureDissimilarText);
     }
     if (above("keypoint") && below("color")) rep.warnings.push_back(Warning::kKeypointsAgreeColorDisagrees);
+    if (options.warnings_veto && !rep.warnings.empty()) rep.match = false;
   }
   return rep;
 }

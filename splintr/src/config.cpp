@@ -44,6 +44,8 @@ void CompareOptions::Visit(OptionsVisitor& v) {
   v.Field("max_keypoint_weight_factor", &max_keypoint_weight_factor,
           "cap on that factor, [1, 10] (thesis 4.1.1 gives no number)");
   v.Field("warnings", &warnings, "apply the warning rules of thesis 4.2");
+  v.Field("warnings_veto", &warnings_veto,
+          "ours, off in the thesis: a match with a 4.2 warning (e.g. similar texture, dissimilar text) is no match");
 }
 
 std::string CompareOptions::Validate() const {

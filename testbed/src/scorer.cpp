@@ -214,6 +214,11 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
     if (!truth[i].kidnapped) continue;
     KidnapScore k;
     k.step = truth[i].step;
+    k.onto_mapped = false;
+    for (const splintr::slam::MapNode& n : nodes) {
+      const StepTruth* c = at(n.created_step);
+      if (c && n.created_step < k.step && Distance(truth[i], *c) <= options.tolerance_m) k.onto_mapped = true;
+    }
     const int until = [&] {
       for (size_t j = i + 1; j < truth.size(); ++j) {
         if (truth[j].kidnapped) return truth[j].step;
@@ -280,7 +285,7 @@ void Score::ToJson(nlohmann::json* out) const {
   j["kidnaps"] = nlohmann::json::array();
   for (const KidnapScore& k : kidnaps) {
     j["kidnaps"].push_back({{"step", k.step}, {"relocalized", k.relocalized}, {"steps_to_relocalize", k.steps_to_relocalize},
-                            {"wrong_node_first", k.wrong_node_first}});
+                            {"wrong_node_first", k.wrong_node_first}, {"onto_mapped", k.onto_mapped}});
   }
 }
 
@@ -299,10 +304,11 @@ std::string Score::Summary() const {
                 edges_scored, edge_recall, adjacencies_mapped, adjacencies_driven);
   std::string out = buf;
   for (const KidnapScore& k : kidnaps) {
-    std::snprintf(buf, sizeof(buf), "kidnap at step %d: %s%s\n", k.step,
+    std::snprintf(buf, sizeof(buf), "kidnap at step %d%s: %s%s\n", k.step,
+                  k.onto_mapped ? "" : " (into unmapped territory)",
                   k.relocalized ? ("relocalized after " + std::to_string(k.steps_to_relocalize) + " steps").c_str()
-                                : "not relocalized",
-                  k.wrong_node_first ? " (a wrong node first)" : "");
+                  : k.onto_mapped ? "not relocalized" : "no relocalization expected",
+                  k.wrong_node_first ? (k.onto_mapped ? " (a wrong node first)" : " (matched a wrong node)") : "");
     out += buf;
   }
   return out;
@@ -357,12 +363,15 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& x, const Sc
     out.push_back(r);
   }
   if (x.relocalize_within_steps >= 0) {
-    if (s.kidnaps.empty()) {
+    bool any = false;
+    for (const KidnapScore& k : s.kidnaps) any = any || k.onto_mapped;
+    if (!any) {
       ExpectationResult r{"relocalize_within_steps", static_cast<double>(x.relocalize_within_steps), -1, false,
-                          "relocalized within steps: the run has no kidnap: FAILED"};
+                          "relocalized within steps: the run has no kidnap onto mapped ground: FAILED"};
       out.push_back(r);
     }
     for (const KidnapScore& k : s.kidnaps) {
+      if (!k.onto_mapped) continue;  // nothing to relocalize to
       const double measured = k.relocalized ? k.steps_to_relocalize : std::numeric_limits<double>::infinity();
       ExpectationResult r;
       r.name = "relocalize_within_steps";

@@ -60,6 +60,20 @@ TEST_CASE("thesis table (b): the two parking spots warn 'similar texture, dissim
   CHECK(r.ToText().find("Failed \"similar texture, dissimilar text\" check.") != std::string::npos);
 }
 
+TEST_CASE("compare.warnings_veto turns a warned match into no match (off by default, as in the thesis)") {
+  const std::vector<RidgeOutcome> parking = {Key(0.791667), Obj(), Lines(0.984120, 0.977138, 0.991102),
+                                             Color(0.981295), Text(0.277778)};
+  CHECK(Combine(CompareOptions{}, parking, 0, CompareContext{}).match);
+  CompareOptions veto;
+  veto.warnings_veto = true;
+  const CompareReport r = Combine(veto, parking, 0, CompareContext{});
+  CHECK(r.total == Approx(0.758715).margin(kThesisTolerance));  // the total is unchanged
+  CHECK(Has(r, Warning::kSimilarTextureDissimilarText));
+  CHECK_FALSE(r.match);
+  // No warning, no veto.
+  CHECK(Combine(veto, {Key(0.9), Obj(), Lines(0.9, 0.9, 0.9), Color(0.9), Text(0.9)}, 0, CompareContext{}).match);
+}
+
 TEST_CASE("thesis table (c): the two elevator lobbies (4.2)") {
   const CompareReport r = Combine(CompareOptions{}, {Key(0.931035), Obj(), Lines(0.357245, 0.480306, 0.234185),
                                                      Color(0.225892), Text(0.835294)},

@@ -17,3 +17,13 @@ add_test(NAME testbed_report_browser
   COMMAND ${SPLINTR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
           ${CMAKE_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(testbed_report_browser PROPERTIES LABELS scenario TIMEOUT 600)
+# The scenario suite (issue 6): each scenario in scenarios/ runs whole through splintr-sim and
+# passes when every expectation in its `expect` section is met (exit 0; 1 lists the failures).
+# Goals are reported in the run's summary and report.html, never asserted.
+foreach(scenario boyd_floor1 aliasing_corridor elevator_lobbies kidnapped door_state lighting)
+  add_test(NAME scenario:${scenario}
+    COMMAND splintr-sim run ${CMAKE_SOURCE_DIR}/scenarios/${scenario}.yaml
+            --out ${CMAKE_BINARY_DIR}/scenario_runs/${scenario} --progress-every 20)
+  set_tests_properties(scenario:${scenario} PROPERTIES LABELS scenario TIMEOUT 1800
+                       ENVIRONMENT OMP_THREAD_LIMIT=1)
+endforeach()

@@ -91,6 +91,7 @@ TEST_CASE("Expectations and goals check a score, each on or off") {
   s.false_loop_closures.resize(1);
   s.kidnaps.push_back({10, true, 2, false});
   s.kidnaps.push_back({20, false, -1, true});
+  s.kidnaps.push_back({30, false, -1, false, /*onto_mapped=*/false});  // nothing to relocalize to: not checked
   Expectations x;
   CHECK(CheckExpectations(x, s).empty());  // all off by default
   x.min_recall_at_100p = 0.5;

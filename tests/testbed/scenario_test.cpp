@@ -137,6 +137,7 @@ TEST_CASE("Scoring: the threshold sweep, R@100P, edges and a kidnap") {
   CHECK(s.kidnaps[0].step == 8);
   CHECK(s.kidnaps[0].relocalized);
   CHECK(s.kidnaps[0].steps_to_relocalize == 1);
+  CHECK(s.kidnaps[0].onto_mapped);  // node 4 (x = 4) was mapped before the kidnap
   CHECK(s.kidnaps[0].wrong_node_first);
 }
 

@@ -28,6 +28,8 @@ struct CompareOptions {
   double max_keypoint_weight_factor = 2.0;  // §4.1.1 caps the factor "in experimentation" without a
                                             // number; ours: at most twice the base weight, [1, 10]
   bool warnings = true;                     // §4.2 warning rules in the report
+  bool warnings_veto = false;               // ours (off = the thesis, which only reports them):
+                                            // a match with a §4.2 warning is not a match
   void Visit(OptionsVisitor& v);
   std::string Validate() const;
 };

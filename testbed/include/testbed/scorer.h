@@ -60,6 +60,10 @@ struct KidnapScore {
                                 // within tolerance
   int steps_to_relocalize = -1; // 0 = the first step after the kidnap matched correctly
   bool wrong_node_first = false;
+  bool onto_mapped = true;      // a node mapped before the kidnap lies within tolerance of
+                                // the kidnap pose; false: carried into unmapped territory,
+                                // where the right answer is new nodes (not scored as a
+                                // relocalization; a match there is a wrong node)
 };
 
 struct Score {
