@@ -63,7 +63,7 @@ TEST_CASE("Bad events name the file, line and key") {
                   splintr::InputError);
 }
 
-TEST_CASE("--set overrides reach scenario members and the core's options") {
+TEST_CASE("Overrides given with --set reach scenario members and the core's options") {
   splintr::testing::TempDir dir;
   const std::string path = dir.Write("s.yaml", "route: r.yaml\nseed: 1\nsplintr:\n  compare: {threshold: 0.7}\n");
   const Scenario s = LoadScenario(path, {"seed=9", "splintr.compare.threshold=0.55", "expect.max_false_closures=0",
