@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -64,7 +65,7 @@ class YamlApplier : public OptionsVisitor {
       value->clear();
       for (const auto& kv : n) {
         value->emplace_back(Convert<std::string>(kv.first, key, "a name"),
-                            Convert<std::string>(kv.second, key, "a path"));
+                            Resolved(Convert<std::string>(kv.second, key, "a path")));
       }
     }
   }
@@ -94,6 +95,15 @@ class YamlApplier : public OptionsVisitor {
     if (!n) return YAML::Node(YAML::NodeType::Undefined);
     if (n.IsNull()) Fail(n, key, "has no value");
     return n;
+  }
+  // A relative path read from a YAML file names a file beside it: it becomes absolute,
+  // relative to the file's folder (as a scenario's `route`), so the expanded YAML loads from
+  // anywhere. Text that is not a file ("<arguments>", "inline") leaves paths as given.
+  std::string Resolved(const std::string& path) const {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (path.empty() || fs::path(path).is_absolute() || !fs::is_regular_file(file_, ec)) return path;
+    return fs::absolute(fs::path(file_).parent_path() / path, ec).lexically_normal().string();
   }
   template <typename T>
   T Convert(const YAML::Node& n, const char* key, const char* expected) const {

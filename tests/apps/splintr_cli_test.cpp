@@ -12,35 +12,17 @@
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "../support/run_tool.h"
 #include "../support/temp_dir.h"
 #include "splintr/synthetic.h"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using Result = splintr::testing::ToolResult;
 
-// Runs `splintr ARGS`, capturing stdout and stderr (stderr via a file).
+// Runs `splintr ARGS`, capturing stdout and stderr.
 Result Splintr(const std::string& args, const splintr::testing::TempDir& dir) {
-  const std::string err_path = dir / "stderr.txt";
-  const std::string cmd = std::string(SPLINTR_BIN_DIR) + "/splintr " + args + " 2>" + err_path;
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  FILE* e = std::fopen(err_path.c_str(), "r");
-  if (e) {
-    while ((n = std::fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
-    std::fclose(e);
-  }
-  return r;
+  return splintr::testing::RunTool(std::string(SPLINTR_BIN_DIR) + "/splintr " + args, dir);
 }
 
 int Lines(const std::string& s) {

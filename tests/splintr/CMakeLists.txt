@@ -4,6 +4,8 @@ splintr_add_test(splintr_core_tests unit
           color_ridge_test.cpp line_ridge_test.cpp text_ridge_test.cpp compare_test.cpp
           fingerprint_test.cpp config_test.cpp
   LIBS splintr_core splintr_synthetic)
+# Paths in config files resolve relative to the file (cascades named in a scenario).
+splintr_add_test(splintr_config_paths_tests unit SOURCES config_paths_test.cpp LIBS splintr_core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/text/CMakeLists.txt)
   add_subdirectory(text)
 endif()

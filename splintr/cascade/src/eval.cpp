@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 
@@ -114,12 +115,12 @@ int MatchDetections(const std::vector<cv::Rect>& truth, const std::vector<cv::Re
 std::string EvalReport::Table() const {
   char buf[512];
   std::string s;
-  std::snprintf(buf, sizeof buf, "%-20s %7s %8s %10s %6s %8s %10s %9s\n", "object", "frames", "objects", "detections",
-                "tp", "recall", "precision", "fp/frame");
+  std::snprintf(buf, sizeof buf, "%-20s %7s %8s %10s %6s %8s %10s %9s %8s\n", "object", "frames", "objects",
+                "detections", "tp", "recall", "precision", "fp/frame", "ignored");
   s += buf;
-  std::snprintf(buf, sizeof buf, "%-20s %7d %8d %10d %6d %8.3f %10.3f %9.3f\n",
+  std::snprintf(buf, sizeof buf, "%-20s %7d %8d %10d %6d %8.3f %10.3f %9.3f %8d\n",
                 object.empty() ? "(cascade)" : object.c_str(), frames, objects, detections, true_positives, recall,
-                precision, fp_per_frame);
+                precision, fp_per_frame, ignored_detections);
   s += buf;
   return s;
 }
@@ -135,9 +136,11 @@ std::string EvalReport::Json() const {
   j["recall"] = recall;
   j["precision"] = precision;
   j["fp_per_frame"] = fp_per_frame;
+  j["ignored_detections"] = ignored_detections;
   nlohmann::json pf = nlohmann::json::array();
   for (const FrameResult& f : per_frame) {
-    pf.push_back({{"path", f.path}, {"objects", f.objects}, {"detections", f.detections}, {"matched", f.matched}});
+    pf.push_back({{"path", f.path}, {"objects", f.objects}, {"detections", f.detections}, {"matched", f.matched},
+                  {"ignored", f.ignored}});
   }
   j["per_frame"] = pf;
   return j.dump(2) + "\n";
@@ -155,6 +158,11 @@ EvalReport EvaluateCascade(const std::string& cascade_xml, const std::string& in
   }
   if (!ok) throw InputError(cascade_xml, "", "", "not a cascade XML OpenCV can load");
   const std::vector<FrameTruth> frames = ReadInfoDat(info_dat);
+  std::map<std::string, std::vector<cv::Rect>> ignore;
+  const std::filesystem::path ignore_dat = std::filesystem::path(info_dat).parent_path() / "ignore.dat";
+  if (std::filesystem::exists(ignore_dat)) {
+    for (const FrameTruth& f : ReadInfoDat(ignore_dat.string())) ignore[f.path] = f.boxes;
+  }
 
   EvalReport r;
   r.object = object;
@@ -163,12 +171,31 @@ EvalReport EvaluateCascade(const std::string& cascade_xml, const std::string& in
   for (const FrameTruth& f : frames) {
     const cv::Mat img = cv::imread(f.path, cv::IMREAD_GRAYSCALE);
     if (img.empty()) throw InputError(info_dat, "image", f.path, "cannot decode image");
+    std::vector<cv::Rect> all;
+    classifier.detectMultiScale(img, all, options.scale_factor, options.min_neighbors, 0, min_size);
+    // Detections of no ground-truth box that cover an ignored instance leave the count.
     std::vector<cv::Rect> dets;
-    classifier.detectMultiScale(img, dets, options.scale_factor, options.min_neighbors, 0, min_size);
+    int ignored = 0;
+    const auto it = ignore.find(f.path);
+    for (const cv::Rect& d : all) {
+      bool on_truth = false, on_ignored = false;
+      for (const cv::Rect& t : f.boxes) on_truth = on_truth || IoU(d, t) >= options.iou;
+      if (it != ignore.end()) {
+        for (const cv::Rect& g : it->second) {
+          on_ignored = on_ignored || IoU(d, g) >= options.iou || (d & g).area() * 2 >= d.area();
+        }
+      }
+      if (!on_truth && on_ignored) {
+        ++ignored;
+      } else {
+        dets.push_back(d);
+      }
+    }
     FrameResult fr{f.path, static_cast<int>(f.boxes.size()), static_cast<int>(dets.size()),
-                   MatchDetections(f.boxes, dets, options.iou)};
+                   MatchDetections(f.boxes, dets, options.iou), ignored};
     r.objects += fr.objects;
     r.detections += fr.detections;
+    r.ignored_detections += ignored;
     r.true_positives += fr.matched;
     r.per_frame.push_back(fr);
   }

@@ -13,3 +13,15 @@ if(TARGET splintr-sim)
     set_tests_properties(test_sim_datagen_cli_exit2_${id} PROPERTIES LABELS integration TIMEOUT 120)
   endforeach()
 endif()
+# The shipped cascades (assets/cascades/) load and detect their objects in rendered held-out
+# frames; the data -> train -> eval pipeline runs end to end, tiny, through the real tools.
+splintr_add_test(test_sim_datagen_shipped_cascades integration
+  SOURCES test_shipped_cascades.cpp
+  LIBS sim_datagen sim_render splintr_cascade)
+splintr_add_test(test_sim_datagen_cascade_pipeline integration
+  SOURCES test_cascade_pipeline.cpp
+  LIBS splintr_cascade nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sim_datagen_cascade_pipeline PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+if(TARGET splintr-sim)
+  add_dependencies(test_sim_datagen_cascade_pipeline splintr-sim splintr)
+endif()

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "../../support/run_tool.h"
 #include "../../support/temp_dir.h"
 #include "synth.h"
 
@@ -18,24 +19,10 @@ namespace {
 using splintr::testing::Slurp;
 using splintr::testing::TempDir;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = splintr::testing::ToolResult;
 
 Result Splintr(const std::string& args, const TempDir& dir) {
-  const std::string err_path = dir / "stderr.txt";
-  const std::string cmd = std::string(SPLINTR_BIN_DIR) + "/splintr " + args + " 2>" + err_path;
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = Slurp(err_path);
-  return r;
+  return splintr::testing::RunTool(std::string(SPLINTR_BIN_DIR) + "/splintr " + args, dir);
 }
 
 int Lines(const std::string& s) {
@@ -91,6 +78,21 @@ TEST_CASE("splintr train-cascade and eval-cascade run end to end", "[cascade][cl
   CHECK(j.contains("recall"));
   CHECK(j.contains("precision"));
   CHECK(j.contains("fp_per_frame"));
+
+  // The same frames with every object moved to ignore.dat: a detection on an ignored
+  // instance is neither a true nor a false positive.
+  std::string none, ignored;
+  for (int i = 0; i < 4; ++i) none += "f" + std::to_string(i) + ".png 0\n";
+  frames.Write("info.dat", none);
+  frames.Write("ignore.dat", info);
+  const Result g = Splintr("eval-cascade --cascade " + xml + " --frames " + frames.path() + " --json " + json, dir);
+  REQUIRE(g.code == 0);
+  const nlohmann::json k = nlohmann::json::parse(Slurp(json));
+  CHECK(k["objects"] == 0);
+  CHECK(k["true_positives"] == 0);
+  CHECK(k["ignored_detections"].get<int>() >= j["true_positives"].get<int>());
+  CHECK(k["detections"].get<int>() == j["detections"].get<int>() - k["ignored_detections"].get<int>());
+  CHECK(k["fp_per_frame"].get<double>() <= j["fp_per_frame"].get<double>() + 1e-12);
 }
 
 TEST_CASE("splintr train-cascade and eval-cascade exit 2 with one line on bad input", "[cascade][cli]") {

@@ -1,7 +1,11 @@
 // Evaluation of a cascade XML on held-out frames with ground truth (issue 7): OpenCV's
 // cv::CascadeClassifier::detectMultiScale on every frame listed in DIR/info.dat, detections
 // matched one to one to ground-truth boxes at IoU >= iou (greedily, best IoU first), giving
-// recall, precision and false positives per frame.
+// recall, precision and false positives per frame. When DIR/ignore.dat exists (same format;
+// `splintr-sim cascade-data --eval` lists there the instances too occluded, cut, small or
+// oblique to count), a detection that matches no ground-truth box but covers an ignored
+// instance (IoU >= iou, or half of the detection inside it) is neither a true nor a false
+// positive: a "don't care" region, as PASCAL VOC's "difficult" objects.
 #pragma once
 
 #include <string>
@@ -35,12 +39,14 @@ std::vector<FrameTruth> ReadInfoDat(const std::string& path);
 struct FrameResult {
   std::string path;
   int objects = 0, detections = 0, matched = 0;
+  int ignored = 0;             // detections on ignored instances (not in `detections`)
 };
 
 struct EvalReport {
   std::string object;          // label for the table (may be empty)
   std::string cascade;         // the XML evaluated
   int frames = 0, objects = 0, detections = 0, true_positives = 0;
+  int ignored_detections = 0;  // on ignore.dat instances, left out of `detections`
   double recall = 0;           // true_positives / objects (1 when there are no objects)
   double precision = 0;        // true_positives / detections (1 when nothing was detected)
   double fp_per_frame = 0;     // (detections - true_positives) / frames

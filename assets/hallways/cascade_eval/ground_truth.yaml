@@ -1,0 +1,149 @@
+name: cascade_eval
+ambient: 0.35
+lights:
+  - {p: [1.25, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
+  - {p: [3.75, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
+  - {p: [6.25, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
+  - {p: [8.75, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
+  - {p: [11.25, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
+  - {p: [13.75, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
+  - {p: [16.25, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
+  - {p: [9, 1.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [9, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [9, 7.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [9, 10.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [7.5, 11, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [4.5, 11, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [1.5, 11, 2.7], color: [1, 1, 1], intensity: 0.55}
+doors:
+  - {id: door 301, room_number: 301, hinge: [1.55, -1.3, 0], open_sign: -1, state: closed}
+  - {id: door 303, room_number: 303, hinge: [5.55, -1.3, 0], open_sign: -1, state: closed}
+  - {id: door 311, room_number: 311, hinge: [12.55, -1.3, 0], open_sign: -1, state: closed}
+  - {id: door 313, room_number: 313, hinge: [16.05, -1.3, 0], open_sign: -1, state: closed}
+  - {id: door 302, room_number: 302, hinge: [4.05, 1.3, 0], open_sign: 1, state: closed}
+  - {id: door 314, room_number: 314, hinge: [15.05, 1.3, 0], open_sign: 1, state: ajar}
+  - {id: door 331, room_number: 331, hinge: [8, 2.55, 0], open_sign: 1, state: closed}
+  - {id: door 333, room_number: 333, hinge: [8, 5.55, 0], open_sign: 1, state: closed}
+  - {id: door 335, room_number: 335, hinge: [8, 8.55, 0], open_sign: 1, state: closed}
+  - {id: door 330, room_number: 330, hinge: [10, 4.55, 0], open_sign: -1, state: closed}
+  - {id: door 332, room_number: 332, hinge: [10, 8.55, 0], open_sign: -1, state: closed}
+  - {id: door 350, room_number: 350, hinge: [5.45, 12.1, 0], open_sign: -1, state: open}
+props:
+  - {label: 1, name: room plate 301, kind: room_plate, p: [2.66, -1.294, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "301"}
+  - {label: 2, name: room plate 303, kind: room_plate, p: [6.66, -1.294, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "303"}
+  - {label: 3, name: room plate 311, kind: room_plate, p: [13.66, -1.294, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "311"}
+  - {label: 4, name: room plate 313, kind: room_plate, p: [17.16, -1.294, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "313"}
+  - {label: 5, name: room plate 302, kind: room_plate, p: [5.16, 1.294, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "302"}
+  - {label: 6, name: name plate 302, kind: name_plate, p: [5.16, 1.294, 1.46], yaw: -1.570796, size: [0.25, 0.06], text: "Dr. A. Rivera"}
+  - {label: 7, name: room plate 314, kind: room_plate, p: [16.16, 1.294, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "314"}
+  - {label: 8, name: name plate 314, kind: name_plate, p: [16.16, 1.294, 1.46], yaw: -1.570796, size: [0.25, 0.06], text: "Data Lab"}
+  - {label: 9, name: room plate 331, kind: room_plate, p: [8.006, 3.66, 1.6], yaw: -0, size: [0.15, 0.12], text: "331"}
+  - {label: 10, name: room plate 333, kind: room_plate, p: [8.006, 6.66, 1.6], yaw: -0, size: [0.15, 0.12], text: "333"}
+  - {label: 11, name: room plate 335, kind: room_plate, p: [8.006, 9.66, 1.6], yaw: -0, size: [0.15, 0.12], text: "335"}
+  - {label: 12, name: room plate 330, kind: room_plate, p: [9.994, 5.66, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "330"}
+  - {label: 13, name: room plate 332, kind: room_plate, p: [9.994, 9.66, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "332"}
+  - {label: 14, name: room plate 350, kind: room_plate, p: [4.340001, 12.094, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "350"}
+  - {label: 15, name: name plate 350, kind: name_plate, p: [4.340001, 12.094, 1.46], yaw: -1.570796, size: [0.25, 0.06], text: "Library"}
+  - {label: 16, name: poster data mining, kind: poster, p: [1.5, 1.295, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "DATA MINING"}
+  - {label: 17, name: poster planning, kind: poster, p: [9.995, 2, 1.6], yaw: 3.141593, size: [0.6, 0.9], text: "PLANNING"}
+  - {label: 18, name: IAI logo, kind: logo, p: [7, 1.295, 1.7], yaw: -1.570796, size: [0.5, 0.5], text: "IAI"}
+  - {label: 19, name: poster speech, kind: poster, p: [7.5, -1.295, 1.6], yaw: 1.570796, size: [0.6, 0.9], text: "SPEECH"}
+  - {label: 20, name: poster ethics, kind: poster, p: [7, 9.905, 1.6], yaw: 1.570796, size: [0.6, 0.9], text: "AI ETHICS"}
+  - {label: 21, name: poster neural, kind: poster, p: [2.5, 12.095, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "NEURAL NETS"}
+  - {label: 22, name: UGA CS logo, kind: logo, p: [8.005, 8, 1.9], yaw: -0, size: [0.4, 0.4], text: "UGA CS"}
+  - {label: 23, name: CASPR logo, kind: logo, p: [4, 9.905, 1.8], yaw: 1.570796, size: [0.5, 0.5], text: "CASPR"}
+  - {label: 24, name: exit sign main west, kind: exit_sign, p: [0.8, -1.27, 2.5], yaw: 1.570796, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 25, name: exit sign main east, kind: exit_sign, p: [17.2, 1.27, 2.6], yaw: -1.570796, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 26, name: exit sign wing, kind: exit_sign, p: [9.97, 9.5, 2.3], yaw: 3.141593, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 27, name: exit sign annex, kind: exit_sign, p: [1.6, 9.929999, 2.4], yaw: 1.570796, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 28, name: emergency light main, kind: emergency_light, p: [11.5, 1.25, 2.4], yaw: -1.570796, size: [0.32, 0.12], text: ""}
+  - {label: 29, name: emergency light main west, kind: emergency_light, p: [4, -1.25, 2.4], yaw: 1.570796, size: [0.32, 0.12], text: ""}
+  - {label: 30, name: emergency light wing, kind: emergency_light, p: [8.05, 6.5, 2.4], yaw: -0, size: [0.32, 0.12], text: ""}
+  - {label: 31, name: emergency light annex, kind: emergency_light, p: [6.5, 12.05, 2.4], yaw: -1.570796, size: [0.32, 0.12], text: ""}
+  - {label: 32, name: bulletin board main, kind: bulletin_board, p: [10.5, -1.28, 1.5], yaw: 1.570796, size: [1.2, 0.9], text: ""}
+  - {label: 33, name: bulletin board annex, kind: bulletin_board, p: [5.5, 9.92, 1.4], yaw: 1.570796, size: [1.2, 0.9], text: ""}
+  - {label: 34, name: department sign, kind: sign, p: [13, 1.295, 2.2], yaw: -1.570796, size: [1.3, 0.16], text: "DEPARTMENT OF COMPUTER SCIENCE"}
+  - {label: 35, name: wing sign, kind: sign, p: [9.995, 3, 2.2], yaw: 3.141593, size: [0.6, 0.15], text: "ROOMS 330-339"}
+  - {label: 36, name: fire extinguisher main, kind: fire_extinguisher, p: [11, 1.2, 1.2], yaw: -1.570796, size: [0.16, 0.6], text: ""}
+  - {label: 37, name: fire extinguisher annex, kind: fire_extinguisher, p: [7.5, 12, 1.2], yaw: -1.570796, size: [0.16, 0.6], text: ""}
+  - {label: 38, name: water fountain wing, kind: water_fountain, p: [8.18, 4.7, 0.75], yaw: -0, size: [0.45, 0.3], text: ""}
+places:
+  - {id: 0, x: 0, y: 0, yaw: 0, corridor: main}
+  - {id: 1, x: 1, y: 0, yaw: 0, corridor: main}
+  - {id: 2, x: 2, y: 0, yaw: 0, corridor: main}
+  - {id: 3, x: 3, y: 0, yaw: 0, corridor: main}
+  - {id: 4, x: 4, y: 0, yaw: 0, corridor: main}
+  - {id: 5, x: 5, y: 0, yaw: 0, corridor: main}
+  - {id: 6, x: 6, y: 0, yaw: 0, corridor: main}
+  - {id: 7, x: 7, y: 0, yaw: 0, corridor: main}
+  - {id: 8, x: 8, y: 0, yaw: 0, corridor: main}
+  - {id: 9, x: 9, y: 0, yaw: 0, corridor: main}
+  - {id: 10, x: 10, y: 0, yaw: 0, corridor: main}
+  - {id: 11, x: 11, y: 0, yaw: 0, corridor: main}
+  - {id: 12, x: 12, y: 0, yaw: 0, corridor: main}
+  - {id: 13, x: 13, y: 0, yaw: 0, corridor: main}
+  - {id: 14, x: 14, y: 0, yaw: 0, corridor: main}
+  - {id: 15, x: 15, y: 0, yaw: 0, corridor: main}
+  - {id: 16, x: 16, y: 0, yaw: 0, corridor: main}
+  - {id: 17, x: 17, y: 0, yaw: 0, corridor: main}
+  - {id: 18, x: 18, y: 0, yaw: 0, corridor: main}
+  - {id: 19, x: 9, y: 1, yaw: 1.570796, corridor: wing}
+  - {id: 20, x: 9, y: 2, yaw: 1.570796, corridor: wing}
+  - {id: 21, x: 9, y: 3, yaw: 1.570796, corridor: wing}
+  - {id: 22, x: 9, y: 4, yaw: 1.570796, corridor: wing}
+  - {id: 23, x: 9, y: 5, yaw: 1.570796, corridor: wing}
+  - {id: 24, x: 9, y: 6, yaw: 1.570796, corridor: wing}
+  - {id: 25, x: 9, y: 7, yaw: 1.570796, corridor: wing}
+  - {id: 26, x: 9, y: 8, yaw: 1.570796, corridor: wing}
+  - {id: 27, x: 9, y: 9, yaw: 1.570796, corridor: wing}
+  - {id: 28, x: 9, y: 10, yaw: 1.570796, corridor: wing}
+  - {id: 29, x: 9, y: 11, yaw: 1.570796, corridor: wing}
+  - {id: 30, x: 8, y: 11, yaw: 3.141593, corridor: annex}
+  - {id: 31, x: 7, y: 11, yaw: 3.141593, corridor: annex}
+  - {id: 32, x: 6, y: 11, yaw: 3.141593, corridor: annex}
+  - {id: 33, x: 5, y: 11, yaw: 3.141593, corridor: annex}
+  - {id: 34, x: 4, y: 11, yaw: 3.141593, corridor: annex}
+  - {id: 35, x: 3, y: 11, yaw: 3.141593, corridor: annex}
+  - {id: 36, x: 2, y: 11, yaw: 3.141593, corridor: annex}
+  - {id: 37, x: 1, y: 11, yaw: 3.141593, corridor: annex}
+edges:
+  - [0, 1]
+  - [1, 2]
+  - [2, 3]
+  - [3, 4]
+  - [4, 5]
+  - [5, 6]
+  - [6, 7]
+  - [7, 8]
+  - [8, 9]
+  - [8, 19]
+  - [9, 10]
+  - [9, 19]
+  - [10, 11]
+  - [10, 19]
+  - [11, 12]
+  - [12, 13]
+  - [13, 14]
+  - [14, 15]
+  - [15, 16]
+  - [16, 17]
+  - [17, 18]
+  - [19, 20]
+  - [20, 21]
+  - [21, 22]
+  - [22, 23]
+  - [23, 24]
+  - [24, 25]
+  - [25, 26]
+  - [26, 27]
+  - [27, 28]
+  - [28, 29]
+  - [28, 30]
+  - [29, 30]
+  - [30, 31]
+  - [31, 32]
+  - [32, 33]
+  - [33, 34]
+  - [34, 35]
+  - [35, 36]
+  - [36, 37]
