@@ -3,7 +3,10 @@
 # and the inner (IAI) hallway back to the start and on 4 m past it (the thesis's run, too,
 # went on after its loop closed: 60 -> 3 of 67 locations), capturing four views every metre;
 # SPLINTR gets the left and right views fused (§4.2.1), threshold 0.7. The inner loop should
-# close; the repetitive outer hallway is where aliasing shows.
+# close; the repetitive outer hallway is where aliasing shows. The object ridge has an
+# object database (SIFT recognition of reference images taken from the world's textures,
+# assets/objects/) and the shipped Haar cascades (assets/cascades/, issue 7,
+# docs/cascades.md); `--set splintr.ridges.object.enabled=false` runs without it.
 name: boyd_floor1
 seed: 1
 world: boyd_floor1
@@ -23,3 +26,18 @@ goals:
   min_edge_precision: 0.95
 splintr:
   compare: {threshold: 0.7}
+  ridges:
+    object:
+      objects:
+        "IAI logo": ../assets/objects/iai_logo.png
+        "UGA CS logo": ../assets/objects/uga_cs_logo.png
+        "exit sign": ../assets/objects/exit_sign.png
+        "IAI sign": ../assets/objects/iai_sign.png
+        "elevator sign": ../assets/objects/elevator_sign.png
+      cascades:
+        "IAI logo": ../assets/cascades/iai_logo.xml
+        "UGA CS logo": ../assets/cascades/uga_cs_logo.xml
+        "exit sign": ../assets/cascades/exit_sign.xml
+        "emergency light": ../assets/cascades/emergency_light.xml
+      # The emergency light's window is 32x12: a 24 px square minimum would skip most of them.
+      cascade_min_size_px: 12
