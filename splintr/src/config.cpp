@@ -14,25 +14,9 @@
 namespace splintr {
 namespace {
 
-std::string At(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return m.line < 0 ? file : file + ":" + std::to_string(m.line + 1);
-}
-
-// Rejects keys of a mapping outside `allowed`.
 void CheckKeys(const YAML::Node& node, const std::string& file, const std::string& prefix,
                const std::set<std::string>& allowed) {
-  if (!node || node.IsNull()) return;
-  if (!node.IsMap()) throw InputError(At(file, node), prefix, "", "expected a mapping");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (!allowed.count(key)) {
-      std::string known;
-      for (const std::string& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      throw InputError(At(file, kv.first), prefix.empty() ? key : prefix + "." + key, "",
-                       "unknown key (known: " + known + ")");
-    }
-  }
+  CheckYamlKeys(node, file, prefix, std::vector<std::string>(allowed.begin(), allowed.end()));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "splintr/options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -14,11 +15,6 @@ namespace splintr {
 namespace internal {
 namespace {
 
-std::string Where(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  if (mark.line < 0) return file;
-  return file + ":" + std::to_string(mark.line + 1);
-}
 
 std::string Joined(const std::string& prefix, const char* key) {
   return prefix.empty() ? std::string(key) : prefix + "." + key;
@@ -82,7 +78,7 @@ class YamlApplier : public OptionsVisitor {
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
       if (!known_.count(key)) {
-        throw InputError(Where(file_, kv.first), Joined(prefix_, key.c_str()), "", "unknown key");
+        throw InputError(YamlWhere(file_, kv.first), Joined(prefix_, key.c_str()), "", "unknown key");
       }
     }
   }
@@ -114,7 +110,7 @@ class YamlApplier : public OptionsVisitor {
     }
   }
   [[noreturn]] void Fail(const YAML::Node& n, const char* key, const std::string& problem) const {
-    throw InputError(Where(file_, n), Joined(prefix_, key), Scalar(n), problem);
+    throw InputError(YamlWhere(file_, n), Joined(prefix_, key), Scalar(n), problem);
   }
 
   const YAML::Node& node_;
@@ -183,7 +179,7 @@ class YamlDumper : public OptionsVisitor {
 void ApplyYaml(const YAML::Node& node, const std::string& file, const std::string& prefix,
                const VisitFn& visit, const std::vector<std::string>& other_keys) {
   if (node && !node.IsNull() && !node.IsMap()) {
-    throw InputError(internal::Where(file, node), prefix, internal::Scalar(node),
+    throw InputError(YamlWhere(file, node), prefix, internal::Scalar(node),
                      "expected a mapping");
   }
   // A missing key arrives as an undefined ("zombie") node: treat it as an empty mapping.
@@ -197,6 +193,26 @@ std::string DumpYaml(const VisitFn& visit, int indent) {
   internal::YamlDumper dumper(indent);
   visit(dumper);
   return dumper.str();
+}
+
+std::string YamlWhere(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line < 0 ? file : file + ":" + std::to_string(mark.line + 1);
+}
+
+void CheckYamlKeys(const YAML::Node& node, const std::string& file, const std::string& prefix,
+                   const std::vector<std::string>& allowed) {
+  if (!node || node.IsNull()) return;
+  if (!node.IsMap()) throw InputError(YamlWhere(file, node), prefix, "", "expected a mapping");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string known;
+      for (const std::string& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      throw InputError(YamlWhere(file, kv.first), prefix.empty() ? key : prefix + "." + key, "",
+                       "unknown key (known: " + known + ")");
+    }
+  }
 }
 
 void ThrowIfInvalid(const std::string& message, const std::string& file, const std::string& prefix) {

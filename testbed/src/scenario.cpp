@@ -11,10 +11,7 @@
 namespace testbed {
 namespace {
 
-std::string Where(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  return mark.line < 0 ? file : file + ":" + std::to_string(mark.line + 1);
-}
+using splintr::YamlWhere;
 
 std::string Scalar(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : std::string("<") + (n.IsMap() ? "map" : "list") + ">"; }
 
@@ -23,7 +20,7 @@ double Number(const YAML::Node& n, const std::string& file, const std::string& k
     if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a number");
     return n.as<double>();
   } catch (const YAML::Exception&) {
-    throw splintr::InputError(Where(file, n), key, Scalar(n), "must be a number");
+    throw splintr::InputError(YamlWhere(file, n), key, Scalar(n), "must be a number");
   }
 }
 
@@ -32,53 +29,43 @@ int Integer(const YAML::Node& n, const std::string& file, const std::string& key
     if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not an integer");
     return n.as<int>();
   } catch (const YAML::Exception&) {
-    throw splintr::InputError(Where(file, n), key, Scalar(n), "must be an integer");
+    throw splintr::InputError(YamlWhere(file, n), key, Scalar(n), "must be an integer");
   }
 }
 
 std::string Text(const YAML::Node& n, const std::string& file, const std::string& key) {
-  if (!n.IsScalar()) throw splintr::InputError(Where(file, n), key, Scalar(n), "must be a string");
+  if (!n.IsScalar()) throw splintr::InputError(YamlWhere(file, n), key, Scalar(n), "must be a string");
   return n.Scalar();
 }
 
-void OnlyKeys(const YAML::Node& n, const std::string& file, const std::string& prefix,
-              const std::vector<std::string>& allowed) {
-  if (!n.IsMap()) throw splintr::InputError(Where(file, n), prefix, Scalar(n), "must be a mapping");
-  for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      throw splintr::InputError(Where(file, kv.first), prefix + "." + key, "", "unknown key");
-    }
-  }
-}
 
 Pose2D PoseOf(const YAML::Node& n, const std::string& file, const std::string& key) {
-  OnlyKeys(n, file, key, {"x", "y", "yaw"});
-  if (!n["x"] || !n["y"]) throw splintr::InputError(Where(file, n), key, "", "needs x and y (metres, W)");
+  splintr::CheckYamlKeys(n, file, key, {"x", "y", "yaw"});
+  if (!n["x"] || !n["y"]) throw splintr::InputError(YamlWhere(file, n), key, "", "needs x and y (metres, W)");
   Pose2D p;
   p.x = Number(n["x"], file, key + ".x");
   p.y = Number(n["y"], file, key + ".y");
   if (n["yaw"]) p.yaw = Number(n["yaw"], file, key + ".yaw");
   if (std::abs(p.x) > 1e4 || std::abs(p.y) > 1e4 || std::abs(p.yaw) > 100) {
-    throw splintr::InputError(Where(file, n), key, "", "pose out of range (|x|, |y| <= 1e4 m, |yaw| <= 100 rad)");
+    throw splintr::InputError(YamlWhere(file, n), key, "", "pose out of range (|x|, |y| <= 1e4 m, |yaw| <= 100 rad)");
   }
   return p;
 }
 
 ScenarioEvent EventOf(const YAML::Node& n, const std::string& file, int index) {
   const std::string key = "events[" + std::to_string(index) + "]";
-  OnlyKeys(n, file, key, {"step", "kidnap", "light", "door", "state", "prop", "remove", "move"});
+  splintr::CheckYamlKeys(n, file, key, {"step", "kidnap", "light", "door", "state", "prop", "remove", "move"});
   ScenarioEvent e;
   e.line = n.Mark().line + 1;
-  if (!n["step"]) throw splintr::InputError(Where(file, n), key + ".step", "", "every event needs a step");
+  if (!n["step"]) throw splintr::InputError(YamlWhere(file, n), key + ".step", "", "every event needs a step");
   e.step = Integer(n["step"], file, key + ".step");
-  if (e.step < 0) throw splintr::InputError(Where(file, n["step"]), key + ".step", std::to_string(e.step), "must be >= 0");
+  if (e.step < 0) throw splintr::InputError(YamlWhere(file, n["step"]), key + ".step", std::to_string(e.step), "must be >= 0");
   const int kinds = (n["kidnap"] ? 1 : 0) + (n["light"] ? 1 : 0) + (n["door"] ? 1 : 0) + (n["prop"] ? 1 : 0);
   if (kinds != 1) {
-    throw splintr::InputError(Where(file, n), key, "", "needs exactly one of kidnap, light, door, prop");
+    throw splintr::InputError(YamlWhere(file, n), key, "", "needs exactly one of kidnap, light, door, prop");
   }
   auto only_with = [&](const char* k, bool allowed) {
-    if (n[k] && !allowed) throw splintr::InputError(Where(file, n[k]), key + "." + k, Scalar(n[k]), "not allowed here");
+    if (n[k] && !allowed) throw splintr::InputError(YamlWhere(file, n[k]), key + "." + k, Scalar(n[k]), "not allowed here");
   };
   only_with("state", static_cast<bool>(n["door"]));
   only_with("remove", static_cast<bool>(n["prop"]));
@@ -90,24 +77,24 @@ ScenarioEvent EventOf(const YAML::Node& n, const std::string& file, int index) {
     e.kind = ScenarioEvent::Kind::kLight;
     e.light_level = Number(n["light"], file, key + ".light");
     if (!(e.light_level >= 0 && e.light_level <= 4)) {
-      throw splintr::InputError(Where(file, n["light"]), key + ".light", Scalar(n["light"]), "must be in [0, 4]");
+      throw splintr::InputError(YamlWhere(file, n["light"]), key + ".light", Scalar(n["light"]), "must be in [0, 4]");
     }
   } else if (n["door"]) {
     e.kind = ScenarioEvent::Kind::kDoor;
     e.door = Text(n["door"], file, key + ".door");
-    if (!n["state"]) throw splintr::InputError(Where(file, n), key + ".state", "", "a door event needs a state");
+    if (!n["state"]) throw splintr::InputError(YamlWhere(file, n), key + ".state", "", "a door event needs a state");
     e.door_state = Text(n["state"], file, key + ".state");
     if (e.door_state != "closed" && e.door_state != "ajar" && e.door_state != "open") {
-      throw splintr::InputError(Where(file, n["state"]), key + ".state", e.door_state, "must be closed, ajar or open");
+      throw splintr::InputError(YamlWhere(file, n["state"]), key + ".state", e.door_state, "must be closed, ajar or open");
     }
   } else {
     e.prop = Text(n["prop"], file, key + ".prop");
     const bool remove = n["remove"] && n["remove"].IsScalar() && n["remove"].Scalar() == "true";
     if (n["remove"] && !remove) {
-      throw splintr::InputError(Where(file, n["remove"]), key + ".remove", Scalar(n["remove"]), "write remove: true");
+      throw splintr::InputError(YamlWhere(file, n["remove"]), key + ".remove", Scalar(n["remove"]), "write remove: true");
     }
     if (remove == static_cast<bool>(n["move"])) {
-      throw splintr::InputError(Where(file, n), key, e.prop, "a prop event needs either remove: true or move: {x, y, yaw}");
+      throw splintr::InputError(YamlWhere(file, n), key, e.prop, "a prop event needs either remove: true or move: {x, y, yaw}");
     }
     if (remove) {
       e.kind = ScenarioEvent::Kind::kPropRemove;
@@ -335,7 +322,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& s
   if (root["start"]) s.start = PoseOf(root["start"], path, "start");
   if (root["events"]) {
     const YAML::Node events = root["events"];
-    if (!events.IsSequence()) throw splintr::InputError(Where(path, events), "events", Scalar(events), "must be a list");
+    if (!events.IsSequence()) throw splintr::InputError(YamlWhere(path, events), "events", Scalar(events), "must be a list");
     for (size_t i = 0; i < events.size(); ++i) s.events.push_back(EventOf(events[i], path, static_cast<int>(i)));
     std::stable_sort(s.events.begin(), s.events.end(),
                      [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.step < b.step; });

@@ -42,6 +42,14 @@ void ApplyYaml(const YAML::Node& node, const std::string& file, const std::strin
 // Fully expanded YAML text of the members `visit` describes, each with its comment.
 std::string DumpYaml(const VisitFn& visit, int indent = 0);
 
+// "file:line" of a YAML node, or just `file` when the node has no position (for messages).
+std::string YamlWhere(const std::string& file, const YAML::Node& node);
+
+// For YAML parsed by hand: a null node passes; otherwise throws InputError naming file:line
+// and the dotted key when `node` is not a mapping or has a key outside `allowed`.
+void CheckYamlKeys(const YAML::Node& node, const std::string& file, const std::string& prefix,
+                   const std::vector<std::string>& allowed);
+
 // Throws InputError(file, prefix, "", message) when `message` (a Validate() result) is not empty.
 void ThrowIfInvalid(const std::string& message, const std::string& file, const std::string& prefix);
 
