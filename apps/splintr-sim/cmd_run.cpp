@@ -62,14 +62,16 @@ void AddRunCommand(CLI::App& app) {
                 r.score.steps, r.wall_seconds);
     if (r.resumed_steps > 0) std::printf(" (%d resumed)", r.resumed_steps);
     std::printf("\n%s", r.score.Summary().c_str());
-    if (!r.baselines.empty()) {
-      std::printf("\n%-16s %7s %7s %7s %9s %9s %6s\n", "method", "R@100P", "PR-AUC", "prec", "edge-prec", "places/n",
-                  "nodes");
+    if (!r.baselines.empty() || !r.profiles.empty()) {
+      std::printf("\n%-18s %7s %7s %7s %9s %9s %6s %7s %7s\n", "method", "R@100P", "PR-AUC", "prec", "edge-prec",
+                  "places/n", "nodes", "img-R@P", "img-AUC");
       auto row = [](const std::string& name, const testbed::Score& sc) {
-        std::printf("%-16s %7.3f %7.3f %7.3f %9.3f %9.2f %6d\n", name.c_str(), sc.recall_at_100p, sc.pr_auc,
-                    sc.precision, sc.edge_precision, sc.places_per_node, sc.nodes);
+        std::printf("%-18s %7.3f %7.3f %7.3f %9.3f %9.2f %6d %7.3f %7.3f\n", name.c_str(), sc.recall_at_100p, sc.pr_auc,
+                    sc.precision, sc.edge_precision, sc.places_per_node, sc.nodes, sc.image.recall_at_100p,
+                    sc.image.pr_auc);
       };
-      row("splintr", r.score);
+      row(r.profiles.empty() ? "splintr" : "splintr thesis", r.score);
+      for (const testbed::ProfileResult& p : r.profiles) row("splintr " + p.name, p.score);
       for (const testbed::BaselineResult& b : r.baselines) row(b.name, b.score);
     }
     std::printf("seconds per step:");

@@ -324,16 +324,23 @@
     ['places_per_node', 'places per node (aliasing)', 3], ['max_places_per_node', 'max places per node', 0],
     ['nodes_per_place', 'nodes per place (fragmentation)', 3], ['edges_scored', 'edges scored (self-loops left out)', 0],
     ['edge_precision', 'edge precision', 3], ['adjacencies_driven', 'ground-truth adjacencies driven', 0],
-    ['adjacencies_mapped', 'of those, joined by a map edge', 0], ['edge_recall', 'edge recall', 3]];
+    ['adjacencies_mapped', 'of those, joined by a map edge', 0], ['edge_recall', 'edge recall', 3],
+    ['image.queries_with_revisit', 'image level: queries with a revisit', 0],
+    ['image.recall_at_100p', 'image level: R@100P', 3], ['image.pr_auc', 'image level: PR AUC', 3],
+    ['image.top1_correct', 'image level: top-1 correct', 3]];
+  // A score's value by a dotted key ("image.pr_auc").
+  function valueOf(s, key) {
+    return key.split('.').reduce((o, k) => (o === undefined || o === null ? undefined : o[k]), s);
+  }
 
   function scoreTables(main) {
     add(main, h('h2', {text: 'Score'}));
     add(main, table('score-table', ['measure', 'key', 'SPLINTR'],
-      SCORE_ROWS.map(([key, label, d]) => row([td(label), td(h('code', {text: key})), td(fmt(score[key], d), true)]))));
+      SCORE_ROWS.map(([key, label, d]) => row([td(label), td(h('code', {text: key})), td(fmt(valueOf(score, key), d), true)]))));
     if (D.methods.length > 1) {
-      add(main, h('h3', {text: 'Baselines side by side'}));
+      add(main, h('h3', {text: 'Profiles and baselines side by side'}));
       add(main, table('baselines', ['measure'].concat(D.methods.map((m) => m.name)),
-        SCORE_ROWS.map(([key, label, d]) => row([td(label)].concat(D.methods.map((m) => td(fmt(m.score[key], d), true)))))));
+        SCORE_ROWS.map(([key, label, d]) => row([td(label)].concat(D.methods.map((m) => td(fmt(valueOf(m.score, key), d), true)))))));
     }
     // Per ground-truth corridor: the scorer's corridor scores, SPLINTR and each baseline.
     if (score.corridors && score.corridors.length) {

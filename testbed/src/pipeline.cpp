@@ -2,8 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <opencv2/core.hpp>
+
 #include "common/file.h"
 #include "common/json.h"
+#include "splintr/compare.h"
 #include "splintr/slam/graphviz.h"
 
 namespace testbed::internal {
@@ -13,6 +16,16 @@ Pipeline MakeSplintrPipeline(const splintr::Config& config) {
   p.name = "splintr";
   p.config = &config;
   p.similarity = std::make_unique<splintr::slam::FingerprintSimilarity>(config);
+  return p;
+}
+
+Pipeline MakeProfilePipeline(const std::string& name, splintr::slam::SlamConfig config) {
+  Pipeline p;
+  p.name = name;
+  p.own_config = std::make_unique<splintr::Config>(std::move(config.core));
+  p.own_slam = std::make_unique<splintr::slam::SlamOptions>(config.slam);
+  p.config = p.own_config.get();
+  p.similarity = std::make_unique<splintr::slam::FingerprintSimilarity>(*p.config);
   return p;
 }
 
@@ -65,9 +78,37 @@ void StepPipeline(Pipeline* p, const splintr::slam::SlamOptions& slam, const spl
   p->events.push_back(splintr::slam::Step(slam, *p->similarity, &p->state, input, thumbnail));
 }
 
+std::vector<ImageRetrieval> RetrieveImages(const splintr::Config& config, const std::vector<splintr::Fingerprint>& inputs,
+                                           int exclude_recent) {
+  std::vector<ImageRetrieval> out(inputs.size());
+  std::vector<double> mean_keypoints(inputs.size(), 0.0);  // before step k, as SLAM keeps it
+  double sum = 0;
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    mean_keypoints[k] = k > 0 ? sum / static_cast<double>(k) : 0.0;
+    const splintr::RidgeData* kp = inputs[k].Find("keypoint");
+    sum += kp ? kp->FeatureCount() : 0;
+  }
+  cv::parallel_for_(cv::Range(0, static_cast<int>(inputs.size())), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) {
+      ImageRetrieval& r = out[k];
+      r.step = k;
+      splintr::CompareContext cc;
+      if (k > 0) cc.average_keypoint_count = mean_keypoints[k];
+      for (int j = 0; j <= k - 1 - exclude_recent; ++j) {
+        const double score = splintr::Compare(config, inputs[k], inputs[j], cc).total;
+        if (score > r.score) {
+          r.score = score;
+          r.match_step = j;
+        }
+      }
+    }
+  });
+  return out;
+}
+
 Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, const std::vector<StepTruth>& truth,
                            const ScoreOptions& options, const sim::World& world,
-                           const std::vector<std::string>& event_lines) {
+                           const std::vector<std::string>& event_lines, const std::vector<ImageRetrieval>& images) {
   std::string events;
   if (!event_lines.empty()) {
     for (const std::string& l : event_lines) events += l + "\n";
@@ -83,7 +124,8 @@ Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, 
   splintr::slam::WriteDot(p.state, (dir / "map.dot").string());
   splintr::slam::RenderDot((dir / "map.dot").string(), (dir / "map.svg").string(), "svg");
   std::vector<ScoredNode> nodes;
-  const Score score = ScoreRun(p.state, truth, options, p.events, world.truth.edges, p.retrievals, &nodes);
+  if (!images.empty()) common::WriteJsonLines((dir / "image_retrieval.jsonl").string(), {images.begin(), images.end()});
+  const Score score = ScoreRun(p.state, truth, options, p.events, world.truth.edges, p.retrievals, &nodes, images);
   common::WriteJsonFile((dir / "score.json").string(), score);
   common::WriteJsonFile((dir / "score_nodes.json").string(), nodes);  // for the report
   return score;

@@ -23,10 +23,14 @@ struct Pipeline {
   splintr::slam::SlamState state;
   std::vector<splintr::slam::Event> events;
   std::vector<Retrieval> retrievals;
+  std::unique_ptr<splintr::slam::SlamOptions> own_slam;  // a profile's SLAM options (owned), or
+                                                         // null: the scenario's
 };
 
 // SPLINTR with the scenario's configuration (`config` not owned; must outlive the pipeline).
 Pipeline MakeSplintrPipeline(const splintr::Config& config);
+// Profile `name` with its own configuration (core and SLAM options, owned).
+Pipeline MakeProfilePipeline(const std::string& name, splintr::slam::SlamConfig config);
 // Baseline `name` (BaselineNames()): the scenario's configuration with only the keypoint
 // ridge scoring eq. 4.1 (keypoint_only), only the keypoint ridge scoring its raw match count
 // (keypoint_count, thesis Fig. 4.8), or only the colour ridge (colour_only).
@@ -43,11 +47,20 @@ Retrieval Retrieve(const Pipeline& p, const splintr::Fingerprint& input, int ste
 void StepPipeline(Pipeline* p, const splintr::slam::SlamOptions& slam, const splintr::Fingerprint& input, int step,
                   int exclude_recent, const std::string& thumbnail = "");
 
+// The image-level protocol (ImageRetrieval): each input against every older input outside
+// the exclusion window, compared in full with the pipeline's configuration (the running mean
+// keypoint count as SLAM keeps it). Ties go to the older step.
+std::vector<ImageRetrieval> RetrieveImages(const splintr::Config& config, const std::vector<splintr::Fingerprint>& inputs,
+                                           int exclude_recent);
+
 // Writes the pipeline's events.jsonl (`event_lines` when given: the store's, which a resumed
 // run holds whole), retrieval.jsonl, map.dot, map.svg, score.json and score_nodes.json into
 // `dir`, and returns the score.
+// With `images` (RetrieveImages) the score holds the image-level protocol too, and
+// image_retrieval.jsonl is written.
 Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, const std::vector<StepTruth>& truth,
                            const ScoreOptions& options, const sim::World& world,
-                           const std::vector<std::string>& event_lines = {});
+                           const std::vector<std::string>& event_lines = {},
+                           const std::vector<ImageRetrieval>& images = {});
 
 }  // namespace testbed::internal

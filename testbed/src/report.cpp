@@ -345,16 +345,19 @@ ReportData GatherReport(const std::string& run_dir, const sim::World& world) {
   ReportData d;
   d.plan = FloorPlanOf(world);
 
-  // The scores: SPLINTR's, then each baseline's (by name).
+  // The scores: SPLINTR's (the thesis profile), each other profile's, then each baseline's
+  // (by name).
   d.methods.push_back({"SPLINTR", ReadJsonAs<Score>(dir / "score.json")});
   std::error_code ec;
-  if (fs::is_directory(dir / "baselines", ec)) {
+  for (const char* kind : {"profiles", "baselines"}) {
+    if (!fs::is_directory(dir / kind, ec)) continue;
     std::vector<fs::path> names;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir / "baselines", ec)) {
+    for (const fs::directory_entry& e : fs::directory_iterator(dir / kind, ec)) {
       if (e.is_directory() && Exists(e.path() / "score.json")) names.push_back(e.path());
     }
     std::sort(names.begin(), names.end());
-    for (const fs::path& b : names) d.methods.push_back({b.filename().string(), ReadJsonAs<Score>(b / "score.json")});
+    const std::string prefix = std::string(kind) == "profiles" ? "SPLINTR " : "";
+    for (const fs::path& b : names) d.methods.push_back({prefix + b.filename().string(), ReadJsonAs<Score>(b / "score.json")});
   }
   if (Exists(dir / "score_nodes.json")) {
     d.scored_nodes = ReadJsonAs<std::vector<ScoredNode>>(dir / "score_nodes.json");

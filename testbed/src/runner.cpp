@@ -214,9 +214,10 @@ class ScenarioRun {
     common::WriteJsonLines((out_ / "truth.jsonl").string(), {truth_.begin(), truth_.end()});
     result.truth = truth_;
     result.score = ScoreSplintr();
-    const std::vector<std::pair<std::string, double>> baseline_seconds = RunBaselines(&result);
+    std::vector<std::pair<std::string, double>> extra_seconds = RunProfiles(&result);
+    for (const auto& b : RunBaselines(&result)) extra_seconds.push_back(b);
     CheckAndWriteExpectations(&result);
-    WriteTiming(baseline_seconds, &result);
+    WriteTiming(extra_seconds, &result);
     if (frames_) WriteContactSheet(out_.string(), truth_, s_.views, (out_ / "contact_sheet.jpg").string());
     WriteReport(out_.string(), world_);
     return result;
@@ -354,7 +355,40 @@ class ScenarioRun {
       splintr_.events.clear();
       for (const std::string& line : lines) splintr_.events.push_back(EventFromLine(line));
     }
-    return WritePipelineResults(splintr_, out_, truth_, s_.score, world_, lines);
+    return WritePipelineResults(splintr_, out_, truth_, s_.score, world_, lines, Images(*splintr_.config));
+  }
+
+  // The image-level retrievals of a configuration, when the scenario scores them.
+  std::vector<ImageRetrieval> Images(const splintr::Config& config) const {
+    if (!s_.score.image_level) return {};
+    const auto t = Clock::now();
+    std::vector<ImageRetrieval> r = RetrieveImages(config, inputs_, s_.score.exclude_recent_steps);
+    image_ms_ += MsSince(t);
+    return r;
+  }
+
+  // The other profiles: every step's fingerprint through their own SLAM run, into
+  // profiles/NAME/ with their expanded configuration; returns each one's seconds per step.
+  std::vector<std::pair<std::string, double>> RunProfiles(RunResult* result) {
+    std::vector<std::pair<std::string, double>> seconds;
+    for (size_t i = 1; i < s_.profiles.size(); ++i) {
+      const auto t = Clock::now();
+      splintr::slam::SlamConfig config = ProfileConfig(s_, i);
+      const std::string expanded = config.ToYaml();
+      Pipeline p = MakeProfilePipeline(ProfileLabel(s_.profiles[i]), std::move(config));
+      for (size_t k = 0; k < inputs_.size(); ++k) {
+        StepPipeline(&p, *p.own_slam, inputs_[k], static_cast<int>(k), s_.score.exclude_recent_steps);
+      }
+      const fs::path dir = out_ / "profiles" / p.name;
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      if (ec) throw common::InputError(dir.string(), "", "", "cannot create directory: " + ec.message());
+      common::WriteFileAtomic((dir / "config.yaml").string(), expanded);
+      const double mapping_s = MsSince(t) / 1000.0 / std::max<size_t>(1, inputs_.size());
+      result->profiles.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_, {}, Images(*p.config))});
+      seconds.emplace_back("profile " + p.name, mapping_s);
+    }
+    return seconds;
   }
 
   splintr::slam::Event EventFromLine(const std::string& line) const {
@@ -383,7 +417,7 @@ class ScenarioRun {
       std::error_code ec;
       fs::create_directories(dir, ec);
       if (ec) throw common::InputError(dir.string(), "", "", "cannot create directory: " + ec.message());
-      result->baselines.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_)});
+      result->baselines.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_, {}, Images(*p.config))});
       seconds.emplace_back("baseline " + p.name, MsSince(t) / 1000.0 / std::max<size_t>(1, inputs_.size()));
     }
     return seconds;
@@ -394,8 +428,19 @@ class ScenarioRun {
     for (const BaselineResult& b : result->baselines) {
       if (b.name == "keypoint_only") keypoint_only = &b.score;
     }
-    result->expectations = CheckExpectations(s_.expect, result->score, keypoint_only);
-    result->goals = CheckExpectations(s_.goals, result->score, keypoint_only);
+    // Each item against its profile's score; the profile's name leads its texts.
+    auto check = [&](const std::vector<Expectations>& list, std::vector<ExpectationResult>* out) {
+      for (const Expectations& x : list) {
+        const size_t i = std::find(s_.profiles.begin(), s_.profiles.end(), x.profile) - s_.profiles.begin();
+        const Score* score = i == 0 || i > result->profiles.size() ? &result->score : &result->profiles[i - 1].score;
+        for (ExpectationResult r : CheckExpectations(x, *score, keypoint_only)) {
+          if (s_.profiles.size() > 1) r.text = ProfileLabel(x.profile) + ": " + r.text;
+          out->push_back(std::move(r));
+        }
+      }
+    };
+    check(s_.expect, &result->expectations);
+    check(s_.goals, &result->goals);
     nlohmann::json ex = nlohmann::json::array();
     for (const auto* list : {&result->expectations, &result->goals}) {
       for (const ExpectationResult& e : *list) {
@@ -414,6 +459,10 @@ class ScenarioRun {
     for (const auto& [stage, ms] : clock_.stages()) {
       result->timing.push_back({stage, ms / 1000.0 / steps});
       timing[stage] = ms / 1000.0 / steps;
+    }
+    if (image_ms_ > 0) {
+      result->timing.push_back({"image-level protocol", image_ms_ / 1000.0 / std::max<size_t>(1, inputs_.size())});
+      timing["image-level protocol"] = result->timing.back().seconds_per_step;
     }
     for (const auto& [stage, sec] : baseline_seconds) {
       result->timing.push_back({stage, sec});
@@ -454,6 +503,7 @@ class ScenarioRun {
   int done_ = 0;                              // steps resumed from the store
   int committed_ = 0;
   StageClock clock_;
+  mutable double image_ms_ = 0;               // the image-level protocol, every pipeline
 };
 
 }  // namespace

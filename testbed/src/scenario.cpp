@@ -169,6 +169,8 @@ void ScoreOptions::Visit(common::OptionsVisitor& v) {
   v.Field("tolerance_m", &tolerance_m, "a match is correct within this ground-truth distance, m, (0, 20]");
   v.Field("exclude_recent_steps", &exclude_recent_steps,
           "threshold sweep: nodes created in the last N steps are temporal neighbours, left out, [0, 1000]");
+  v.Field("image_level", &image_level,
+          "also score the image-level protocol: each step against every older step outside the window");
 }
 
 std::string ScoreOptions::Validate() const {
@@ -193,7 +195,10 @@ std::string ExploreSettings::Validate() const {
 }
 
 void Expectations::Visit(common::OptionsVisitor& v) {
+  v.Field("profile", &profile, "the profile these apply to (one of profiles)");
   v.Field("min_recall_at_100p", &min_recall_at_100p, "R@100P at least this, [0, 1]; < 0 = off");
+  v.Field("min_image_recall_at_100p", &min_image_recall_at_100p,
+          "R@100P of the image-level protocol at least this, [0, 1]; < 0 = off");
   v.Field("min_precision", &min_precision, "match precision at least this, [0, 1]; < 0 = off");
   v.Field("min_edge_precision", &min_edge_precision, "edge precision at least this, [0, 1]; < 0 = off");
   v.Field("min_edge_recall", &min_edge_recall, "edge recall at least this, [0, 1]; < 0 = off");
@@ -232,7 +237,8 @@ std::string CorridorExpectation::Validate() const {
 }
 
 std::string Expectations::Validate() const {
-  for (auto [key, value] : {std::pair{"min_recall_at_100p", min_recall_at_100p}, {"min_precision", min_precision},
+  for (auto [key, value] : {std::pair{"min_recall_at_100p", min_recall_at_100p},
+                            {"min_image_recall_at_100p", min_image_recall_at_100p}, {"min_precision", min_precision},
                             {"min_edge_precision", min_edge_precision}, {"min_edge_recall", min_edge_recall}}) {
     if (value >= 0 && value > 1) return common::CheckRange(key, value, 0, 1);
   }
@@ -244,6 +250,54 @@ std::string Expectations::Validate() const {
     if (!e.empty()) return e;
   }
   return "";
+}
+
+std::string ProfileFile(const std::string& name, const std::string& scenario_dir, const std::string& where) {
+  namespace fs = std::filesystem;
+  if (name == "thesis") return "";
+  std::error_code ec;
+  const bool is_path = ProfileLabel(name) != name;
+  const fs::path p = is_path ? (fs::path(name).is_absolute() ? fs::path(name) : fs::path(scenario_dir) / name)
+                             : fs::path(SPLINTR_SOURCE_DIR) / "assets" / "profiles" / (name + ".yaml");
+  if (!fs::is_regular_file(p, ec)) {
+    throw common::InputError(where, "profiles", name, "no such profile (" + p.lexically_normal().string() + ")");
+  }
+  return p.lexically_normal().string();
+}
+
+std::string ProfileLabel(const std::string& entry) {
+  const bool is_path = entry.find('/') != std::string::npos ||
+                       (entry.size() > 5 && entry.compare(entry.size() - 5, 5, ".yaml") == 0);
+  return is_path ? std::filesystem::path(entry).stem().string() : entry;
+}
+
+namespace {
+
+// `overlay`'s keys over `base`'s, recursively for mappings.
+void MergeInto(YAML::Node base, const YAML::Node& overlay) {
+  for (const auto& kv : overlay) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
+      MergeInto(base[key], kv.second);
+    } else {
+      base[key] = kv.second;
+    }
+  }
+}
+
+}  // namespace
+
+splintr::slam::SlamConfig ProfileConfig(const Scenario& s, size_t index) {
+  const std::string& file = index < s.profile_files.size() ? s.profile_files[index] : std::string();
+  if (file.empty()) return splintr::slam::SlamConfig::FromYaml(YAML::Load(s.splintr.ToYaml()), s.source);
+  YAML::Node root = YAML::Load(s.splintr.ToYaml());
+  const YAML::Node overlay = common::ReadYamlFile(file);
+  if (overlay && !overlay.IsNull()) {
+    if (!overlay.IsMap()) throw common::InputError(file, "", "", "a profile is a YAML mapping of splintr options");
+    splintr::slam::SlamConfig::FromYaml(overlay, file);  // its own keys checked, with their lines
+    MergeInto(root, overlay);
+  }
+  return splintr::slam::SlamConfig::FromYaml(root, file);
 }
 
 const std::vector<std::string>& BaselineNames() {
@@ -267,10 +321,10 @@ void Scenario::Visit(common::OptionsVisitor& v) {
                    "1600x1200 companions",
             [this](common::OptionsVisitor& s) { sim.Visit(s); });
   v.Section("score", "ground-truth scoring", [this](common::OptionsVisitor& s) { score.Visit(s); });
-  v.Section("expect", "expectations; a failed one makes the run exit 1",
-            [this](common::OptionsVisitor& s) { expect.Visit(s); });
-  v.Section("goals", "targets reported against (same keys as expect); never fail the run",
-            [this](common::OptionsVisitor& s) { goals.Visit(s); });
+  v.Field("profiles", &profiles, "SPLINTR profiles on the same fingerprints: thesis first, then "
+                                 "assets/profiles/NAME.yaml overlays (or YAML paths)");
+  common::VisitList(v, "expect", &expect, "expectations per profile; a failed one makes the run exit 1");
+  common::VisitList(v, "goals", &goals, "targets per profile (same keys as expect); reported, never fail the run");
   v.Field("baselines", &baselines, "baselines run on the same steps: keypoint_only, keypoint_count, colour_only");
 }
 
@@ -291,17 +345,37 @@ std::string Scenario::Validate() const {
       return "baselines: '" + b + "' is not one of keypoint_only, keypoint_count, colour_only";
     }
   }
-  for (const Expectations* x : {&expect, &goals}) {
-    if (x->min_recall_at_100p_over_keypoint_only >= 0 &&
-        std::find(baselines.begin(), baselines.end(), "keypoint_only") == baselines.end()) {
-      return std::string(x == &expect ? "expect" : "goals") +
-             ".min_recall_at_100p_over_keypoint_only: needs keypoint_only in baselines";
+  if (profiles.empty() || profiles.front() != "thesis") {
+    return "profiles = [" + (profiles.empty() ? std::string() : profiles.front()) +
+           ", ...]: the first profile is thesis (its map is the run's main one)";
+  }
+  for (size_t i = 0; i < profiles.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (ProfileLabel(profiles[i]) == ProfileLabel(profiles[j])) {
+        return "profiles = " + profiles[i] + ": named twice (as " + ProfileLabel(profiles[i]) + ")";
+      }
+    }
+  }
+  for (const auto* list : {&expect, &goals}) {
+    const std::string section = list == &expect ? "expect" : "goals";
+    for (size_t i = 0; i < list->size(); ++i) {
+      const Expectations& x = (*list)[i];
+      const std::string item = section + "[" + std::to_string(i) + "]";
+      if (std::find(profiles.begin(), profiles.end(), x.profile) == profiles.end()) {
+        return item + ".profile = " + x.profile + ": not one of the scenario's profiles";
+      }
+      if (x.min_recall_at_100p_over_keypoint_only >= 0 &&
+          std::find(baselines.begin(), baselines.end(), "keypoint_only") == baselines.end()) {
+        return item + ".min_recall_at_100p_over_keypoint_only = " +
+               common::FormatShortest(x.min_recall_at_100p_over_keypoint_only) + ": needs keypoint_only in baselines";
+      }
+      const std::string e = common::Prefixed(item, x.Validate());
+      if (!e.empty()) return e;
     }
   }
   return common::FirstError({common::CheckRange("light_level", light_level, 0, 4),
                              common::Prefixed("explore", explore.Validate()), common::Prefixed("sim", sim.Validate()),
-                             common::Prefixed("score", score.Validate()), common::Prefixed("expect", expect.Validate()),
-                             common::Prefixed("goals", goals.Validate())});
+                             common::Prefixed("score", score.Validate())});
 }
 
 std::string Scenario::ToYaml() const {
@@ -328,6 +402,16 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& s
   YAML::Node root = common::ReadYamlFile(path);
   if (!root.IsMap()) throw common::InputError(path, "", "", "a scenario is a YAML mapping");
   for (const std::string& set : sets) ApplySet(root, set);
+  // `expect` and `goals` as one mapping are the thesis profile's: a list of one.
+  for (const char* key : {"expect", "goals"}) {
+    if (root[key] && root[key].IsMap()) {
+      const YAML::Node mapping = root[key];  // keeps its data (and lines) once unlinked
+      root.remove(key);
+      YAML::Node list(YAML::NodeType::Sequence);
+      list.push_back(mapping);
+      root[key] = list;
+    }
+  }
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
@@ -345,8 +429,10 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& s
   }
   common::ThrowIfInvalid(s.Validate(), path, "", &lines);
   s.splintr = splintr::slam::SlamConfig::FromYaml(root["splintr"] ? root["splintr"] : YAML::Node(), path);
-  // Paths relative to the scenario file.
+  // Paths relative to the scenario file; each profile's overlay found now (bad input at once).
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  for (const std::string& p : s.profiles) s.profile_files.push_back(ProfileFile(p, base.string(), path));
+  for (size_t i = 1; i < s.profiles.size(); ++i) ProfileConfig(s, i);
   if (!s.route.empty() && !std::filesystem::path(s.route).is_absolute()) {
     s.route = (base / s.route).lexically_normal().string();
   }

@@ -182,8 +182,10 @@ std::vector<Query> SweepQueries(const RunTruth& rt, const std::vector<splintr::s
 }
 
 // The PR curve over every distinct threshold (decreasing), R@100P and the area under the
-// curve (trapezoids over recall, from recall 0 at the first point's precision).
-void ScoreSweep(const std::vector<Query>& queries, Score* s) {
+// curve (trapezoids over recall, from recall 0 at the first point's precision); recall is
+// over the `with_revisit` queries that have a right answer.
+template <typename S>
+void SweepInto(const std::vector<Query>& queries, int with_revisit, S* s) {
   std::set<double, std::greater<double>> thresholds;
   for (const Query& q : queries) thresholds.insert(q.best);
   for (double t : thresholds) {
@@ -194,7 +196,7 @@ void ScoreSweep(const std::vector<Query>& queries, Score* s) {
       tp += q.correct ? 1 : 0;
     }
     PrPoint p{t, predicted ? static_cast<double>(tp) / predicted : 1.0,
-              s->queries_with_revisit ? static_cast<double>(tp) / s->queries_with_revisit : 0.0};
+              with_revisit ? static_cast<double>(tp) / with_revisit : 0.0};
     if (p.precision == 1.0) s->recall_at_100p = std::max(s->recall_at_100p, p.recall);
     s->pr_curve.push_back(p);
   }
@@ -205,6 +207,8 @@ void ScoreSweep(const std::vector<Query>& queries, Score* s) {
     prev_p = p.precision;
   }
 }
+
+void ScoreSweep(const std::vector<Query>& queries, Score* s) { SweepInto(queries, s->queries_with_revisit, s); }
 
 // Edge precision: an edge (self-loops left out) is correct when its nodes' creation places
 // are equal or ground-truth neighbours.
@@ -291,6 +295,37 @@ void ScoreKidnaps(const RunTruth& rt, const std::vector<splintr::slam::Event>& e
   }
 }
 
+}  // namespace
+
+ImageScore ScoreImageLevel(const std::vector<StepTruth>& truth, const ScoreOptions& options,
+                           const std::vector<ImageRetrieval>& retrievals) {
+  std::map<int, const StepTruth*> by_step;
+  for (const StepTruth& t : truth) by_step[t.step] = &t;
+  ImageScore s;
+  std::vector<Query> queries;
+  int top1 = 0;
+  for (const ImageRetrieval& r : retrievals) {
+    const auto q = by_step.find(r.step);
+    if (q == by_step.end() || r.match_step < 0) continue;
+    ++s.queries;
+    bool revisit = false;  // an old-enough step within tolerance: the query has a right answer
+    for (const StepTruth& t : truth) {
+      revisit = revisit || (t.step <= r.step - 1 - options.exclude_recent_steps &&
+                            Distance(t, *q->second) <= options.tolerance_m);
+    }
+    s.queries_with_revisit += revisit ? 1 : 0;
+    const auto m = by_step.find(r.match_step);
+    const bool correct = m != by_step.end() && Distance(*m->second, *q->second) <= options.tolerance_m;
+    top1 += revisit && correct ? 1 : 0;
+    queries.push_back({r.score, correct});
+  }
+  s.top1_correct = s.queries_with_revisit ? static_cast<double>(top1) / s.queries_with_revisit : 0.0;
+  SweepInto(queries, s.queries_with_revisit, &s);
+  return s;
+}
+
+namespace {
+
 // The same stages restricted to each corridor the run visited, in name order.
 std::vector<CorridorScore> ScoreCorridors(const splintr::slam::SlamState& state, const std::vector<StepTruth>& truth,
                                           const ScoreOptions& options, const std::vector<splintr::slam::Event>& events,
@@ -337,7 +372,8 @@ std::vector<CorridorScore> ScoreCorridors(const splintr::slam::SlamState& state,
 
 Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTruth>& truth, const ScoreOptions& options,
                const std::vector<splintr::slam::Event>& events, const std::vector<std::pair<int, int>>& place_edges,
-               const std::vector<Retrieval>& retrievals, std::vector<ScoredNode>* scored_nodes) {
+               const std::vector<Retrieval>& retrievals, std::vector<ScoredNode>* scored_nodes,
+               const std::vector<ImageRetrieval>& image_retrievals) {
   const RunTruth rt(state, truth, place_edges, options);
   Score s;
   s.steps = static_cast<int>(truth.size());
@@ -352,6 +388,7 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
   ScoreLoopClosures(rt, events, &s);
   ScoreKidnaps(rt, events, &s);
   s.corridors = ScoreCorridors(state, truth, options, events, place_edges, retrievals);
+  s.image = ScoreImageLevel(truth, options, image_retrievals);
   return s;
 }
 
@@ -403,6 +440,9 @@ std::vector<ExpectationResult> CheckExpectations(const Expectations& x, const Sc
     out.push_back(r);
   };
   if (x.min_recall_at_100p >= 0) check("min_recall_at_100p", "R@100P", x.min_recall_at_100p, s.recall_at_100p, true);
+  if (x.min_image_recall_at_100p >= 0) {
+    check("min_image_recall_at_100p", "image-level R@100P", x.min_image_recall_at_100p, s.image.recall_at_100p, true);
+  }
   if (x.min_precision >= 0) check("min_precision", "match precision", x.min_precision, s.precision, true);
   if (x.min_edge_precision >= 0) check("min_edge_precision", "edge precision", x.min_edge_precision, s.edge_precision, true);
   if (x.min_edge_recall >= 0) check("min_edge_recall", "edge recall", x.min_edge_recall, s.edge_recall, true);
@@ -570,6 +610,15 @@ void StepTruthFields(F&& f, S& t) {
   f("corridor", t.corridor); f("kidnapped", t.kidnapped);
 }
 template <typename F, typename S>
+void ImageRetrievalFields(F&& f, S& r) {
+  f("step", r.step); f("match_step", r.match_step); f("score", r.score);
+}
+template <typename F, typename S>
+void ImageScoreFields(F&& f, S& s) {
+  f("queries", s.queries); f("queries_with_revisit", s.queries_with_revisit); f("top1_correct", s.top1_correct);
+  f("pr_curve", s.pr_curve); f("pr_auc", s.pr_auc); f("recall_at_100p", s.recall_at_100p);
+}
+template <typename F, typename S>
 void CorridorFields(F&& f, S& c) {
   f("corridor", c.corridor); f("steps", c.steps); f("nodes", c.nodes); f("matches", c.matches);
   f("precision", c.precision); f("places_per_node", c.places_per_node); f("max_places_per_node", c.max_places_per_node);
@@ -614,7 +663,7 @@ void ScoreFields(F&& f, S& s) {
   f("pr_curve", s.pr_curve); f("edges_scored", s.edges_scored); f("edge_precision", s.edge_precision);
   f("wrong_edges", s.wrong_edges); f("adjacencies_driven", s.adjacencies_driven);
   f("adjacencies_mapped", s.adjacencies_mapped); f("edge_recall", s.edge_recall); f("kidnaps", s.kidnaps);
-  f("corridors", s.corridors);
+  f("corridors", s.corridors); f("image", s.image);
 }
 template <typename F, typename S>
 void ScoredVisitFields(F&& f, S& v) {
@@ -644,6 +693,10 @@ void to_json(json& j, const PrPoint& p) { PrPointFields(JsonWriter{j = json::obj
 void from_json(const json& j, PrPoint& p) { PrPointFields(JsonReader{j}, p); }
 void to_json(json& j, const KidnapScore& k) { KidnapFields(JsonWriter{j = json::object()}, k); }
 void from_json(const json& j, KidnapScore& k) { KidnapFields(JsonReader{j}, k); }
+void to_json(json& j, const ImageRetrieval& r) { ImageRetrievalFields(JsonWriter{j = json::object()}, r); }
+void from_json(const json& j, ImageRetrieval& r) { ImageRetrievalFields(JsonReader{j}, r); }
+void to_json(json& j, const ImageScore& s) { ImageScoreFields(JsonWriter{j = json::object()}, s); }
+void from_json(const json& j, ImageScore& s) { ImageScoreFields(JsonReader{j}, s); }
 void to_json(json& j, const CorridorScore& c) { CorridorFields(JsonWriter{j = json::object()}, c); }
 void from_json(const json& j, CorridorScore& c) { CorridorFields(JsonReader{j}, c); }
 void to_json(json& j, const Score& s) { ScoreFields(JsonWriter{j = json::object()}, s); }

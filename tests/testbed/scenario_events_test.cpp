@@ -75,7 +75,9 @@ TEST_CASE("Overrides given with --set reach scenario members and the core's opti
                                          "baselines=[keypoint_only, colour_only]", "explore.step_m=0.5"});
   CHECK(s.seed == 9);
   CHECK(s.splintr.core.compare.threshold == 0.55);
-  CHECK(s.expect.max_false_closures == 0);
+  REQUIRE(s.expect.size() == 1);  // one mapping: the thesis profile's
+  CHECK(s.expect[0].profile == "thesis");
+  CHECK(s.expect[0].max_false_closures == 0);
   CHECK(s.baselines == std::vector<std::string>{"keypoint_only", "colour_only"});
   CHECK(s.explore.step_m == 0.5);
   CHECK_THROWS_WITH(LoadScenario(path, {"sede=3"}), Catch::Contains("sede") && Catch::Contains("unknown key"));
@@ -83,6 +85,40 @@ TEST_CASE("Overrides given with --set reach scenario members and the core's opti
   CHECK_THROWS_WITH(LoadScenario(path, {"seed.x=1"}), Catch::Contains("not a section"));
   CHECK_THROWS_WITH(LoadScenario(path, {"baselines=[sift_only]"}), Catch::Contains("sift_only"));
   CHECK_THROWS_WITH(LoadScenario(path, {"explore.steps=5"}), Catch::Contains("start"));  // exploring needs a start
+}
+
+TEST_CASE("Profiles: thesis first; expectations and goals name theirs; a profile is an overlay") {
+  splintr::testing::TempDir dir;
+  dir.Write("loose.yaml", "compare: {threshold: 0.5}\nslam: {max_sll_steps: 7}\n");
+  const std::string path =
+      dir.Write("s.yaml", "route: r.yaml\nprofiles: [thesis, loose.yaml]\nsplintr: {compare: {threshold: 0.7}}\n"
+                          "goals:\n  - {profile: thesis, min_recall_at_100p: 0.5}\n"
+                          "  - {profile: loose.yaml, max_false_loop_closures: 0}\n");
+  const Scenario s = LoadScenario(path);
+  REQUIRE(s.goals.size() == 2);
+  CHECK(s.goals[1].profile == "loose.yaml");
+  CHECK(s.goals[1].max_false_loop_closures == 0);
+  REQUIRE(s.profile_files.size() == 2);
+  CHECK(s.profile_files[0].empty());
+  const splintr::slam::SlamConfig loose = ProfileConfig(s, 1);
+  CHECK(loose.core.compare.threshold == 0.5);     // the overlay's
+  CHECK(loose.slam.max_sll_steps == 7);
+  CHECK(ProfileConfig(s, 0).core.compare.threshold == 0.7);  // thesis: the scenario's own
+  // The expanded scenario reloads to the same.
+  const Scenario t = LoadScenario(dir.Write("again.yaml", s.ToYaml()));
+  CHECK(t.ToYaml() == s.ToYaml());
+  // Bad input: thesis not first, a goal of a profile the scenario does not map, no such profile.
+  CHECK_THROWS_WITH(LoadScenario(dir.Write("a.yaml", "route: r.yaml\nprofiles: [loose.yaml]\n")),
+                    Catch::Contains("thesis"));
+  CHECK_THROWS_WITH(LoadScenario(dir.Write("b.yaml", "route: r.yaml\ngoals: [{profile: other, min_precision: 1}]\n")),
+                    Catch::Contains("b.yaml") && Catch::Contains("other") && Catch::Contains("not one of"));
+  CHECK_THROWS_WITH(LoadScenario(dir.Write("c.yaml", "route: r.yaml\nprofiles: [thesis, no_such_profile]\n")),
+                    Catch::Contains("c.yaml") && Catch::Contains("no_such_profile") && Catch::Contains("no such profile"));
+  CHECK_THROWS_WITH(LoadScenario(dir.Write("d.yaml", "route: r.yaml\nprofiles: [thesis, bad.yaml]\n") + ""),
+                    Catch::Contains("bad.yaml"));
+  dir.Write("typo.yaml", "compare: {treshold: 0.5}\n");
+  CHECK_THROWS_WITH(LoadScenario(dir.Write("e.yaml", "route: r.yaml\nprofiles: [thesis, typo.yaml]\n")),
+                    Catch::Contains("typo.yaml:1") && Catch::Contains("treshold") && Catch::Contains("unknown key"));
 }
 
 TEST_CASE("Expectations and goals check a score, each on or off") {

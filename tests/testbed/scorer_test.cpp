@@ -40,7 +40,7 @@ TEST_CASE("A Score's JSON has score.json's keys and reads back to the same Score
   for (auto it = j.begin(); it != j.end(); ++it) keys.insert(it.key());
   CHECK(keys == std::set<std::string>{
                     "adjacencies_driven", "adjacencies_mapped", "correct_matches", "corridors", "edge_precision", "edge_recall",
-                    "edges", "edges_scored", "false_loop_closures", "false_matches", "kidnaps", "loop_closures",
+                    "edges", "edges_scored", "false_loop_closures", "false_matches", "image", "kidnaps", "loop_closures",
                     "loop_closures_correct", "matches", "max_places_per_node", "nodes", "nodes_per_place",
                     "places_per_node", "pr_auc", "pr_curve", "precision", "queries_with_revisit", "recall",
                     "recall_at_100p", "revisits", "revisits_matched", "steps", "wrong_edges"});
@@ -218,6 +218,38 @@ TEST_CASE("Per-corridor scores: each corridor's nodes, loop closures and edges, 
   CHECK(r[3].text.find("[outer]") != std::string::npos);
   CHECK_FALSE(r[4].passed);  // never visited
   CHECK(r[4].text.find("connector") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace testbed
+
+namespace testbed {
+namespace {
+
+TEST_CASE("The image-level protocol: each step's best older step, top-1 and the threshold sweep") {
+  // Steps at x = 0, 10, 20, 0.5, 10.4, 30 (window 1: a step's query sees steps older than the
+  // one before it). Step 3 (x = 0.5) matches step 0 (correct, 0.9); step 4 (x = 10.4) matches
+  // step 0 (wrong, 0.8; step 1 was right); step 5 (x = 30) has no revisit and matches step 2
+  // at 0.5 (wrong).
+  std::vector<StepTruth> truth;
+  for (double x : {0.0, 10.0, 20.0, 0.5, 10.4, 30.0}) truth.push_back({static_cast<int>(truth.size()), 0, x, 0, 0, 0, false});
+  const std::vector<ImageRetrieval> r = {{0, -1, -1}, {1, -1, -1}, {2, 0, 0.3}, {3, 0, 0.9}, {4, 0, 0.8}, {5, 2, 0.5}};
+  ScoreOptions o;
+  o.exclude_recent_steps = 1;
+  const ImageScore s = ScoreImageLevel(truth, o, r);
+  CHECK(s.queries == 4);               // steps 2..5 had an old-enough step
+  CHECK(s.queries_with_revisit == 2);  // steps 3 and 4
+  CHECK(s.top1_correct == 0.5);        // step 3 right, step 4 wrong
+  REQUIRE(s.pr_curve.size() == 4);     // thresholds 0.9, 0.8, 0.5, 0.3
+  CHECK(s.pr_curve[0].precision == 1.0);
+  CHECK(s.pr_curve[0].recall == 0.5);
+  CHECK(s.recall_at_100p == 0.5);
+  CHECK(s.pr_curve[1].precision == 0.5);
+  // The whole Score carries it, and it round-trips through JSON.
+  splintr::slam::SlamState st;
+  const Score all = ScoreRun(st, truth, o, {}, {}, {}, nullptr, r);
+  CHECK(all.image.top1_correct == 0.5);
+  CHECK(json(json(all).get<Score>()) == json(all));
 }
 
 }  // namespace

@@ -55,10 +55,17 @@ struct BaselineResult {
   Score score;
 };
 
+struct ProfileResult {
+  std::string name;           // a profile of the scenario other than thesis
+  Score score;
+};
+
 struct RunResult {
   Score score;
   std::vector<StepTruth> truth;
   std::vector<StageTiming> timing;
+  std::vector<ProfileResult> profiles;    // the scenario's profiles after thesis (whose score is
+                                          // `score`), in the scenario's order
   std::vector<BaselineResult> baselines;
   std::vector<ExpectationResult> expectations;  // the scenario's expect section
   std::vector<ExpectationResult> goals;         // its goals section (reported only)

@@ -32,6 +32,8 @@ struct ScoreOptions {
                              // issue 6's default
   int exclude_recent_steps = 5;  // the threshold sweep leaves out nodes created in the last
                                  // this many steps (temporal neighbours), [0, 1000]; ours
+  bool image_level = true;       // also score the image-level protocol (every step against
+                                 // every older step: steps²/2 comparisons per profile)
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -62,9 +64,11 @@ struct CorridorExpectation {
   std::string Validate() const;
 };
 
-// What the run must meet; a negative value switches an expectation off.
+// What one profile's run must meet; a negative value switches an expectation off.
 struct Expectations {
+  std::string profile = "thesis";    // the profile (Scenario::profiles) it applies to
   double min_recall_at_100p = -1;    // R@100P of the threshold sweep, [0, 1]
+  double min_image_recall_at_100p = -1;  // R@100P of the image-level protocol, [0, 1]
   double min_precision = -1;         // match precision, [0, 1]
   double min_edge_precision = -1;    // [0, 1]
   double min_edge_recall = -1;       // [0, 1]
@@ -130,8 +134,17 @@ struct Scenario {
                                              // webcam's color.high_res also gives the ridges the
                                              // 1600x1200 companions (text ridge)
   ScoreOptions score;
-  Expectations expect;                       // a failed one makes the run exit 1
-  Expectations goals;                        // reported against, never fail the run
+  // The SPLINTR profiles that map the run's fingerprints: "thesis" (the `splintr` section as it
+  // is; first, its map is the run's main one) and others, each an overlay on it from
+  // assets/profiles/NAME.yaml (or a YAML path, relative to the scenario) that must change
+  // comparison options only (every profile compares the same fingerprints).
+  std::vector<std::string> profiles = {"thesis"};
+  std::vector<std::string> profile_files;    // each profile's overlay file ("" for thesis); filled
+                                             // by LoadScenario, not saved
+  std::vector<Expectations> expect;          // a failed one makes the run exit 1; YAML: one
+                                             // mapping (the thesis profile's) or a list, each
+                                             // naming its profile
+  std::vector<Expectations> goals;           // the same; reported against, never fail the run
   std::vector<std::string> baselines;        // keypoint_only, keypoint_count, colour_only
   std::vector<ScenarioEvent> events;         // by step
   splintr::slam::SlamConfig splintr{splintr::Config::Defaults(), {}};
@@ -147,6 +160,19 @@ struct Scenario {
 // The baselines a scenario may ask for (issue 6), each run through the same runner and
 // scorer on the same steps.
 const std::vector<std::string>& BaselineNames();
+
+// The overlay file of profile `name` ("" for "thesis"): `name` itself when it names a YAML
+// file (relative to `scenario_dir`), else <SPLINTR_SOURCE_DIR>/assets/profiles/NAME.yaml.
+// Throws common::InputError naming `where` when there is no such profile.
+std::string ProfileFile(const std::string& name, const std::string& scenario_dir, const std::string& where);
+
+// The short name of a profile entry: the entry, or the file stem of a YAML path
+// ("profiles/loose.yaml" -> "loose"); a run writes profile NAME into profiles/NAME/.
+std::string ProfileLabel(const std::string& entry);
+
+// The SPLINTR configuration of profile `index` of the scenario: its `splintr` section with the
+// profile's overlay applied (mappings merged key by key, the overlay's values win).
+splintr::slam::SlamConfig ProfileConfig(const Scenario& scenario, size_t index);
 
 // Loads a scenario; unknown keys, wrong types and out-of-range values throw
 // common::InputError naming the file, line and key. `sets` are "dotted.key=value"

@@ -58,6 +58,25 @@ struct PrPoint {
   double threshold = 0, precision = 1, recall = 0;
 };
 
+// Place recognition at the IMAGE level (the protocol of MEASUREMENTS.md, so any method can be
+// scored on the same queries): each step a query against every older STEP outside the
+// exclusion window — not against the map's nodes — and its best match.
+struct ImageRetrieval {
+  int step = 0;
+  int match_step = -1;        // best older step, -1 = none old enough
+  double score = -1;          // its similarity
+};
+
+struct ImageScore {
+  int queries = 0;                // steps with at least one old-enough step
+  int queries_with_revisit = 0;   // of those, steps with an old-enough step within tolerance
+  double top1_correct = 0;        // of the queries with a revisit, the share whose best match
+                                  // is within tolerance
+  std::vector<PrPoint> pr_curve;  // by decreasing threshold
+  double pr_auc = 0;
+  double recall_at_100p = 0;
+};
+
 struct KidnapScore {
   int step = 0;                 // the first step after the kidnap
   bool relocalized = false;     // a later step matched a node mapped before the kidnap,
@@ -119,6 +138,7 @@ struct Score {
   double edge_recall = 1.0;
   std::vector<KidnapScore> kidnaps;
   std::vector<CorridorScore> corridors;  // one per corridor the run visited, by name
+  ImageScore image;                      // the image-level protocol (zeros without image retrievals)
   std::string Summary() const;    // a few human-readable lines
 };
 
@@ -149,7 +169,13 @@ struct ScoredNode {
 Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTruth>& truth, const ScoreOptions& options,
                const std::vector<splintr::slam::Event>& events = {},
                const std::vector<std::pair<int, int>>& place_edges = {},
-               const std::vector<Retrieval>& retrievals = {}, std::vector<ScoredNode>* nodes = nullptr);
+               const std::vector<Retrieval>& retrievals = {}, std::vector<ScoredNode>* nodes = nullptr,
+               const std::vector<ImageRetrieval>& image_retrievals = {});
+
+// The image-level protocol alone: `retrievals` (one per step; a step without an old-enough
+// step has match_step -1) against the ground truth.
+ImageScore ScoreImageLevel(const std::vector<StepTruth>& truth, const ScoreOptions& options,
+                           const std::vector<ImageRetrieval>& retrievals);
 
 // One expectation of a scenario against a score.
 struct ExpectationResult {
@@ -177,6 +203,10 @@ void to_json(nlohmann::json& j, const PrPoint& p);
 void from_json(const nlohmann::json& j, PrPoint& p);
 void to_json(nlohmann::json& j, const KidnapScore& k);
 void from_json(const nlohmann::json& j, KidnapScore& k);
+void to_json(nlohmann::json& j, const ImageRetrieval& r);
+void from_json(const nlohmann::json& j, ImageRetrieval& r);
+void to_json(nlohmann::json& j, const ImageScore& s);
+void from_json(const nlohmann::json& j, ImageScore& s);
 void to_json(nlohmann::json& j, const CorridorScore& c);
 void from_json(const nlohmann::json& j, CorridorScore& c);
 void to_json(nlohmann::json& j, const Score& s);
