@@ -16,5 +16,6 @@ int main(int argc, char** argv) {
   AddCascadeDataCommand(app);
   AddConfigCommand(app);
   AddFidelityCommand(app);
+  AddPairsCommand(app);
   return apps::RunApp("splintr-sim", app, argc, argv, [] { return g_command_status; });
 }

@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/errors.h"
+#include "common/file.h"
 #include "common/format.h"
 #include "splintr/compare.h"
 #include "splintr/fingerprint.h"
@@ -73,27 +75,73 @@ std::pair<int, int> CeilingKeypoints(const fs::path& run, int step, const std::v
   return {on, static_cast<int>(features->keypoints.size())};
 }
 
-}  // namespace
+// A run's per-step fingerprints and ground truth, as map.db holds them.
+struct RunSteps {
+  Scenario scenario;
+  std::vector<splintr::Fingerprint> fp;
+  std::vector<StepTruth> truth;
+};
 
-Fidelity MeasureFidelity(const std::string& run_dir) {
-  const fs::path run(run_dir);
+RunSteps LoadRunSteps(const fs::path& run) {
   const std::string scenario_path = (run / "scenario.yaml").string();
   if (!fs::exists(scenario_path)) throw common::InputError(scenario_path, "", "", "not a run directory (no scenario.yaml)");
-  const Scenario s = LoadScenario(scenario_path);
+  RunSteps r{LoadScenario(scenario_path), {}, {}};
   const std::string db = (run / "map.db").string();
   if (!fs::exists(db)) throw common::InputError(db, "", "", "not a run directory (no map.db)");
-  splintr::slam::MapStore store(db, splintr::slam::MapStore::Mode::kReadOnly, s.splintr.core);
+  splintr::slam::MapStore store(db, splintr::slam::MapStore::Mode::kReadOnly, r.scenario.splintr.core);
   const auto fps = store.Attached("fingerprint");
   const auto truths = store.Attached("truth");
   if (fps.size() != truths.size() || fps.empty()) {
     throw common::InputError(db, "attachments", std::to_string(fps.size()), "no per-step fingerprints and ground truth");
   }
-  std::vector<splintr::Fingerprint> fp;
-  std::vector<StepTruth> truth;
   for (size_t k = 0; k < fps.size(); ++k) {
-    fp.push_back(splintr::DecodeFingerprint(s.splintr.core, fps[k].second, db));
-    truth.push_back(nlohmann::json::parse(truths[k].second).get<StepTruth>());
+    r.fp.push_back(splintr::DecodeFingerprint(r.scenario.splintr.core, fps[k].second, db));
+    r.truth.push_back(nlohmann::json::parse(truths[k].second).get<StepTruth>());
   }
+  return r;
+}
+
+// Every labelled pair of steps (i older than j): same place = within the scenario's tolerance
+// of each other and more than its exclusion window apart (a revisit); different places = more
+// than twice the tolerance apart; pairs in between are ambiguous and skipped.
+template <typename Fn>
+void ForEachLabelledPair(const RunSteps& r, Fn&& fn) {
+  const double tol = r.scenario.score.tolerance_m;
+  for (size_t i = 0; i < r.fp.size(); ++i) {
+    for (size_t j = i + 1; j < r.fp.size(); ++j) {
+      const double d = std::hypot(r.truth[i].x - r.truth[j].x, r.truth[i].y - r.truth[j].y);
+      const bool same = d <= tol && r.truth[j].step - r.truth[i].step > r.scenario.score.exclude_recent_steps;
+      const bool different = d > 2 * tol;
+      if (same || different) fn(i, j, same);
+    }
+  }
+}
+
+// One line of a PAIRS file (splintr/learned_weights.h): the header without a report, else the
+// label and each ridge's similarity, empty when the ridge was excluded.
+std::string PairsLine(const std::vector<std::string>& ridges, int label = 0, const splintr::CompareReport* rep = nullptr) {
+  std::string line = rep ? std::to_string(label) : std::string("label");
+  for (const std::string& name : ridges) {
+    line += ",";
+    if (!rep) {
+      line += name;
+      continue;
+    }
+    for (const splintr::RidgeReport& rr : rep->ridges) {
+      if (rr.outcome.name == name && rr.outcome.included) line += common::FormatFixed(rr.outcome.similarity, 6);
+    }
+  }
+  return line + "\n";
+}
+
+}  // namespace
+
+Fidelity MeasureFidelity(const std::string& run_dir) {
+  const fs::path run(run_dir);
+  const RunSteps r = LoadRunSteps(run);
+  const Scenario& s = r.scenario;
+  const std::vector<splintr::Fingerprint>& fp = r.fp;
+  const std::vector<StepTruth>& truth = r.truth;
 
   // The ridges compared, in configuration order, then the total.
   std::vector<std::string> ridges;
@@ -106,27 +154,20 @@ Fidelity MeasureFidelity(const std::string& run_dir) {
     int same_pairs = 0, different_pairs = 0;
   };
   std::map<std::string, Samples> by_corridor;  // "" = the whole run
-  const double tol = s.score.tolerance_m;
-  for (size_t i = 0; i < fp.size(); ++i) {
-    for (size_t j = i + 1; j < fp.size(); ++j) {
-      const double d = std::hypot(truth[i].x - truth[j].x, truth[i].y - truth[j].y);
-      const bool same = d <= tol && truth[j].step - truth[i].step > s.score.exclude_recent_steps;
-      const bool different = d > 2 * tol;
-      if (!same && !different) continue;
-      const splintr::CompareReport rep = splintr::Compare(s.splintr.core, fp[j], fp[i]);
-      std::vector<std::string> scopes = {""};
-      if (!truth[i].corridor.empty() && truth[i].corridor == truth[j].corridor) scopes.push_back(truth[i].corridor);
-      for (const std::string& scope : scopes) {
-        Samples& smp = by_corridor[scope];
-        auto& into = same ? smp.same : smp.different;
-        (same ? smp.same_pairs : smp.different_pairs) += 1;
-        for (const splintr::RidgeReport& r : rep.ridges) {
-          if (r.outcome.included) into[r.outcome.name].push_back(r.outcome.similarity);
-        }
-        into["total"].push_back(rep.total);
+  ForEachLabelledPair(r, [&](size_t i, size_t j, bool same) {
+    const splintr::CompareReport rep = splintr::Compare(s.splintr.core, fp[j], fp[i]);
+    std::vector<std::string> scopes = {""};
+    if (!truth[i].corridor.empty() && truth[i].corridor == truth[j].corridor) scopes.push_back(truth[i].corridor);
+    for (const std::string& scope : scopes) {
+      Samples& smp = by_corridor[scope];
+      auto& into = same ? smp.same : smp.different;
+      (same ? smp.same_pairs : smp.different_pairs) += 1;
+      for (const splintr::RidgeReport& rr : rep.ridges) {
+        if (rr.outcome.included) into[rr.outcome.name].push_back(rr.outcome.similarity);
       }
+      into["total"].push_back(rep.total);
     }
-  }
+  });
 
   // Keypoints per scene, and the ceiling's share, per corridor.
   const splintr::Ridge* keypoint = s.splintr.core.FindRidge("keypoint");
@@ -177,6 +218,45 @@ Fidelity MeasureFidelity(const std::string& run_dir) {
     f.corridors.push_back(std::move(c));
   }
   return f;
+}
+
+PairsSummary WritePairs(const std::vector<std::string>& run_dirs, const std::string& profile, const std::string& out) {
+  PairsSummary summary;
+  std::string text;
+  std::vector<std::string> header;
+  for (const std::string& dir : run_dirs) {
+    RunSteps r = LoadRunSteps(dir);
+    std::optional<splintr::slam::SlamConfig> profiled;
+    if (profile != "thesis") {
+      r.scenario.profiles = {"thesis", profile};
+      r.scenario.profile_files = {"", ProfileFile(profile, fs::current_path().string(), "--profile")};
+      profiled.emplace(ProfileConfig(r.scenario, 1));
+    }
+    const splintr::Config& core = profiled ? profiled->core : r.scenario.splintr.core;
+    std::vector<std::string> ridges;
+    for (const splintr::RidgeSlot& slot : core.ridges) {
+      if (slot.ridge) ridges.push_back(slot.name);
+    }
+    if (header.empty()) {
+      header = ridges;
+      text = "# labelled same/different-place pairs for `splintr fit-weights` (profile " + profile + ")\n";
+      text += PairsLine(ridges);
+    } else if (ridges != header) {
+      std::string got = PairsLine(ridges), want = PairsLine(header);
+      got.pop_back();
+      want.pop_back();
+      throw common::InputError(dir + "/scenario.yaml", "splintr.ridges", got, "not the ridges of the first run (" + want + ")");
+    }
+    text += "# run " + dir + " (scenario " + r.scenario.name + ", world " + r.scenario.world + ")\n";
+    ++summary.runs;
+    ForEachLabelledPair(r, [&](size_t i, size_t j, bool same) {
+      const splintr::CompareReport rep = splintr::Compare(core, r.fp[j], r.fp[i]);
+      text += PairsLine(ridges, same ? 1 : 0, &rep);
+      ++(same ? summary.same : summary.different);
+    });
+  }
+  common::WriteFileAtomic(out, text);
+  return summary;
 }
 
 std::string Fidelity::Table() const {

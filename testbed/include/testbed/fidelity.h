@@ -54,4 +54,14 @@ void to_json(nlohmann::json& j, const Fidelity& f);
 // scenario.yaml or map.db is missing or not the testbed's.
 Fidelity MeasureFidelity(const std::string& run_dir);
 
+// Labelled pairs of steps for `splintr fit-weights` (the PAIRS format of
+// splintr/learned_weights.h): every same-place and different-place pair of each run (as
+// above), compared under `profile` ("thesis", a name in assets/profiles/ or a YAML path) on
+// the run's own fingerprints. The runs must come from training worlds, never from a world that
+// is scored with the fitted weights. Written atomically to `out`.
+struct PairsSummary {
+  int runs = 0, same = 0, different = 0;
+};
+PairsSummary WritePairs(const std::vector<std::string>& run_dirs, const std::string& profile, const std::string& out);
+
 }  // namespace testbed
