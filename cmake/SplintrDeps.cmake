@@ -17,4 +17,5 @@ find_package(Bullet REQUIRED)         # plain module mode: its CONFIG mode is br
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(TinyGLTF REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)  # sweethome3d-furniture's .sh3f zips
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

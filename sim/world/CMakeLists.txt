@@ -1,5 +1,6 @@
 # sim/world: floor-plan building, glTF/assimp loading, ground truth, static collision.
-# Depends on OpenCV (textures, freetype text), tinygltf, assimp, yaml-cpp, GLM — never splintr/.
+# Depends on OpenCV (textures, freetype text), tinygltf, assimp, minizip (furniture catalogs),
+# yaml-cpp, GLM — never splintr/.
 add_library(sim_world STATIC
   src/world.cpp
   src/textures.cpp
@@ -7,8 +8,12 @@ add_library(sim_world STATIC
   src/gltf_io.cpp
   src/assimp_io.cpp
   src/ground_truth_io.cpp
+  src/attribution_io.cpp
+  src/sh3f.cpp
+  src/furniture.cpp
+  src/flyers.cpp
 )
 target_include_directories(sim_world PUBLIC include PRIVATE src)
 target_link_libraries(sim_world
   PUBLIC splintr_common glm::glm ${OpenCV_LIBS}
-  PRIVATE yaml-cpp TinyGLTF::TinyGLTF assimp::assimp)
+  PRIVATE yaml-cpp TinyGLTF::TinyGLTF assimp::assimp PkgConfig::MINIZIP)

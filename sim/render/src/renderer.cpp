@@ -373,7 +373,7 @@ struct Renderer::Impl {
     // Meshes: interleaved position, normal, uv.
     for (size_t mi = 0; mi < world.meshes.size(); ++mi) {
       const Mesh& m = world.meshes[mi];
-      if (m.indices.empty()) continue;
+      if (m.indices.empty() || !m.visible) continue;  // collision-only proxies are not drawn
       std::vector<internal::Vertex> verts;
       for (size_t i = 0; i < m.positions.size(); ++i)
         verts.push_back({m.positions[i], i < m.normals.size() ? m.normals[i] : glm::vec3(0, 0, 1),

@@ -151,7 +151,8 @@ void WriteGltf(const World& world, const std::string& gltf_path, const std::stri
     if (!m.texture_bgr.empty()) {
       tinygltf::Image img;
       img.uri = m.texture_path;
-      img.mimeType = "image/png";
+      const bool jpeg = m.texture_path.size() > 4 && m.texture_path.compare(m.texture_path.size() - 4, 4, ".jpg") == 0;
+      img.mimeType = jpeg ? "image/jpeg" : "image/png";
       model.images.push_back(img);
       tinygltf::Texture tex;
       tex.sampler = 0;
@@ -219,6 +220,7 @@ void WriteGltf(const World& world, const std::string& gltf_path, const std::stri
     ex["label"] = tinygltf::Value(m.label);
     ex["door"] = tinygltf::Value(m.door);
     ex["collides"] = tinygltf::Value(m.collides);
+    if (!m.visible) ex["visible"] = tinygltf::Value(false);  // only when false: older worlds keep their bytes
     node.extras = tinygltf::Value(ex);
     model.nodes.push_back(node);
     model.nodes[0].children.push_back(static_cast<int>(model.nodes.size()) - 1);
@@ -312,6 +314,7 @@ void ReadGltf(const std::string& path, World* world) {
         if (node.extras.Has("label")) m.label = node.extras.Get("label").GetNumberAsInt();
         if (node.extras.Has("door")) m.door = node.extras.Get("door").GetNumberAsInt();
         if (node.extras.Has("collides")) m.collides = node.extras.Get("collides").Get<bool>();
+        if (node.extras.Has("visible")) m.visible = node.extras.Get("visible").Get<bool>();
         if (m.door >= static_cast<int>(world->doors.size()))
           Fail(path, "nodes[" + std::to_string(ni) + "].extras.door", "no such door in the ground truth",
                std::to_string(m.door));

@@ -57,7 +57,11 @@ void WriteGroundTruthYaml(const World& world, const std::string& path) {
     e << YAML::Key << "yaw" << YAML::Value << p.yaw;
     e << YAML::Key << "size" << YAML::Value;
     Vec(e, {p.size.x, p.size.y});
-    e << YAML::Key << "text" << YAML::Value << YAML::DoubleQuoted << p.text << YAML::EndMap;
+    e << YAML::Key << "text" << YAML::Value << YAML::DoubleQuoted << p.text;
+    // Furniture only (older worlds keep their bytes): depth and the catalog id.
+    if (p.depth != 0) e << YAML::Key << "depth" << YAML::Value << p.depth;
+    if (!p.model.empty()) e << YAML::Key << "model" << YAML::Value << YAML::DoubleQuoted << p.model;
+    e << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::Key << "places" << YAML::Value << YAML::BeginSeq;
@@ -155,7 +159,7 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     world->doors.push_back(d);
   }
   // Props.
-  const auto props = r.List(root, "props", {"label", "name", "kind", "p", "yaw", "size", "text"});
+  const auto props = r.List(root, "props", {"label", "name", "kind", "p", "yaw", "size", "text", "depth", "model"});
   for (size_t i = 0; i < props.size(); ++i) {
     const auto& n = props[i];
     const std::string f = "props[" + std::to_string(i) + "]";
@@ -172,6 +176,8 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     if (sz.size() != 2) Fail(path, f + ".size", "expected [width, height]");
     p.size = {sz[0], sz[1]};
     p.text = r.Get<std::string>(n, "text", f, "");
+    p.depth = r.Get<float>(n, "depth", f, 0.0f);
+    p.model = r.Get<std::string>(n, "model", f, "");
     world->truth.props.push_back(p);
   }
   // Places and edges.

@@ -12,6 +12,7 @@
 #include "sim/world/world.h"
 
 namespace YAML { class Node; }
+namespace cv::freetype { class FreeType2; }
 
 namespace sim::internal {
 
@@ -28,6 +29,14 @@ inline uint64_t Fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull)
 }
 
 // ---- Procedural textures (textures.cpp). Colours are RGB in [0,1]; images BGR. ----
+// The FreeType2 renderer of a font file (a file name in DejaVu's directory, or an absolute
+// path), loaded once per process.
+cv::freetype::FreeType2& Font(const std::string& file);
+// Text centred horizontally at `cx` with its cap line at `top`, shrunk to fit `max_w`.
+void CenteredText(cv::Mat& img, const std::string& text, const std::string& font, int height, int cx, int top,
+                  const cv::Scalar& color, int max_w);
+// Cork in a wooden frame, w x h px, drawn with `rng`.
+cv::Mat CorkBoard(cv::RNG& rng, int w, int h);
 cv::Mat WallTexture(const std::string& kind, const cv::Vec3f& rgb, uint64_t seed, int size);
 cv::Mat RoomPlateTexture(const std::string& number, const cv::Vec3f& rgb, int w, int h);
 cv::Mat NamePlateTexture(const std::string& name, const cv::Vec3f& rgb, int w, int h);
@@ -46,6 +55,9 @@ cv::Mat SignTexture(const std::string& text, const cv::Vec3f& bg, const cv::Vec3
 // `world` (keeps meshes and materials). Mesh metadata is not part of this file.
 // `y_up` (optional) receives the sidecar's `up_axis: y` for foreign meshes.
 void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up = nullptr);
+
+// ---- ATTRIBUTION (attribution_io.cpp): appends its works to world->attributions. ----
+void ReadAttribution(const std::string& path, World* world);
 
 // ---- glTF (gltf_io.cpp). Coordinates: W is +z up, glTF +y up. ----
 void WriteGltf(const World& world, const std::string& gltf_path, const std::string& bin_name);

@@ -14,6 +14,9 @@
 
 #include "common/errors.h"
 #include "common/format.h"
+#include "common/rng.h"
+#include "flyers.h"
+#include "furniture.h"
 #include "internal.h"
 #include "sim/world/build.h"
 
@@ -164,7 +167,13 @@ std::string PlanDoor::Validate() const {
 const std::vector<const char*>& PlanProp::KindNames() {
   static const std::vector<const char*> names = {"poster",          "logo",      "bulletin_board",
                                                  "exit_sign",       "sign",      "elevator_door",
-                                                 "emergency_light", "fire_extinguisher", "water_fountain"};
+                                                 "emergency_light", "fire_extinguisher", "water_fountain",
+                                                 "model"};
+  return names;
+}
+
+const std::vector<const char*>& PlanProp::TextSourceNames() {
+  static const std::vector<const char*> names = {"plan", "fortunes", "literature", "riddles"};
   return names;
 }
 
@@ -180,13 +189,68 @@ void PlanProp::Visit(common::OptionsVisitor& v) {
   v.Field("width", &width, "m, [0.02, 10]; 0 = the kind's default (flat props)");
   v.Field("height", &height, "m, [0.02, 10]; 0 = the kind's default (flat props)");
   v.Field("color", &color, "sign background or elevator door colour; [] = the kind's default");
+  v.Field("photo", &photo, "poster photograph (a python3-skimage sample) or \"auto\"; \"\" = the procedural logo");
+  common::VisitEnum(v, "text_source", &text_source, TextSourceNames(),
+                    "poster body text: the text key or a fortunes-min corpus; flyers' corpus");
+  v.Field("font", &font, "poster font family or \"auto\"; \"\" = dejavu_sans");
+  v.Field("flyers", &flyers, "bulletin board: flyers on cork, [0, 60]; 0 = the procedural notes");
+  v.Field("catalog", &catalog, "model: sweethome3d-furniture catalog, e.g. BlendSwap-CC-0");
+  v.Field("model", &model, "model: the catalog's name or id, e.g. Chair");
+  v.Field("variant", &variant, "model: which of the models of that name, [0, 999]; -1 = from the seed");
+  v.Field("yaw", &yaw, "model: turn about +z from back-to-the-wall, rad, [-6.2832, 6.2832]");
+  v.Field("scale", &scale, "model: on the catalog's size, [0.25, 4]");
+  v.Field("offset", &offset, "model: wall to footprint, m, [0, 20]");
+  v.Field("elevation", &elevation, "model: base above the floor, m; -1 = the catalog's");
 }
 
+namespace {
+
+// "" when `value` is "", "auto" or one of `names`.
+std::string CheckName(const char* key, const std::string& value, const std::vector<std::string>& names) {
+  if (value.empty() || value == "auto" || std::find(names.begin(), names.end(), value) != names.end()) return "";
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return std::string(key) + " = " + value + ": must be auto or one of " + list;
+}
+
+// "" unless a key that belongs to other kinds was given (differs from its default).
+std::string OnlyFor(const char* key, bool given, bool allowed, const std::string& value, const char* kinds) {
+  return given && !allowed ? std::string(key) + " = " + value + ": only for kind " + kinds : "";
+}
+
+}  // namespace
+
 std::string PlanProp::Validate() const {
-  return common::FirstError({common::CheckRange("at", at, 0, 1e6), z == -1 ? "" : common::CheckMin("z", z, 0),
-                             width == 0 ? "" : common::CheckRange("width", width, 0.02, 10),
-                             height == 0 ? "" : common::CheckRange("height", height, 0.02, 10),
-                             CheckColour("color", color)});
+  const bool poster = kind == Kind::kPoster, board = kind == Kind::kBulletinBoard, furniture = kind == Kind::kModel;
+  const PlanProp d;  // the defaults
+  const auto num = [](double x) { return common::FormatShortest(x); };
+  return common::FirstError(
+      {common::CheckRange("at", at, 0, 1e6), z == -1 ? "" : common::CheckMin("z", z, 0),
+       width == 0 ? "" : common::CheckRange("width", width, 0.02, 10),
+       height == 0 ? "" : common::CheckRange("height", height, 0.02, 10), CheckColour("color", color),
+       // Posters and boards.
+       CheckName("photo", photo, PhotoNames()), CheckName("font", font, FontNames()),
+       common::CheckRange("flyers", flyers, 0, 60), OnlyFor("photo", !photo.empty(), poster, photo, "poster"),
+       OnlyFor("font", !font.empty(), poster, font, "poster"),
+       OnlyFor("text_source", text_source != d.text_source, poster || board,
+               TextSourceNames()[static_cast<size_t>(text_source)], "poster or bulletin_board"),
+       OnlyFor("flyers", flyers != d.flyers, board, std::to_string(flyers), "bulletin_board"),
+       // Furniture.
+       common::CheckRange("variant", variant, -1, 999), common::CheckRange("yaw", yaw, -6.2832, 6.2832),
+       common::CheckRange("scale", scale, 0.25, 4), common::CheckRange("offset", offset, 0, 20),
+       elevation == -1 ? "" : common::CheckMin("elevation", elevation, 0),
+       OnlyFor("catalog", !catalog.empty(), furniture, catalog, "model"),
+       OnlyFor("model", !model.empty(), furniture, model, "model"),
+       OnlyFor("variant", variant != d.variant, furniture, std::to_string(variant), "model"),
+       OnlyFor("yaw", yaw != d.yaw, furniture, num(yaw), "model"),
+       OnlyFor("scale", scale != d.scale, furniture, num(scale), "model"),
+       OnlyFor("offset", offset != d.offset, furniture, num(offset), "model"),
+       OnlyFor("elevation", elevation != d.elevation, furniture, num(elevation), "model"),
+       furniture && (width != 0 || height != 0 || z != -1)
+           ? std::string(width != 0 ? "width" : height != 0 ? "height" : "z") +
+                 " = " + num(width != 0 ? width : height != 0 ? height : z) +
+                 ": a model is sized by its catalog (use scale) and stands on the floor (use elevation)"
+           : ""});
 }
 
 void Plan::Visit(common::OptionsVisitor& v) {
@@ -250,6 +314,8 @@ Plan PlanFromYaml(YAML::Node root, const std::string& source) {
   }
   for (size_t i = 0; i < plan.props.size(); ++i) {
     common::RequireKeys(plan.lines, source, Item("props", i), {"kind", "corridor", "side", "at"});
+    if (plan.props[i].kind == PlanProp::Kind::kModel)
+      common::RequireKeys(plan.lines, source, Item("props", i), {"catalog", "model"});
   }
   common::ThrowIfInvalid(plan.Validate(), source, "", &plan.lines);
   return plan;
@@ -284,13 +350,15 @@ struct Builder {
   std::vector<std::pair<glm::vec2, glm::vec2>> walls2d;  // kept wall pieces, for adjacency
   int texture_count = 0;
 
-  int Material(const std::string& name, cv::Mat texture, glm::vec3 color, float emissive) {
+  // `ext`: the texture's file type, ".png" or ".jpg" (photographs).
+  int Material(const std::string& name, cv::Mat texture, glm::vec3 color, float emissive,
+               const char* ext = ".png") {
     auto it = material_index.find(name);
     if (it != material_index.end()) return it->second;
     sim::Material m;
     m.name = name;
     m.texture_bgr = std::move(texture);
-    if (!m.texture_bgr.empty()) m.texture_path = "textures/" + name + ".png";
+    if (!m.texture_bgr.empty()) m.texture_path = "textures/" + name + ext;
     m.color = color;
     m.emissive = emissive;
     world.materials.push_back(std::move(m));
@@ -471,6 +539,7 @@ class PlanBuilder {
 
   const Plan& plan_;
   Builder b_;
+  internal::FurnitureLibrary furniture_;  // catalogs opened on first use
   std::map<std::string, std::pair<std::string, cv::Vec3f>> mat_defs_;  // name -> kind, colour
   std::map<std::string, float> mat_tile_;
   std::vector<Corridor> corridors_;
@@ -682,10 +751,10 @@ class PlanBuilder {
   // A flat labelled prop on a wall, centred at 2-D point c, height z (centre).
   int AddWallProp(const std::string& kind, const std::string& name, const std::string& text,
                   glm::vec2 c, glm::vec2 e, glm::vec2 n, float z, glm::vec2 size, cv::Mat texture,
-                  float emissive, float offset) {
+                  float emissive, float offset, const char* ext = ".png") {
     const int label = static_cast<int>(b_.world.truth.props.size()) + 1;
     const std::string mat_name = cv::format("prop_%03d_", label) + kind;
-    const int mat = b_.Material(mat_name, std::move(texture), {1, 1, 1}, emissive);
+    const int mat = b_.Material(mat_name, std::move(texture), {1, 1, 1}, emissive, ext);
     Mesh& m = b_.MeshFor(mat, label, false, -1, name);
     // Texture upright and unmirrored: u runs to the right of a viewer facing the wall.
     const glm::vec2 right = glm::vec2(glm::cross(glm::vec3(-n, 0.0f), glm::vec3(0, 0, 1)));
@@ -826,8 +895,18 @@ class PlanBuilder {
       };
       if (kind == "poster") {
         auto [z, w, h] = zsize(1.6f, 0.6f, 0.9f);
-        AddWallProp(kind, name, title, c, wl.e, wl.n, z, {w, h},
-                    internal::PosterTexture(title, text, logo_counter++, pseed, 300, 450), 0, 0.005f);
+        const int logo = logo_counter++;
+        if (!p.photo.empty() || !p.font.empty() || p.text_source != PlanProp::TextSource::kPlan) {
+          AddPhotoPoster(p, f, name, c, wl, z, {w, h}, logo, pseed);
+        } else {
+          AddWallProp(kind, name, title, c, wl.e, wl.n, z, {w, h},
+                      internal::PosterTexture(title, text, logo, pseed, 300, 450), 0, 0.005f);
+        }
+      } else if (kind == "model") {
+        AddModel(p, f, i, c, wl.n, s);
+      } else if (kind == "bulletin_board" && p.flyers > 0) {
+        auto [z, w, h] = zsize(1.5f, 1.2f, 0.9f);
+        AddFlyerBoard(p, f, name, c, wl, z, {w, h}, pseed);
       } else if (kind == "logo") {
         auto [z, w, h] = zsize(1.8f, 0.5f, 0.5f);
         AddWallProp(kind, name, title, c, wl.e, wl.n, z, {w, h},
@@ -855,6 +934,105 @@ class PlanBuilder {
         AddSolidProp(kind, name, c, wl.e, wl.n);
       }
     }
+  }
+
+  // Texture resolution of photo posters and flyer boards, px per metre: 1 px/mm on a poster;
+  // 1.28 px/mm on a board so 6 mm flyer text keeps 7 px (the webcam's 1600x1200 frame sees
+  // ≈ 1.2 px/mm at 1 m).
+  static constexpr float kPosterPxPerM = 1000.0f, kBoardPxPerM = 1280.0f;
+
+  // "auto" -> one of `names` drawn from `seed`; "" -> `fallback`.
+  static std::string Pick(const std::string& value, const std::vector<std::string>& names, uint64_t seed,
+                          const std::string& fallback) {
+    if (value.empty()) return fallback;
+    if (value != "auto") return value;
+    return names[common::Mix(seed) % names.size()];
+  }
+
+  // The corpus a prop's text_source names (`fallback` for plan); a missing package is an
+  // error at the text_source key.
+  const internal::Corpus& CorpusOf(const PlanProp& p, const std::string& f, const std::string& fallback) {
+    const std::string name = p.text_source == PlanProp::TextSource::kPlan
+                                 ? fallback
+                                 : PlanProp::TextSourceNames()[static_cast<size_t>(p.text_source)];
+    try {
+      return internal::LoadCorpus(name);
+    } catch (const std::exception& e) {
+      Bad(f + ".text_source", name, e.what());
+    }
+  }
+
+  // A poster with a photograph and real text (flyers.h), its texture a JPEG.
+  void AddPhotoPoster(const PlanProp& p, const std::string& f, const std::string& name, glm::vec2 c,
+                      const WallLine& wl, float z, glm::vec2 size, int logo, uint64_t pseed) {
+    const std::string photo = Pick(p.photo, PhotoNames(), pseed ^ 0x70686f746full, "");
+    const std::string font = Pick(p.font, FontNames(), pseed ^ 0x666f6e74ull, "dejavu_sans");
+    const internal::Corpus* corpus =
+        p.text_source == PlanProp::TextSource::kPlan ? nullptr : &CorpusOf(p, f, "fortunes");
+    const int w = std::max(64, static_cast<int>(std::lround(size.x * kPosterPxPerM)));
+    const int h = std::max(64, static_cast<int>(std::lround(size.y * kPosterPxPerM)));
+    const internal::PosterLayout layout = internal::MakePosterLayout(p.title, p.text, photo, font, logo, pseed, w, h, corpus);
+    cv::Mat texture;
+    try {
+      texture = internal::DrawPoster(layout);
+    } catch (const std::exception& e) {
+      Bad(f + ".photo", photo, e.what());
+    }
+    AddWallProp("poster", name, p.title, c, wl.e, wl.n, z, size, texture, 0, 0.005f, ".jpg");
+    internal::AttributePoster(layout, corpus ? corpus->name : "", name, &b_.world);
+  }
+
+  // A cork board with `flyers` overlapping flyers (flyers.h), its texture a JPEG.
+  void AddFlyerBoard(const PlanProp& p, const std::string& f, const std::string& name, glm::vec2 c,
+                     const WallLine& wl, float z, glm::vec2 size, uint64_t pseed) {
+    const internal::Corpus& corpus = CorpusOf(p, f, "fortunes");
+    const int w = std::max(64, static_cast<int>(std::lround(size.x * kBoardPxPerM)));
+    const int h = std::max(64, static_cast<int>(std::lround(size.y * kBoardPxPerM)));
+    const internal::BoardLayout layout = internal::MakeBoardLayout(pseed, p.flyers, w, h, kBoardPxPerM, corpus);
+    cv::Mat texture;
+    try {
+      texture = internal::DrawBoard(layout);
+    } catch (const std::exception& e) {
+      Bad(f + ".flyers", std::to_string(p.flyers), e.what());
+    }
+    AddWallProp("bulletin_board", name, p.title, c, wl.e, wl.n, z, size, texture, 0, 0.02f, ".jpg");
+    internal::AttributeBoard(layout, name, &b_.world);
+  }
+
+  // A furniture model (furniture.h) at point c of a wall line with inward normal n, on
+  // segment s.
+  void AddModel(const PlanProp& p, const std::string& f, size_t index, glm::vec2 c, glm::vec2 n, const Segment& s) {
+    const std::string seed_name = p.name.empty() ? "model " + std::to_string(index) : p.name;
+    const internal::Catalog* catalog = nullptr;
+    const internal::CatalogModel* model = nullptr;
+    common::ThrowIfInvalid(common::Prefixed(f, furniture_.Resolve(p.catalog, p.model, p.variant,
+                                                                  internal::Fnv1a(seed_name, b_.seed), &catalog, &model)),
+                           plan_.source, "", &plan_.lines);
+    const internal::LoadedModel* geometry = nullptr;
+    try {
+      geometry = &furniture_.Geometry(*catalog, *model);
+    } catch (const std::exception& e) {
+      Bad(f + ".model", p.model, e.what());
+    }
+    if (p.elevation != -1 && p.elevation > s.height)
+      Bad(f + ".elevation", common::FormatShortest(p.elevation), "above the corridor's ceiling");
+    internal::FurniturePlacement pl;
+    pl.wall_point = c;
+    pl.inward = n;
+    pl.offset = static_cast<float>(p.offset);
+    pl.yaw = static_cast<float>(p.yaw);
+    pl.scale = static_cast<float>(p.scale);
+    pl.elevation = static_cast<float>(p.elevation);
+    pl.prop_name = p.name.empty() ? model->name + " " + std::to_string(index) : p.name;
+    const internal::PlacedFurniture placed = internal::AddFurniture(*catalog, *model, *geometry, pl, &b_.world);
+    const Prop& prop = b_.world.truth.props.back();
+    if (placed.reach > s.width)
+      Bad(f + ".offset", common::FormatShortest(p.offset),
+          "the model reaches " + common::FormatShortest(placed.reach) + " m from its wall, past the corridor's " +
+              common::FormatShortest(s.width) + " m width");
+    if (prop.p_W.z + prop.size.y / 2 > s.height + 1e-4f)
+      Bad(f + ".scale", common::FormatShortest(p.scale),
+          "the model's top (" + common::FormatShortest(prop.p_W.z + prop.size.y / 2) + " m) is above the ceiling");
   }
 
   // Solid props built from boxes and cylinders, labelled as one prop.

@@ -17,36 +17,9 @@ namespace {
 
 constexpr const char* kFontDir = "/usr/share/fonts/truetype/dejavu/";
 
-// One FreeType2 renderer per font file, created on first use.
-cv::freetype::FreeType2& Font(const std::string& file) {
-  static std::mutex mutex;
-  static std::vector<std::pair<std::string, cv::Ptr<cv::freetype::FreeType2>>> fonts;
-  std::lock_guard<std::mutex> lock(mutex);
-  for (auto& [name, ft] : fonts)
-    if (name == file) return *ft;
-  auto ft = cv::freetype::createFreeType2();
-  ft->loadFontData(std::string(kFontDir) + file, 0);
-  fonts.emplace_back(file, ft);
-  return *fonts.back().second;
-}
-
 cv::Scalar Bgr(const cv::Vec3f& rgb, float scale = 1.0f) {
   auto c = [&](float v) { return std::clamp(v * scale, 0.0f, 1.0f) * 255.0f; };
   return cv::Scalar(c(rgb[2]), c(rgb[1]), c(rgb[0]));
-}
-
-// Text centred horizontally at `cx` with its cap line at `top`, fitted to `max_w`.
-void CenteredText(cv::Mat& img, const std::string& text, const std::string& font,
-                  int height, int cx, int top, const cv::Scalar& color, int max_w) {
-  auto& ft = Font(font);
-  int baseline = 0;
-  cv::Size size = ft.getTextSize(text, height, -1, &baseline);
-  while (size.width > max_w && height > 6) {
-    height = height * 9 / 10;
-    size = ft.getTextSize(text, height, -1, &baseline);
-  }
-  ft.putText(img, text, cv::Point(cx - size.width / 2, top), height, color, -1, cv::LINE_AA,
-             false);
 }
 
 // Smooth low-frequency noise in [-1, 1]: upsampled random grid.
@@ -83,6 +56,33 @@ cv::Mat Filled(int w, int h, const cv::Vec3f& rgb) {
 }
 
 }  // namespace
+
+// One FreeType2 renderer per font file, created on first use.
+cv::freetype::FreeType2& Font(const std::string& file) {
+  static std::mutex mutex;
+  static std::vector<std::pair<std::string, cv::Ptr<cv::freetype::FreeType2>>> fonts;
+  std::lock_guard<std::mutex> lock(mutex);
+  for (auto& [name, ft] : fonts)
+    if (name == file) return *ft;
+  auto ft = cv::freetype::createFreeType2();
+  ft->loadFontData(file.rfind('/', 0) == 0 ? file : std::string(kFontDir) + file, 0);
+  fonts.emplace_back(file, ft);
+  return *fonts.back().second;
+}
+
+// Text centred horizontally at `cx` with its cap line at `top`, fitted to `max_w`.
+void CenteredText(cv::Mat& img, const std::string& text, const std::string& font,
+                  int height, int cx, int top, const cv::Scalar& color, int max_w) {
+  auto& ft = Font(font);
+  int baseline = 0;
+  cv::Size size = ft.getTextSize(text, height, -1, &baseline);
+  while (size.width > max_w && height > 6) {
+    height = height * 9 / 10;
+    size = ft.getTextSize(text, height, -1, &baseline);
+  }
+  ft.putText(img, text, cv::Point(cx - size.width / 2, top), height, color, -1, cv::LINE_AA,
+             false);
+}
 
 // Wall, floor and ceiling textures. One texture tile covers the material's tile size:
 // cinder_block 0.8 m (2 x 4 blocks of 0.4 x 0.2 m), floor_tile 1.2 m (4 x 4 tiles of
@@ -265,13 +265,19 @@ cv::Mat PosterTexture(const std::string& title, const std::string& text, int log
   return img;
 }
 
-// A cork bulletin board with pinned notes of varied size and colour.
-cv::Mat BulletinTexture(uint64_t seed, int w, int h) {
-  cv::RNG rng(seed);
+// Cork in a wooden frame, w x h px.
+cv::Mat CorkBoard(cv::RNG& rng, int w, int h) {
   cv::Mat img32 = Filled(w, h, {0.62f, 0.45f, 0.28f});
   AddVariation(img32, rng, 0.12f, 0.05f, 6);
   cv::Mat img = ToU8(img32);
   cv::rectangle(img, cv::Rect(0, 0, w, h), cv::Scalar(60, 80, 100), std::max(4, w / 50));
+  return img;
+}
+
+// A cork bulletin board with pinned notes of varied size and colour.
+cv::Mat BulletinTexture(uint64_t seed, int w, int h) {
+  cv::RNG rng(seed);
+  cv::Mat img = CorkBoard(rng, w, h);
   const cv::Scalar papers[] = {{250, 250, 250}, {150, 240, 250}, {250, 220, 200}, {200, 250, 200}};
   const int notes = 6 + static_cast<int>(rng.uniform(0, 5));
   for (int i = 0; i < notes; ++i) {

@@ -94,14 +94,18 @@ void WriteWorld(const World& world, const std::string& dir) {
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "textures", ec);
   if (ec) internal::Fail(dir, "", "cannot create the directory: " + ec.message());
-  // Textures, each once; stale PNGs from an earlier build are removed.
+  // Textures, each once; stale ones from an earlier build are removed. PNG, or JPEG (quality
+  // 90) for the photographic ones a builder named *.jpg.
   std::vector<std::string> written;
   for (const Material& m : world.materials) {
     if (m.texture_bgr.empty()) continue;
-    std::vector<uchar> png;
-    cv::imencode(".png", m.texture_bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
+    std::vector<uchar> bytes;
+    if (fs::path(m.texture_path).extension() == ".jpg")
+      cv::imencode(".jpg", m.texture_bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, 90});
+    else
+      cv::imencode(".png", m.texture_bgr, bytes, {cv::IMWRITE_PNG_COMPRESSION, 9});
     common::WriteFileAtomic((fs::path(dir) / m.texture_path).string(),
-                              std::string(png.begin(), png.end()));
+                              std::string(bytes.begin(), bytes.end()));
     written.push_back(fs::path(m.texture_path).filename().string());
   }
   for (const auto& e : fs::directory_iterator(fs::path(dir) / "textures"))
@@ -115,6 +119,10 @@ void WriteWorld(const World& world, const std::string& dir) {
   fs::rename(tmp / "world.gltf", fs::path(dir) / "world.gltf");
   fs::remove_all(tmp);
   WriteGroundTruthYaml(world, (fs::path(dir) / "ground_truth.yaml").string());
+  // The licences of third-party works, when there are any.
+  const fs::path attribution = fs::path(dir) / "ATTRIBUTION";
+  if (!world.attributions.empty()) WriteAttribution(world, attribution.string());
+  else fs::remove(attribution, ec);
 }
 
 // name -> <source>/assets/hallways/<name>/; directory -> its world.gltf; file -> by
@@ -145,6 +153,7 @@ World LoadWorld(const std::string& name_or_path) {
   for (auto& c : ext) c = static_cast<char>(std::tolower(c));
   bool y_up = false;  // a sidecar may state a foreign mesh's up axis
   if (!truth_file.empty()) internal::ReadGroundTruthYaml(truth_file.string(), &world, &y_up);
+  if (fs::is_directory(p) && fs::exists(p / "ATTRIBUTION")) internal::ReadAttribution((p / "ATTRIBUTION").string(), &world);
   if (ext == ".gltf" || ext == ".glb") {
     internal::ReadGltf(mesh_file.string(), &world);
   } else {

@@ -1,2 +1,3 @@
 splintr_add_test(sim_render_options_tests unit SOURCES options_test.cpp LIBS sim_render sim_robot_create yaml-cpp)
 splintr_add_test(sim_renderer_tests integration SOURCES renderer_test.cpp LIBS sim_render sim_robot_create)
+splintr_add_test(sim_furniture_render_tests integration SOURCES furniture_render_test.cpp LIBS sim_render sim_robot_create sim_world)

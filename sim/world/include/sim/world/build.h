@@ -15,12 +15,23 @@
 //                light_spacing}]                     left/right are seen walking first -> last
 //   doors: [{corridor, side, at, number, name, state, color, plate_color, hinge, count,
 //            spacing, number_step}]                  count > 1 repeats the door
-//   props: [{kind, corridor, side, at, name, title, text, z, width, height, color}]
+//   props: [{kind, corridor, side, at, name, title, text, z, width, height, color,
+//            photo, text_source, font,               posters
+//            flyers,                                 bulletin boards
+//            catalog, model, variant, yaw, scale, offset, elevation}]   kind model (furniture)
 // A colour is [r, g, b] in [0, 1] or "#rrggbb". Unknown keys, wrong types, missing required
 // keys and out-of-range values throw common::InputError naming the file, the line and the
 // dotted key ("corridors[1].width").
 // Doors are 0.9 m x 2.1 m with a 0.15 m x 0.12 m room plate at 1.6 m on the latch side
 // and an optional 0.25 m x 0.06 m name plate below it; a shallow closet sits behind each.
+// Furniture (`kind: model`) comes from Debian's sweethome3d-furniture catalogs
+// (/usr/share/sweethome3d/furniture/*.sh3f): the OBJ is loaded through assimp, scaled to the
+// catalog's width x depth x height (times `scale`), stood with its back `offset` from the wall
+// (or turned by `yaw`), and copied into the world's meshes and textures with an invisible
+// convex collision prism; photo posters and flyer boards copy python3-skimage photographs,
+// fonts-* glyphs and fortunes-min text into their textures. Such worlds also get an
+// ATTRIBUTION file listing every third-party work with its author and licence. A built world
+// reads nothing outside its directory.
 // Walls are clipped where corridors overlap, so polylines that meet form junctions and
 // loops. Places every ~place_spacing along each centre line; edges join places closer
 // than 1.6 spacings whose segment crosses no wall.
@@ -89,9 +100,14 @@ struct PlanDoor {
 struct PlanProp {
   enum class Kind {
     kPoster, kLogo, kBulletinBoard, kExitSign, kSign, kElevatorDoor,  // flat, on the wall
-    kEmergencyLight, kFireExtinguisher, kWaterFountain                // solid
+    kEmergencyLight, kFireExtinguisher, kWaterFountain,               // solid
+    kModel                                                            // a furniture catalog model
   };
-  static const std::vector<const char*>& KindNames();  // poster, logo, bulletin_board, ...
+  static const std::vector<const char*>& KindNames();  // poster, logo, bulletin_board, ..., model
+  // Where a poster's body text comes from: the `text` key, or a seeded entry of a fortune-mod
+  // corpus (Debian fortunes-min: /usr/share/games/fortunes/NAME).
+  enum class TextSource { kPlan, kFortunes, kLiterature, kRiddles };
+  static const std::vector<const char*>& TextSourceNames();  // plan, fortunes, literature, riddles
   Kind kind = Kind::kPoster;                  // required
   std::string corridor;                       // corridor name; required
   WallSide side = WallSide::kLeft;            // required
@@ -105,9 +121,38 @@ struct PlanProp {
   double height = 0.0;                        // m, [0.02, 10]; 0 = the kind's default (flat props)
   std::vector<double> color;                  // sign background / elevator door colour; empty =
                                               // the kind's default
+  // Posters. Any of these set draws the photo layout (header band, photograph, body text);
+  // none keeps the procedural poster.
+  std::string photo;                          // a photograph of sim::PhotoNames() or "auto" (drawn
+                                              // from the seed); "" = the procedural logo
+  TextSource text_source = TextSource::kPlan; // body text: `text`, or a corpus entry (seeded)
+  std::string font;                           // a family of sim::FontNames() or "auto"; "" =
+                                              // dejavu_sans
+  // Bulletin boards.
+  int flyers = 0;                             // flyers pinned on a cork board, [0, 60]; 0 = the
+                                              // procedural notes. Their text comes from
+                                              // text_source's corpus (plan = fortunes)
+  // Furniture (kind model).
+  std::string catalog;                        // catalog file stem in /usr/share/sweethome3d/furniture,
+                                              // e.g. BlendSwap-CC-0; required
+  std::string model;                          // the catalog's name (case-insensitive, e.g. Chair)
+                                              // or id (Blend Swap CC-0#plasticChair); required
+  int variant = -1;                           // of several models with that name, the k-th in
+                                              // catalog order, [0, 999]; -1 = drawn from the seed
+  double yaw = 0.0;                           // turn about +z from "back to the wall, facing the
+                                              // corridor", rad, [-6.2832, 6.2832]
+  double scale = 1.0;                         // on the catalog's size, [0.25, 4]
+  double offset = 0.01;                       // wall to the model's footprint, m, [0, 20]; the
+                                              // default keeps a flat back off the wall's plane
+  double elevation = -1.0;                    // base above the floor, m, [0, corridor height];
+                                              // -1 = the catalog's (0 unless wall-mounted)
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
+
+// The names a plan's `photo` and `font` accept (besides "auto"), e.g. "chelsea", "liberation_serif".
+std::vector<std::string> PhotoNames();
+std::vector<std::string> FontNames();
 
 struct Plan {
   std::string name;                           // the world's name; required
@@ -141,15 +186,20 @@ World BuildWorld(const Plan& plan);
 World BuildWorldFromPlanText(const std::string& yaml_text, const std::string& source);
 World BuildWorldFromPlan(const std::string& plan_path);
 
-// Writes `world` into `dir` (created if needed): world.gltf, world.bin, textures/*.png
-// and ground_truth.yaml. Each file is written to a temporary name and renamed into place;
-// PNGs in DIR/textures/ that this world does not use are removed.
-// Byte-for-byte deterministic for the same world.
+// Writes `world` into `dir` (created if needed): world.gltf, world.bin, textures/*.png (and
+// *.jpg for photographs and furniture textures), ground_truth.yaml and, when the world holds
+// third-party works, ATTRIBUTION. Each file is written to a temporary name and renamed into
+// place; textures in DIR/textures/ that this world does not use are removed, and so is a stale
+// ATTRIBUTION. Byte-for-byte deterministic for the same world.
 void WriteWorld(const World& world, const std::string& dir);
 
 // Writes only the ground truth (places, edges, props, doors, lights) as YAML; this is
 // also the sidecar format for foreign meshes loaded through assimp.
 void WriteGroundTruthYaml(const World& world, const std::string& path);
+
+// Writes world.attributions as the ATTRIBUTION file (YAML: a commented list of {kind, title,
+// author, licence, source, used_by}).
+void WriteAttribution(const World& world, const std::string& path);
 
 // Counts over all meshes (for tests and summaries).
 size_t TriangleCount(const World& world);

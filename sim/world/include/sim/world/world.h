@@ -41,6 +41,8 @@ struct Mesh {
   int label = 0;                     // id of the labelled prop this mesh belongs to (0 = none)
   int door = -1;                     // index into World::doors when this is a door leaf
   bool collides = true;              // takes part in Bullet static collision
+  bool visible = true;               // drawn by the renderer; false for collision-only proxies
+                                     // (a furniture model's convex hull)
 };
 
 // A door leaf hinged about a vertical axis through `hinge_W`. The leaf mesh is
@@ -69,7 +71,7 @@ struct Light {
 };
 
 // A labelled prop (door plate, name plate, poster, logo, exit sign, emergency light,
-// fire extinguisher, water fountain, bulletin board, elevator door).
+// fire extinguisher, water fountain, bulletin board, elevator door, furniture model).
 struct Prop {
   int label = 0;                     // > 0, unique, the value in the label image
   std::string name;                  // e.g. "room plate 515", "IAI logo"
@@ -78,6 +80,19 @@ struct Prop {
   float yaw = 0.0f;                  // facing direction (outward normal) in W
   glm::vec2 size{0.0f};              // width, height in metres
   std::string text;                  // text drawn on it, if any
+  float depth = 0.0f;                // front to back, metres; 0 = flat or not recorded
+  std::string model;                 // furniture models: the catalog id ("Blend Swap CC-0#dustbin")
+};
+
+// A third-party work copied into a built world (a furniture model, a photograph, a font's
+// glyphs, a text corpus), listed in the world's ATTRIBUTION file with its licence.
+struct Attribution {
+  std::string kind;                  // "model", "photo", "font" or "text"
+  std::string title;                 // e.g. "Chair (Blend Swap CC-0#plasticChair)"
+  std::string author;                // as the source names them
+  std::string licence;               // as the source states it
+  std::string source;                // where it was copied from (Debian package, file)
+  std::vector<std::string> used_by;  // names of the props that show it
 };
 
 // A ground-truth place: one every ~1 m along the corridors.
@@ -105,6 +120,7 @@ struct World {
   std::vector<Light> lights;
   float ambient = 0.35f;             // ambient light level, [0, 1]
   GroundTruth truth;
+  std::vector<Attribution> attributions;  // third-party works in it (empty for plans that use none)
 };
 
 }  // namespace sim
