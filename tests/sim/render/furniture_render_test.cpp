@@ -98,7 +98,7 @@ TEST_CASE("furniture: the Kinect sees a chair in front of the wall", "[render][d
   // From x = 1 on the centre line, facing +x: the chair's front (x ≈ 2.78) is nearer than the
   // end wall (x = 11).
   const cv::Mat d = r.RenderDepthAt(sim::ToMat4(sim::Pose2{1.0, 0.0, 0.0}), {}, 0);
-  const cv::Mat centre = d(cv::Rect(d.cols / 2 - 40, 0, 80, d.rows));  // a band up the middle
+  const cv::Mat centre = d(cv::Rect(d.cols / 2 - 40, 0, 80, d.rows / 2));  // above the horizon: no floor
   double lo = 0, hi = 0;
   cv::minMaxLoc(centre, &lo, &hi, nullptr, nullptr, centre > 0);
   CHECK(lo > 1500);
