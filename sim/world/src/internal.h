@@ -11,6 +11,8 @@
 #include "common/errors.h"
 #include "sim/world/world.h"
 
+struct aiMaterial;
+struct aiMesh;
 namespace YAML { class Node; }
 namespace cv::freetype { class FreeType2; }
 
@@ -66,5 +68,17 @@ void ReadGltf(const std::string& path, World* world);
 // ---- assimp (assimp_io.cpp): any other mesh format, assumed +z up unless the
 // sidecar says `up_axis: y`. ----
 void ReadAssimp(const std::string& path, bool y_up, World* world);
+// An assimp material's name, diffuse colour (grey 0.8 when it has none) and diffuse texture
+// path as written in the file ("" = none).
+struct AiMaterial {
+  std::string name;
+  glm::vec3 color{0.8f};
+  std::string texture;
+};
+AiMaterial ReadAiMaterial(const aiMaterial& am);
+// Appends an assimp mesh's vertices (normals: `default_normal` when it has none; uvs with v
+// flipped to image rows, as sim::Mesh) and its triangles (points and lines are dropped).
+void CopyAiMesh(const aiMesh& am, glm::vec3 default_normal, std::vector<glm::vec3>* positions,
+                std::vector<glm::vec3>* normals, std::vector<glm::vec2>* uvs, std::vector<uint32_t>* indices);
 
 }  // namespace sim::internal

@@ -18,6 +18,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <unzip.h>
 
+#include "internal.h"
+
 namespace sim::internal {
 namespace {
 
@@ -336,16 +338,14 @@ LoadedModel LoadCatalogModel(const ZipArchive& zip, const CatalogModel& model) {
   // Materials: Kd, d, map_Kd (decoded from the archive; a missing texture leaves Kd).
   for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
     const aiMaterial* am = scene->mMaterials[i];
+    const AiMaterial info = ReadAiMaterial(*am);
     ModelMaterial m;
-    aiString name;
-    if (am->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) m.name = name.C_Str();
-    aiColor3D c(0.8f, 0.8f, 0.8f);
-    if (am->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) m.color = {c.r, c.g, c.b};
+    m.name = info.name;
+    m.color = info.color;
     float opacity = 1.0f;
     if (am->Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS) m.opacity = opacity;
-    aiString tex;
-    if (am->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {
-      const std::string entry = NormalizeEntry(dir + "/" + tex.C_Str());
+    if (!info.texture.empty()) {
+      const std::string entry = NormalizeEntry(dir + "/" + info.texture);
       if (const auto bytes = zip.Read(entry)) {
         m.texture_bgr = cv::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, const_cast<char*>(bytes->data())),
                                      cv::IMREAD_COLOR);
@@ -359,18 +359,7 @@ LoadedModel LoadCatalogModel(const ZipArchive& zip, const CatalogModel& model) {
     const aiMesh* am = scene->mMeshes[i];
     ModelMesh m;
     m.material = static_cast<int>(am->mMaterialIndex);
-    for (unsigned v = 0; v < am->mNumVertices; ++v) {
-      m.positions.emplace_back(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
-      m.normals.push_back(am->HasNormals() ? glm::vec3(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z)
-                                           : glm::vec3(0, 1, 0));
-      m.uvs.push_back(am->HasTextureCoords(0)
-                          ? glm::vec2(am->mTextureCoords[0][v].x, 1.0f - am->mTextureCoords[0][v].y)
-                          : glm::vec2(0));
-    }
-    for (unsigned f = 0; f < am->mNumFaces; ++f) {
-      if (am->mFaces[f].mNumIndices != 3) continue;
-      for (int k = 0; k < 3; ++k) m.indices.push_back(am->mFaces[f].mIndices[k]);
-    }
+    CopyAiMesh(*am, glm::vec3(0, 1, 0), &m.positions, &m.normals, &m.uvs, &m.indices);
     if (!m.indices.empty()) out.meshes.push_back(std::move(m));
   }
   if (const auto lic = zip.Read(dir + "/BLENDSWAP_LICENSE.txt")) ReadBlendSwapLicence(*lic, &out);
