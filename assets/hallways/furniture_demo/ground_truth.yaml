@@ -18,7 +18,7 @@ props:
   - {label: 4, name: room plate 1204, kind: room_plate, p: [13.26, -1.194, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "1204"}
   - {label: 5, name: name plate 1204, kind: name_plate, p: [13.26, -1.194, 1.46], yaw: 1.570796, size: [0.25, 0.06], text: "Robotics Lab"}
   - {label: 6, name: poster space lecture, kind: poster, p: [3, 1.195, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "SPACE LECTURE"}
-  - {label: 7, name: notice board, kind: bulletin_board, p: [5.400001, 1.18, 1.55], yaw: -1.570796, size: [1.2, 0.9], text: ""}
+  - {label: 7, name: notice board, kind: bulletin_board, p: [5.400001, 1.18, 1.55], yaw: -1.570796, size: [1.2, 0.9], text: "GUEST LECTURE|SPACE LECTURE|LOST CAT|SPACE LECTURE|BAKE SALE|ROOM FOR RENT|GUEST LECTURE|PHOTO CLUB|COFFEE HOUR|CHOIR REHEARSAL"}
   - {label: 8, name: bench, kind: model, p: [5.400001, 0.9605001, 0.254], yaw: -1.570796, size: [1.701, 0.508], text: "", depth: 0.459, model: "Blend Swap CC-0#bench"}
   - {label: 9, name: bin, kind: model, p: [6.650001, 1.0735, 0.175], yaw: -1.570796, size: [0.233, 0.35], text: "", depth: 0.233, model: "Blend Swap CC-0#dustbin"}
   - {label: 10, name: bookcase, kind: model, p: [11.2, 1.0165, 1.105], yaw: -1.570796, size: [0.898, 2.21], text: "", depth: 0.347, model: "Kator Legaz#full-bookcase"}

@@ -995,7 +995,11 @@ class PlanBuilder {
     } catch (const std::exception& e) {
       Bad(f + ".flyers", std::to_string(p.flyers), e.what());
     }
-    AddWallProp("bulletin_board", name, p.title, c, wl.e, wl.n, z, size, texture, 0, 0.02f, ".jpg");
+    // Its ground-truth text: the title, else the flyers' headlines ('|' between them).
+    std::string text = p.title;
+    for (const internal::FlyerLayout& flyer : layout.flyers)
+      if (p.title.empty() && !flyer.headline.empty()) text += (text.empty() ? "" : "|") + flyer.headline;
+    AddWallProp("bulletin_board", name, text, c, wl.e, wl.n, z, size, texture, 0, 0.02f, ".jpg");
     internal::AttributeBoard(layout, name, &b_.world);
   }
 
