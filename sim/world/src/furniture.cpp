@@ -7,12 +7,10 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
-#include "common/format.h"
 #include "common/rng.h"
 
 namespace fs = std::filesystem;
@@ -289,6 +287,7 @@ PlacedFurniture AddFurniture(const Catalog& catalog, const CatalogModel& model, 
   a.licence = model.licence.empty() ? "as stated in the catalog's LICENSE.TXT" : model.licence;
   if (!catalog.licence_url.empty()) a.licence += " <" + catalog.licence_url + ">";
   a.source = "Sweet Home 3D furniture catalog \"" + catalog.name + "\" " + catalog.version +
+             (catalog.provider.empty() ? "" : " from " + catalog.provider) +
              " (Debian package sweethome3d-furniture): " + catalog.path + ", " + model.model;
   if (!geometry.original_url.empty()) a.source += "; first published at " + geometry.original_url;
   a.used_by = {pl.prop_name};

@@ -235,6 +235,14 @@ std::string PlanProp::Validate() const {
        OnlyFor("text_source", text_source != d.text_source, poster || board,
                TextSourceNames()[static_cast<size_t>(text_source)], "poster or bulletin_board"),
        OnlyFor("flyers", flyers != d.flyers, board, std::to_string(flyers), "bulletin_board"),
+       board && flyers == 0 && text_source != d.text_source
+           ? "text_source = " + std::string(TextSourceNames()[static_cast<size_t>(text_source)]) +
+                 ": a bulletin board's corpus is for its flyers (set flyers > 0)"
+           : "",
+       poster && !text.empty() && text_source != d.text_source
+           ? "text = " + text + ": text_source " + TextSourceNames()[static_cast<size_t>(text_source)] +
+                 " replaces it (use text_source: plan)"
+           : "",
        // Furniture.
        common::CheckRange("variant", variant, -1, 999), common::CheckRange("yaw", yaw, -6.2832, 6.2832),
        common::CheckRange("scale", scale, 0.25, 4), common::CheckRange("offset", offset, 0, 20),

@@ -272,6 +272,8 @@ Catalog ReadCatalog(const ZipArchive& zip, const std::string& stem) {
   c.version = Get(props, "version");
   c.provider = Get(props, "provider");
   c.licence = Get(props, "license");
+  // "... license  Copyright ..." -> single spaces.
+  for (size_t at; (at = c.licence.find("  ")) != std::string::npos;) c.licence.erase(at, 1);
   if (const auto lic = zip.Read("LICENSE.TXT")) {
     for (const char* prefix : {"http://creativecommons.org/", "https://creativecommons.org/"}) {
       const size_t at = lic->find(prefix);

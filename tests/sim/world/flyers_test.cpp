@@ -160,4 +160,6 @@ TEST_CASE("flyers: bad photo, font, text_source and flyers keys name the line an
   CHECK_THAT(error(board + "flyers: many}\n"), Catch::Contains("field 'props[0].flyers' = 'many'"));
   CHECK_THAT(error(poster + "flyers: 3}\n"), Catch::Contains("props[0].flyers = 3: only for kind bulletin_board"));
   CHECK_THAT(error(board + "photo: chelsea}\n"), Catch::Contains("props[0].photo = chelsea: only for kind poster"));
+  CHECK_THAT(error(board + "text_source: riddles}\n"), Catch::Contains("props[0].text_source = riddles: a bulletin board's"));
+  CHECK_THAT(error(poster + "text: \"a|b\", text_source: fortunes}\n"), Catch::Contains("props[0].text = a|b: text_source"));
 }
