@@ -11,7 +11,10 @@
 #include "common/errors.h"
 #include "sim/world/world.h"
 
+struct aiMaterial;
+struct aiMesh;
 namespace YAML { class Node; }
+namespace cv::freetype { class FreeType2; }
 
 namespace sim::internal {
 
@@ -28,6 +31,14 @@ inline uint64_t Fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull)
 }
 
 // ---- Procedural textures (textures.cpp). Colours are RGB in [0,1]; images BGR. ----
+// The FreeType2 renderer of a font file (a file name in DejaVu's directory, or an absolute
+// path), loaded once per process.
+cv::freetype::FreeType2& Font(const std::string& file);
+// Text centred horizontally at `cx` with its cap line at `top`, shrunk to fit `max_w`.
+void CenteredText(cv::Mat& img, const std::string& text, const std::string& font, int height, int cx, int top,
+                  const cv::Scalar& color, int max_w);
+// Cork in a wooden frame, w x h px, drawn with `rng`.
+cv::Mat CorkBoard(cv::RNG& rng, int w, int h);
 cv::Mat WallTexture(const std::string& kind, const cv::Vec3f& rgb, uint64_t seed, int size);
 cv::Mat RoomPlateTexture(const std::string& number, const cv::Vec3f& rgb, int w, int h);
 cv::Mat NamePlateTexture(const std::string& name, const cv::Vec3f& rgb, int w, int h);
@@ -47,6 +58,9 @@ cv::Mat SignTexture(const std::string& text, const cv::Vec3f& bg, const cv::Vec3
 // `y_up` (optional) receives the sidecar's `up_axis: y` for foreign meshes.
 void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up = nullptr);
 
+// ---- ATTRIBUTION (attribution_io.cpp): appends its works to world->attributions. ----
+void ReadAttribution(const std::string& path, World* world);
+
 // ---- glTF (gltf_io.cpp). Coordinates: W is +z up, glTF +y up. ----
 void WriteGltf(const World& world, const std::string& gltf_path, const std::string& bin_name);
 void ReadGltf(const std::string& path, World* world);
@@ -54,5 +68,17 @@ void ReadGltf(const std::string& path, World* world);
 // ---- assimp (assimp_io.cpp): any other mesh format, assumed +z up unless the
 // sidecar says `up_axis: y`. ----
 void ReadAssimp(const std::string& path, bool y_up, World* world);
+// An assimp material's name, diffuse colour (grey 0.8 when it has none) and diffuse texture
+// path as written in the file ("" = none).
+struct AiMaterial {
+  std::string name;
+  glm::vec3 color{0.8f};
+  std::string texture;
+};
+AiMaterial ReadAiMaterial(const aiMaterial& am);
+// Appends an assimp mesh's vertices (normals: `default_normal` when it has none; uvs with v
+// flipped to image rows, as sim::Mesh) and its triangles (points and lines are dropped).
+void CopyAiMesh(const aiMesh& am, glm::vec3 default_normal, std::vector<glm::vec3>* positions,
+                std::vector<glm::vec3>* normals, std::vector<glm::vec2>* uvs, std::vector<uint32_t>* indices);
 
 }  // namespace sim::internal
