@@ -1,7 +1,7 @@
 // `splintr-sim drive --world W --route ROUTE.yaml --out DIR [--config FILE]`: drives the Bullet
 // Create along a scripted route, runs the thesis's four-view capture routine (§5.2.6) at every
-// stop and writes, per stop, the four webcam views at both resolutions, their Kinect depth and
-// label images, plus a table (poses.csv, poses.json) of ground-truth poses, odometry poses and
+// stop and writes, per stop, the four webcam views at both resolutions, their Kinect depth,
+// label and surface-class images, plus a table (poses.csv, poses.json) of ground-truth poses, odometry poses and
 // the nearest ground-truth place of every view, and drive.yaml with the run's arguments, the
 // route and the fully expanded robot configuration (sim::RobotConfig). Every file is written
 // atomically (common::WriteFileAtomic). Errors are thrown and reported once by main (one
@@ -68,13 +68,14 @@ std::string Csv(const std::vector<Row>& rows) {
   using common::FormatFixed;
   std::ostringstream s;
   s << "stop,view,time_s,route_item,kidnapped,gt_x,gt_y,gt_yaw,odom_x,odom_y,odom_yaw,"
-       "nearest_place,rgb_hi,rgb,depth,labels\n";
+       "nearest_place,rgb_hi,rgb,depth,labels,surface\n";
   for (const Row& r : rows)
     s << r.stop << ',' << r.view << ',' << FormatFixed(r.time_s, 4) << ',' << r.item << ','
       << (r.kidnapped ? 1 : 0) << ',' << FormatFixed(r.truth.x, 6) << ',' << FormatFixed(r.truth.y, 6) << ','
       << FormatFixed(r.truth.yaw, 6) << ',' << FormatFixed(r.odometry.x, 6) << ',' << FormatFixed(r.odometry.y, 6)
       << ',' << FormatFixed(r.odometry.yaw, 6) << ',' << r.place << ',' << r.prefix << "_hi.png," << r.prefix
-      << ".png," << r.prefix << "_depth.png," << r.prefix << "_labels.png\n";
+      << ".png," << r.prefix << "_depth.png," << r.prefix << "_labels.png," << r.prefix
+      << "_surface.png\n";
   return s.str();
 }
 
@@ -158,6 +159,7 @@ void AddDriveCommand(CLI::App& app) {
       sim::WritePng((stop_dir / (base + ".png")).string(), v.rgb);
       sim::WritePng((stop_dir / (base + "_depth.png")).string(), v.depth_mm);
       sim::WritePng((stop_dir / (base + "_labels.png")).string(), v.labels);
+      sim::WritePng((stop_dir / (base + "_surface.png")).string(), v.surface);
       Row row;
       row.stop = current.stop;
       row.view = base;

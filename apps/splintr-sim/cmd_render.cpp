@@ -1,8 +1,9 @@
 // `splintr-sim render --world W (--pose X,Y,YAW | --place ID) --out DIR [--config FILE]`: one
 // capture from a robot base pose X_WR (sim::ToMat4, the pose function runs and drives use, so
 // a run or drive at the same pose gives the same frames), through the webcam and depth
-// cameras of the robot configuration; writes rgb_hi.png, rgb.png, depth.png (16-bit mm) and
-// labels.png (16-bit).
+// cameras of the robot configuration; writes rgb_hi.png, rgb.png, depth.png (16-bit mm),
+// labels.png (16-bit) and surface.png (8-bit sim::SurfaceClass values: 0 other, 1 floor,
+// 2 wall, 3 ceiling, 4 door, 5 fixture, 6 prop).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -40,7 +41,7 @@ void AddRenderCommand(CLI::App& app) {
     float light_level = 1.0f;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("render", "Render the webcam (1600x1200 and 640x480), Kinect depth and label images from a robot base pose");
+  CLI::App* cmd = app.add_subcommand("render", "Render the webcam (1600x1200 and 640x480), Kinect depth, label and surface-class images from a robot base pose");
   cmd->add_option("--world", args->world, "world name (assets/hallways/NAME), directory or mesh file")->required();
   auto* pose = cmd->add_option("--pose", args->pose, "robot base pose X_WR as X,Y,YAW in the world frame (metres, radians)");
   auto* place = cmd->add_option("--place", args->place, "render from a ground-truth place id (its pose)");
@@ -78,6 +79,7 @@ void AddRenderCommand(CLI::App& app) {
     sim::WritePng((out / "rgb.png").string(), v.rgb);
     sim::WritePng((out / "depth.png").string(), v.depth_mm);
     sim::WritePng((out / "labels.png").string(), v.labels);
+    sim::WritePng((out / "surface.png").string(), v.surface);
     std::printf("rendered %s at (%s, %s, %s) nearest place %d -> %s\n", world.name.c_str(),
                 common::FormatFixed(X_WR.x).c_str(), common::FormatFixed(X_WR.y).c_str(),
                 common::FormatFixed(X_WR.yaw).c_str(), world.truth.NearestPlace(X_WR.x, X_WR.y), args->out.c_str());

@@ -1,4 +1,5 @@
-# sim/world: floor-plan building, glTF/assimp loading, ground truth, static collision.
+# sim/world: floor-plan building (and its opt-in dressing), glTF/assimp loading, ground truth,
+# static collision.
 # Depends on OpenCV (textures, freetype text), tinygltf, assimp, yaml-cpp, GLM — never splintr/.
 add_library(sim_world STATIC
   src/world.cpp
@@ -7,6 +8,9 @@ add_library(sim_world STATIC
   src/gltf_io.cpp
   src/assimp_io.cpp
   src/ground_truth_io.cpp
+  src/dressing_plan.cpp
+  src/dressing.cpp
+  src/dressing_textures.cpp
 )
 target_include_directories(sim_world PUBLIC include PRIVATE src)
 target_link_libraries(sim_world

@@ -63,12 +63,14 @@ void main() {
 }
 )";
 
-// Albedo (texture or colour) times the interpolated light; emissive materials add their own.
+// Albedo (texture or colour) times the interpolated light (which carries the vertex tint);
+// emissive materials add their own. Also writes the prop label and the surface class.
 const char* kColorFragment = R"(#version 450 core
 in vec3 v_light;
 in vec2 v_uv;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uint o_label;
+layout(location = 2) out uint o_surface;
 uniform sampler2D u_tex;
 uniform int u_has_tex;
 uniform vec3 u_color;
@@ -76,11 +78,122 @@ uniform float u_emissive;
 uniform float u_level;
 uniform float u_scale;
 uniform uint u_label;
+uniform uint u_surface;
 void main() {
   vec3 albedo = u_has_tex != 0 ? texture(u_tex, v_uv).rgb : u_color;
   vec3 c = albedo * (v_light * (1.0 - u_emissive) + vec3(u_emissive * u_level));
   o_color = vec4(clamp(c * u_scale, 0.0, 1.0), 1.0);
   o_label = u_label;
+  o_surface = u_surface;
+}
+)";
+
+// Specular materials (waxed floors, steel): the colour pass plus a per-pixel, view-dependent
+// reflection of the ceiling lights with Schlick's Fresnel F = F0 + (1 - F0)(1 - n.v)^5
+// (F0 = Material::specular; polymer floor finishes, n ~ 1.5, have F0 ~ 0.04). A light with a
+// panel (Light::size) is reflected as that panel: where the mirror ray meets the panel's
+// plane inside the panel, blurred by the roughness (1 / sqrt(shininess) rad of spread), the
+// panel's emitted radiance times F; a point light as a normalised Blinn-Phong lobe,
+// F (s + 8) / 8 (n.h)^s (n.l) E with the irradiance E = I / (1 + 0.2 d^2) of BakedLight
+// (Akenine-Moller, Haines & Hoffman, Real-Time Rendering, 3rd ed., 7.5-7.6).
+const char* kSpecularVertex = R"(#version 450 core
+layout(location = 0) in vec3 a_p;
+layout(location = 1) in vec3 a_n;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec3 a_light;
+uniform mat4 u_VP;
+uniform mat4 u_M;
+uniform float u_level;
+out vec3 v_light;
+out vec2 v_uv;
+out vec3 v_pW;
+out vec3 v_nW;
+void main() {
+  vec4 pW = u_M * vec4(a_p, 1.0);
+  v_light = a_light * u_level;
+  v_uv = a_uv;
+  v_pW = pW.xyz;
+  v_nW = mat3(u_M) * a_n;
+  gl_Position = u_VP * pW;
+}
+)";
+
+const char* kSpecularFragment = R"(#version 450 core
+in vec3 v_light;
+in vec2 v_uv;
+in vec3 v_pW;
+in vec3 v_nW;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out uint o_label;
+layout(location = 2) out uint o_surface;
+uniform sampler2D u_tex;
+uniform int u_has_tex;
+uniform vec3 u_color;
+uniform float u_level;
+uniform float u_scale;
+uniform uint u_label;
+uniform uint u_surface;
+uniform vec3 u_cam;
+uniform float u_ks;
+uniform float u_shininess;
+uniform int u_nlights;
+uniform vec4 u_lights[64];       // xyz position, w intensity
+uniform vec3 u_light_colors[64];
+uniform vec4 u_light_panels[64]; // half length, half width, yaw, panel z (half length 0 = a point)
+// A lit panel's radiance relative to a white diffuse surface at the baked light level 1 (what the
+// colour pass shows, clamped at 1): a lensed troffer seen at 60-80 deg off nadir (the angles a
+// floor reflection samples) is ~1000-2000 cd/m^2 (IES RP-1 limits luminance above 55 deg to
+// 850 cd/m^2 only for screen offices), a white wall under ~300 lx ~75 cd/m^2 (L = rho E / pi).
+const float kPanelLuminance = 15.0;
+void main() {
+  vec3 albedo = u_has_tex != 0 ? texture(u_tex, v_uv).rgb : u_color;
+  vec3 c = albedo * v_light;
+  vec3 n = normalize(v_nW);
+  vec3 v = normalize(u_cam - v_pW);
+  float fresnel = u_ks + (1.0 - u_ks) * pow(1.0 - max(dot(n, v), 0.0), 5.0);
+  vec3 r = reflect(-v, n);
+  float spread = inversesqrt(u_shininess);
+  vec3 spec = vec3(0.0);
+  for (int i = 0; i < u_nlights; ++i) {
+    vec4 panel = u_light_panels[i];
+    if (panel.x > 0.0) {
+      float t = (panel.w - v_pW.z) / r.z;
+      if (r.z <= 1e-4 || t <= 0.0) continue;
+      vec2 d = v_pW.xy + r.xy * t - u_lights[i].xy;
+      float cy = cos(panel.z), sy = sin(panel.z);
+      vec2 q = abs(vec2(cy * d.x + sy * d.y, -sy * d.x + cy * d.y));
+      float blur = 0.01 + t * spread;
+      float inside = (1.0 - smoothstep(panel.x - blur, panel.x + blur, q.x)) *
+                     (1.0 - smoothstep(panel.y - blur, panel.y + blur, q.y));
+      spec += u_light_colors[i] * (kPanelLuminance * inside * fresnel);
+    } else {
+      vec3 d = u_lights[i].xyz - v_pW;
+      float d2 = dot(d, d);
+      vec3 l = d * inversesqrt(d2);
+      float nl = dot(n, l);
+      if (nl <= 0.0) continue;
+      float nh = max(dot(n, normalize(l + v)), 0.0);
+      spec += u_light_colors[i] * (u_lights[i].w * nl * pow(nh, u_shininess) / (1.0 + 0.2 * d2) *
+                                   fresnel * (u_shininess + 8.0) / 8.0);
+    }
+  }
+  c += spec * u_level;
+  o_color = vec4(clamp(c * u_scale, 0.0, 1.0), 1.0);
+  o_label = u_label;
+  o_surface = u_surface;
+}
+)";
+
+// Multiply-blended decals (stains, scuffs, glass): the texture itself is the factor.
+const char* kDecalFragment = R"(#version 450 core
+in vec3 v_light;
+in vec2 v_uv;
+layout(location = 0) out vec4 o_color;
+uniform sampler2D u_tex;
+uniform int u_has_tex;
+uniform vec3 u_color;
+void main() {
+  o_color = vec4(u_has_tex != 0 ? texture(u_tex, v_uv).rgb : u_color, 1.0);
 }
 )";
 
@@ -199,7 +312,7 @@ class NormalStream {
 
 // Splits triangles (longest edge first) until no edge exceeds max_edge metres, so
 // per-vertex lighting is smooth over large walls. Attributes are interpolated linearly.
-struct Vertex { glm::vec3 p, n; glm::vec2 uv; glm::vec3 light{0.0f}; };
+struct Vertex { glm::vec3 p, n; glm::vec2 uv; glm::vec3 tint{1.0f}; glm::vec3 light{0.0f}; };
 void Subdivide(std::vector<Vertex>& v, std::vector<uint32_t>& idx, float max_edge) {
   std::vector<uint32_t> out;
   std::vector<std::array<uint32_t, 3>> stack;
@@ -220,7 +333,8 @@ void Subdivide(std::vector<Vertex>& v, std::vector<uint32_t>& idx, float max_edg
     const uint32_t a = tri[longest], b = tri[(longest + 1) % 3], c = tri[(longest + 2) % 3];
     const Vertex& va = v[a];
     const Vertex& vb = v[b];
-    v.push_back({0.5f * (va.p + vb.p), glm::normalize(va.n + vb.n + glm::vec3(1e-9f)), 0.5f * (va.uv + vb.uv)});
+    v.push_back({0.5f * (va.p + vb.p), glm::normalize(va.n + vb.n + glm::vec3(1e-9f)), 0.5f * (va.uv + vb.uv),
+                 0.5f * (va.tint + vb.tint)});
     const uint32_t m = static_cast<uint32_t>(v.size()) - 1;
     stack.push_back({a, m, c});
     stack.push_back({m, b, c});
@@ -269,7 +383,7 @@ bool SphereVisible(const std::array<glm::vec4, 6>& planes, glm::vec3 c, float r)
 }
 
 struct Target {
-  GLuint fbo = 0, color = 0, label = 0, depth = 0;
+  GLuint fbo = 0, color = 0, label = 0, surface = 0, depth = 0;
   int w = 0, h = 0;
 };
 
@@ -290,14 +404,16 @@ struct Renderer::Impl {
   RendererOptions options;
   OSMesaContext ctx = nullptr;
   std::vector<unsigned char> dummy;  // the context's (unused) default framebuffer
-  GLuint color_prog = 0, depth_prog = 0;
+  GLuint color_prog = 0, spec_prog = 0, decal_prog = 0, depth_prog = 0;
   std::vector<internal::GpuMesh> meshes;
   std::vector<GLuint> textures;  // per material, 0 = none
   internal::Target hi, lo, depth;
   // Prop poses, by label, for moved props.
   std::vector<glm::mat4> prop_pose;
   // Uniform locations.
-  struct { GLint VP, M, tex, has_tex, color, emissive, level, scale, label; } cu{};
+  struct { GLint VP, M, tex, has_tex, color, emissive, level, scale, label, surface; } cu{};
+  struct { GLint VP, M, tex, has_tex, color, level, scale, label, surface, cam, ks, shininess, nlights, lights, light_colors, light_panels; } su{};
+  struct { GLint VP, M, tex, has_tex, color; } decu{};
   struct { GLint VP, M, cam, fwd; } du{};
 
   Impl(const World& w, const CameraConfig& c, const CameraConfig& d, const RendererOptions& o)
@@ -308,7 +424,8 @@ struct Renderer::Impl {
       throw std::runtime_error("sim::Renderer: OSMesaMakeCurrent failed");
   }
 
-  // An FBO with an RGBA8 (or RG32F for depth) colour, optional R16UI label, depth buffer.
+  // An FBO with an RGBA8 (or RG32F for depth) colour, for the webcam an R16UI label and an
+  // R8UI surface class, and a depth buffer.
   internal::Target MakeTarget(int w, int h, bool depth_camera) {
     internal::Target t;
     t.w = w;
@@ -324,6 +441,10 @@ struct Renderer::Impl {
       glBindRenderbuffer(GL_RENDERBUFFER, t.label);
       glRenderbufferStorage(GL_RENDERBUFFER, GL_R16UI, w, h);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, t.label);
+      glGenRenderbuffers(1, &t.surface);
+      glBindRenderbuffer(GL_RENDERBUFFER, t.surface);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_R8UI, w, h);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_RENDERBUFFER, t.surface);
     }
     glGenRenderbuffers(1, &t.depth);
     glBindRenderbuffer(GL_RENDERBUFFER, t.depth);
@@ -348,7 +469,18 @@ struct Renderer::Impl {
     auto loc = [](GLuint p, const char* n) { return glGetUniformLocation(p, n); };
     cu = {loc(color_prog, "u_VP"), loc(color_prog, "u_M"), loc(color_prog, "u_tex"),
           loc(color_prog, "u_has_tex"), loc(color_prog, "u_color"), loc(color_prog, "u_emissive"),
-          loc(color_prog, "u_level"), loc(color_prog, "u_scale"), loc(color_prog, "u_label")};
+          loc(color_prog, "u_level"), loc(color_prog, "u_scale"), loc(color_prog, "u_label"),
+          loc(color_prog, "u_surface")};
+    spec_prog = internal::Link(internal::kSpecularVertex, internal::kSpecularFragment);
+    su = {loc(spec_prog, "u_VP"),      loc(spec_prog, "u_M"),         loc(spec_prog, "u_tex"),
+          loc(spec_prog, "u_has_tex"), loc(spec_prog, "u_color"),     loc(spec_prog, "u_level"),
+          loc(spec_prog, "u_scale"),   loc(spec_prog, "u_label"),     loc(spec_prog, "u_surface"),
+          loc(spec_prog, "u_cam"),     loc(spec_prog, "u_ks"),        loc(spec_prog, "u_shininess"),
+          loc(spec_prog, "u_nlights"), loc(spec_prog, "u_lights[0]"), loc(spec_prog, "u_light_colors[0]"),
+          loc(spec_prog, "u_light_panels[0]")};
+    decal_prog = internal::Link(internal::kColorVertex, internal::kDecalFragment);
+    decu = {loc(decal_prog, "u_VP"), loc(decal_prog, "u_M"), loc(decal_prog, "u_tex"), loc(decal_prog, "u_has_tex"),
+            loc(decal_prog, "u_color")};
     du = {loc(depth_prog, "u_VP"), loc(depth_prog, "u_M"), loc(depth_prog, "u_cam"), loc(depth_prog, "u_fwd")};
     // Textures with mipmaps (BGR rows uploaded top first: uv (0,0) = top-left, as glTF).
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -377,13 +509,16 @@ struct Renderer::Impl {
       std::vector<internal::Vertex> verts;
       for (size_t i = 0; i < m.positions.size(); ++i)
         verts.push_back({m.positions[i], i < m.normals.size() ? m.normals[i] : glm::vec3(0, 0, 1),
-                         i < m.uvs.size() ? m.uvs[i] : glm::vec2(0)});
+                         i < m.uvs.size() ? m.uvs[i] : glm::vec2(0),
+                         i < m.colors.size() ? m.colors[i] : glm::vec3(1.0f)});
       std::vector<uint32_t> indices = m.indices;
       internal::Subdivide(verts, indices, options.light_sample_m);
       const glm::mat3 R_WM(m.X_WM);
       for (auto& x : verts) {
         const glm::vec3 n_W = glm::length(x.n) > 0 ? glm::normalize(R_WM * x.n) : glm::vec3(0, 0, 1);
-        x.light = internal::BakedLight(world, glm::vec3(m.X_WM * glm::vec4(x.p, 1.0f)), n_W);
+        // The vertex tint multiplies the albedo, so it is baked into the light (exact for
+        // the untinted: x * 1.0f == x).
+        x.light = internal::BakedLight(world, glm::vec3(m.X_WM * glm::vec4(x.p, 1.0f)), n_W) * x.tint;
       }
       std::vector<float> v;
       v.reserve(verts.size() * 11);
@@ -466,47 +601,136 @@ struct Renderer::Impl {
                                   " is outside [0, 4]");
   }
 
-  // Colour + label pass into target t from X_WC.
+  // Which of the three colour-pass programs draws a mesh's material.
+  enum class Pass { kColor, kSpecular, kDecal };
+  Pass PassOf(const Mesh& m) const {
+    if (m.material < 0) return Pass::kColor;
+    const Material& mat = world.materials[m.material];
+    if (mat.blend == Material::Blend::kMultiply) return Pass::kDecal;
+    return mat.specular > 0 && mat.emissive <= 0 ? Pass::kSpecular : Pass::kColor;
+  }
+
+  // Colour + label + surface pass into target t from X_WC: opaque meshes (plain, then
+  // specular), then the multiply-blended decals over them without depth or id writes.
   void DrawColor(const internal::Target& t, const glm::mat4& X_WC, const WorldState& s) {
     draw_start = std::chrono::steady_clock::now();
     const glm::mat4 VP = internal::Projection(webcam.IntrinsicsAt(t.w, t.h), webcam.near_m, webcam.far_m) *
                          internal::ViewFromLink(X_WC);
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
-    const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(2, bufs);
+    const GLenum bufs[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    glDrawBuffers(3, bufs);
     glViewport(0, 0, t.w, t.h);
     const float black[4] = {0, 0, 0, 1};
     const GLuint zero[4] = {0, 0, 0, 0};
     glClearBufferfv(GL_COLOR, 0, black);
     glClearBufferuiv(GL_COLOR, 1, zero);
+    glClearBufferuiv(GL_COLOR, 2, zero);
     glClear(GL_DEPTH_BUFFER_BIT);
-    glUseProgram(color_prog);
-    glUniformMatrix4fv(cu.VP, 1, GL_FALSE, glm::value_ptr(VP));
-    glUniform1f(cu.level, s.light_level);
-    glUniform1f(cu.scale, webcam.color.exposure * webcam.color.gain);
-    glUniform1i(cu.tex, 0);
     glActiveTexture(GL_TEXTURE0);
     const auto planes = internal::FrustumPlanes(VP);
+    // The visible meshes of each pass, in world order.
+    std::vector<std::pair<const internal::GpuMesh*, glm::mat4>> pass[3];
     for (const auto& g : meshes) {
       const Mesh& m = world.meshes[g.mesh];
       glm::mat4 X;
       if (!MeshPose(m, s, &X)) continue;
       if (!internal::SphereVisible(planes, glm::vec3(X * glm::vec4(g.centre_M, 1.0f)), g.radius)) continue;
-      const Material* mat = m.material >= 0 ? &world.materials[m.material] : nullptr;
+      pass[static_cast<int>(PassOf(m))].emplace_back(&g, X);
+    }
+    const float scale = static_cast<float>(webcam.color.exposure * webcam.color.gain);
+    auto bind_material = [&](const Mesh& m, GLint has_tex, GLint color) {
       const GLuint tex = m.material >= 0 ? textures[m.material] : 0;
-      glUniformMatrix4fv(cu.M, 1, GL_FALSE, glm::value_ptr(X));
-      glUniform1i(cu.has_tex, tex != 0);
+      glUniform1i(has_tex, tex != 0);
       if (tex) glBindTexture(GL_TEXTURE_2D, tex);
-      const glm::vec3 col = mat ? mat->color : glm::vec3(0.8f);
-      glUniform3fv(cu.color, 1, glm::value_ptr(col));
-      glUniform1f(cu.emissive, mat ? mat->emissive : 0.0f);
-      glUniform1ui(cu.label, static_cast<GLuint>(std::clamp(m.label, 0, 65535)));
-      glBindVertexArray(g.vao);
-      glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+      const glm::vec3 col = m.material >= 0 ? world.materials[m.material].color : glm::vec3(0.8f);
+      glUniform3fv(color, 1, glm::value_ptr(col));
+    };
+    auto ids = [](const Mesh& m, GLint label, GLint surface) {
+      glUniform1ui(label, static_cast<GLuint>(std::clamp(m.label, 0, 65535)));
+      glUniform1ui(surface, static_cast<GLuint>(m.surface));
+    };
+    // Plain lit (and emissive) meshes.
+    glUseProgram(color_prog);
+    glUniformMatrix4fv(cu.VP, 1, GL_FALSE, glm::value_ptr(VP));
+    glUniform1f(cu.level, s.light_level);
+    glUniform1f(cu.scale, scale);
+    glUniform1i(cu.tex, 0);
+    for (const auto& [g, X] : pass[static_cast<int>(Pass::kColor)]) {
+      const Mesh& m = world.meshes[g->mesh];
+      glUniformMatrix4fv(cu.M, 1, GL_FALSE, glm::value_ptr(X));
+      bind_material(m, cu.has_tex, cu.color);
+      glUniform1f(cu.emissive, m.material >= 0 ? world.materials[m.material].emissive : 0.0f);
+      ids(m, cu.label, cu.surface);
+      glBindVertexArray(g->vao);
+      glDrawElements(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr);
+    }
+    // Specular meshes, lit by the 64 lights nearest the camera (ties by index).
+    if (!pass[static_cast<int>(Pass::kSpecular)].empty()) {
+      const glm::vec3 cam(X_WC[3]);
+      std::vector<int> order(world.lights.size());
+      for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+      auto d2 = [&](int i) { const glm::vec3 d = world.lights[i].p_W - cam; return glm::dot(d, d); };
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d2(a) < d2(b); });
+      order.resize(std::min<size_t>(order.size(), 64));
+      std::vector<glm::vec4> pos, panel;
+      std::vector<glm::vec3> col;
+      for (int i : order) {
+        const Light& l = world.lights[i];
+        pos.emplace_back(l.p_W, l.intensity);
+        col.push_back(l.color);
+        panel.emplace_back(l.size.x / 2, l.size.y / 2, l.yaw, l.panel_z);
+      }
+      glUseProgram(spec_prog);
+      glUniformMatrix4fv(su.VP, 1, GL_FALSE, glm::value_ptr(VP));
+      glUniform1f(su.level, s.light_level);
+      glUniform1f(su.scale, scale);
+      glUniform1i(su.tex, 0);
+      glUniform3fv(su.cam, 1, glm::value_ptr(cam));
+      glUniform1i(su.nlights, static_cast<GLint>(pos.size()));
+      if (!pos.empty()) {
+        glUniform4fv(su.lights, static_cast<GLsizei>(pos.size()), glm::value_ptr(pos[0]));
+        glUniform3fv(su.light_colors, static_cast<GLsizei>(col.size()), glm::value_ptr(col[0]));
+        glUniform4fv(su.light_panels, static_cast<GLsizei>(panel.size()), glm::value_ptr(panel[0]));
+      }
+      for (const auto& [g, X] : pass[static_cast<int>(Pass::kSpecular)]) {
+        const Mesh& m = world.meshes[g->mesh];
+        const Material& mat = world.materials[m.material];
+        glUniformMatrix4fv(su.M, 1, GL_FALSE, glm::value_ptr(X));
+        bind_material(m, su.has_tex, su.color);
+        glUniform1f(su.ks, mat.specular);
+        glUniform1f(su.shininess, mat.shininess);
+        ids(m, su.label, su.surface);
+        glBindVertexArray(g->vao);
+        glDrawElements(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr);
+      }
+    }
+    // Decals: colour = colour below x texture; no depth, label or surface writes.
+    if (!pass[static_cast<int>(Pass::kDecal)].empty()) {
+      glUseProgram(decal_prog);
+      glUniformMatrix4fv(decu.VP, 1, GL_FALSE, glm::value_ptr(VP));
+      glUniform1i(decu.tex, 0);
+      glEnablei(GL_BLEND, 0);
+      glBlendFunci(0, GL_DST_COLOR, GL_ZERO);
+      glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glDepthMask(GL_FALSE);
+      glDepthFunc(GL_LEQUAL);
+      for (const auto& [g, X] : pass[static_cast<int>(Pass::kDecal)]) {
+        const Mesh& m = world.meshes[g->mesh];
+        glUniformMatrix4fv(decu.M, 1, GL_FALSE, glm::value_ptr(X));
+        bind_material(m, decu.has_tex, decu.color);
+        glBindVertexArray(g->vao);
+        glDrawElements(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr);
+      }
+      glDisablei(GL_BLEND, 0);
+      glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_LESS);
     }
   }
 
-  void ReadColor(const internal::Target& t, cv::Mat* bgr, cv::Mat* labels) {
+  void ReadColor(const internal::Target& t, cv::Mat* bgr, cv::Mat* labels, cv::Mat* surface) {
     glFinish();
     timings.color_draw_ms = Ms(draw_start);
     auto t0 = std::chrono::steady_clock::now();
@@ -520,6 +744,11 @@ struct Renderer::Impl {
       labels->create(t.h, t.w, CV_16UC1);
       glReadBuffer(GL_COLOR_ATTACHMENT1);
       glReadPixels(0, 0, t.w, t.h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, labels->data);
+    }
+    if (surface) {
+      surface->create(t.h, t.w, CV_8UC1);
+      glReadBuffer(GL_COLOR_ATTACHMENT2);
+      glReadPixels(0, 0, t.w, t.h, GL_RED_INTEGER, GL_UNSIGNED_BYTE, surface->data);
     }
     timings.color_read_ms = Ms(t0);
   }
@@ -545,6 +774,8 @@ struct Renderer::Impl {
     const auto planes = internal::FrustumPlanes(VP);
     for (const auto& g : meshes) {
       glm::mat4 X;
+      // Decals and glass are not depth surfaces (glass is transparent to the Kinect's IR).
+      if (PassOf(world.meshes[g.mesh]) == Pass::kDecal) continue;
       if (!MeshPose(world.meshes[g.mesh], s, &X)) continue;
       if (!internal::SphereVisible(planes, glm::vec3(X * glm::vec4(g.centre_M, 1.0f)), g.radius)) continue;
       glUniformMatrix4fv(du.M, 1, GL_FALSE, glm::value_ptr(X));
@@ -668,16 +899,17 @@ Views Renderer::Capture(const glm::mat4& X_WC, const glm::mat4& X_WD, const Worl
   if (wc.color.high_res) {
     // High resolution, then INTER_AREA down; labels by nearest (centre-exact) sampling.
     impl_->DrawColor(impl_->hi, X_WC, state);
-    cv::Mat labels_hi;
-    impl_->ReadColor(impl_->hi, &v.rgb_hi, &labels_hi);
+    cv::Mat labels_hi, surface_hi;
+    impl_->ReadColor(impl_->hi, &v.rgb_hi, &labels_hi, &surface_hi);
     const auto t0 = std::chrono::steady_clock::now();
     impl_->AddNoise(v.rgb_hi, noise_seed);
     cv::resize(v.rgb_hi, v.rgb, cv::Size(wc.width, wc.height), 0, 0, cv::INTER_AREA);
     cv::resize(labels_hi, v.labels, cv::Size(wc.width, wc.height), 0, 0, cv::INTER_NEAREST_EXACT);
+    cv::resize(surface_hi, v.surface, cv::Size(wc.width, wc.height), 0, 0, cv::INTER_NEAREST_EXACT);
     impl_->timings.downsample_ms = Ms(t0);
   } else {
     impl_->DrawColor(impl_->lo, X_WC, state);
-    impl_->ReadColor(impl_->lo, &v.rgb, &v.labels);
+    impl_->ReadColor(impl_->lo, &v.rgb, &v.labels, &v.surface);
     const auto t0 = std::chrono::steady_clock::now();
     impl_->AddNoise(v.rgb, noise_seed);
     impl_->timings.downsample_ms = Ms(t0);

@@ -2,6 +2,7 @@
 // written scenes hang under a root node rotating W into glTF (-90° about x), and read
 // scenes are rotated back (+90° about x). Mesh metadata (prop label, door index,
 // collision) rides in node extras; material colour and emissive in material extras.
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -90,6 +91,17 @@ std::vector<glm::vec<N, float>> ReadFloats(const tinygltf::Model& model, int acc
   return out;
 }
 
+// COLOR_0 as linear RGB: float VEC3 or VEC4 (alpha dropped); other encodings are ignored.
+std::vector<glm::vec3> ReadColors(const tinygltf::Model& model, int accessor_index, const std::string& path) {
+  const auto& acc = model.accessors.at(accessor_index);
+  if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) return {};
+  if (acc.type == TINYGLTF_TYPE_VEC3) return ReadFloats<3>(model, accessor_index, path);
+  if (acc.type != TINYGLTF_TYPE_VEC4) return {};
+  std::vector<glm::vec3> out;
+  for (const glm::vec4& c : ReadFloats<4>(model, accessor_index, path)) out.emplace_back(c);
+  return out;
+}
+
 std::vector<uint32_t> ReadIndices(const tinygltf::Model& model, int accessor_index,
                                   const std::string& path) {
   const auto& acc = model.accessors.at(accessor_index);
@@ -170,6 +182,12 @@ void WriteGltf(const World& world, const std::string& gltf_path, const std::stri
                                                          tinygltf::Value(double(m.color.y)),
                                                          tinygltf::Value(double(m.color.z))});
     ex["emissive"] = tinygltf::Value(double(m.emissive));
+    // Shading beyond glTF's core, stored only when set (older worlds keep their bytes).
+    if (m.specular > 0) {
+      ex["specular"] = tinygltf::Value(double(m.specular));
+      ex["shininess"] = tinygltf::Value(double(m.shininess));
+    }
+    if (m.blend == Material::Blend::kMultiply) ex["blend"] = tinygltf::Value(std::string("multiply"));
     gm.extras = tinygltf::Value(ex);
     model.materials.push_back(gm);
   }
@@ -201,6 +219,11 @@ void WriteGltf(const World& world, const std::string& gltf_path, const std::stri
       prim.attributes["TEXCOORD_0"] =
           AddAccessor(model, uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, m.uvs.size());
     }
+    if (!m.colors.empty() && m.colors.size() == m.positions.size()) {
+      const int cv = AddView(model, m.colors.data(), m.colors.size() * 12, TINYGLTF_TARGET_ARRAY_BUFFER);
+      prim.attributes["COLOR_0"] =
+          AddAccessor(model, cv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, m.colors.size());
+    }
     const int iv = AddView(model, m.indices.data(), m.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     prim.indices = AddAccessor(model, iv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
                                m.indices.size());
@@ -219,6 +242,8 @@ void WriteGltf(const World& world, const std::string& gltf_path, const std::stri
     ex["label"] = tinygltf::Value(m.label);
     ex["door"] = tinygltf::Value(m.door);
     ex["collides"] = tinygltf::Value(m.collides);
+    // The surface class only where the loader would infer another one (InferSurfaceClass).
+    if (m.surface != InferSurfaceClass(m, world.materials)) ex["surface"] = tinygltf::Value(std::string(ToString(m.surface)));
     node.extras = tinygltf::Value(ex);
     model.nodes.push_back(node);
     model.nodes[0].children.push_back(static_cast<int>(model.nodes.size()) - 1);
@@ -261,6 +286,15 @@ void ReadGltf(const std::string& path, World* world) {
         if (c.IsArray() && c.ArrayLen() == 3)
           m.color = {c.Get(0).GetNumberAsDouble(), c.Get(1).GetNumberAsDouble(), c.Get(2).GetNumberAsDouble()};
       }
+      if (gm.extras.Has("specular")) m.specular = static_cast<float>(gm.extras.Get("specular").GetNumberAsDouble());
+      if (gm.extras.Has("shininess")) m.shininess = static_cast<float>(gm.extras.Get("shininess").GetNumberAsDouble());
+      if (gm.extras.Has("blend")) {
+        const tinygltf::Value& b = gm.extras.Get("blend");
+        if (!b.IsString() || (b.Get<std::string>() != "multiply" && b.Get<std::string>() != "opaque"))
+          Fail(path, "materials[" + std::to_string(world->materials.size() - mat_base) + "].extras.blend",
+               "expected \"opaque\" or \"multiply\"");
+        if (b.Get<std::string>() == "multiply") m.blend = Material::Blend::kMultiply;
+      }
       const int ti = gm.pbrMetallicRoughness.baseColorTexture.index;
       if (ti >= 0) {
         const auto& tex = model.textures.at(ti);
@@ -296,6 +330,7 @@ void ReadGltf(const std::string& path, World* world) {
         m.positions = ReadFloats<3>(model, prim.attributes.at("POSITION"), path);
         if (prim.attributes.count("NORMAL")) m.normals = ReadFloats<3>(model, prim.attributes.at("NORMAL"), path);
         if (prim.attributes.count("TEXCOORD_0")) m.uvs = ReadFloats<2>(model, prim.attributes.at("TEXCOORD_0"), path);
+        if (prim.attributes.count("COLOR_0")) m.colors = ReadColors(model, prim.attributes.at("COLOR_0"), path);
         if (prim.indices >= 0) {
           m.indices = ReadIndices(model, prim.indices, path);
         } else {
@@ -312,6 +347,18 @@ void ReadGltf(const std::string& path, World* world) {
         if (node.extras.Has("label")) m.label = node.extras.Get("label").GetNumberAsInt();
         if (node.extras.Has("door")) m.door = node.extras.Get("door").GetNumberAsInt();
         if (node.extras.Has("collides")) m.collides = node.extras.Get("collides").Get<bool>();
+        if (m.colors.size() != m.positions.size()) m.colors.clear();
+        m.surface = InferSurfaceClass(m, world->materials);
+        if (node.extras.Has("surface")) {
+          const tinygltf::Value& sv = node.extras.Get("surface");
+          const std::string name = sv.IsString() ? sv.Get<std::string>() : "";
+          const auto& names = SurfaceClassNames();
+          const auto it = std::find(names.begin(), names.end(), name);
+          if (it == names.end())
+            Fail(path, "nodes[" + std::to_string(ni) + "].extras.surface",
+                 "must be one of other, floor, wall, ceiling, door, fixture, prop", name);
+          m.surface = static_cast<SurfaceClass>(it - names.begin());
+        }
         if (m.door >= static_cast<int>(world->doors.size()))
           Fail(path, "nodes[" + std::to_string(ni) + "].extras.door", "no such door in the ground truth",
                std::to_string(m.door));

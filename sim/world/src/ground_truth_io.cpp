@@ -1,4 +1,4 @@
-// ground_truth.yaml: places, edges, props, doors, lights and ambient of a world. Also the
+// ground_truth.yaml: places, edges, props, fixtures, doors, lights and ambient of a world. Also the
 // sidecar format for a foreign mesh (with `up_axis: y|z`).
 #include <fstream>
 #include <sstream>
@@ -34,7 +34,13 @@ void WriteGroundTruthYaml(const World& world, const std::string& path) {
     Vec(e, {l.p_W.x, l.p_W.y, l.p_W.z});
     e << YAML::Key << "color" << YAML::Value;
     Vec(e, {l.color.x, l.color.y, l.color.z});
-    e << YAML::Key << "intensity" << YAML::Value << l.intensity << YAML::EndMap;
+    e << YAML::Key << "intensity" << YAML::Value << l.intensity;
+    if (l.size.x > 0) {  // panels only (worlds with point lights keep their bytes)
+      e << YAML::Key << "size" << YAML::Value;
+      Vec(e, {l.size.x, l.size.y});
+      e << YAML::Key << "yaw" << YAML::Value << l.yaw << YAML::Key << "panel_z" << YAML::Value << l.panel_z;
+    }
+    e << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::Key << "doors" << YAML::Value << YAML::BeginSeq;
@@ -60,6 +66,20 @@ void WriteGroundTruthYaml(const World& world, const std::string& path) {
     e << YAML::Key << "text" << YAML::Value << YAML::DoubleQuoted << p.text << YAML::EndMap;
   }
   e << YAML::EndSeq;
+  // Fixtures only when there are any (worlds without dressing keep their bytes).
+  if (!world.truth.fixtures.empty()) {
+    e << YAML::Key << "fixtures" << YAML::Value << YAML::BeginSeq;
+    for (const auto& f : world.truth.fixtures) {
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "kind" << YAML::Value << f.kind;
+      e << YAML::Key << "p" << YAML::Value;
+      Vec(e, {f.p_W.x, f.p_W.y, f.p_W.z});
+      e << YAML::Key << "yaw" << YAML::Value << f.yaw;
+      e << YAML::Key << "size" << YAML::Value;
+      Vec(e, {f.size.x, f.size.y, f.size.z});
+      e << YAML::Key << "corridor" << YAML::Value << f.corridor << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
   e << YAML::Key << "places" << YAML::Value << YAML::BeginSeq;
   for (const auto& p : world.truth.places) {
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << p.id;
@@ -118,7 +138,7 @@ struct GtReader {
 void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
   YAML::Node root = common::ReadYamlFile(path);  // not const: a missing list reads as empty
   if (!root.IsMap()) Fail(path, "", "expected a mapping (ground truth: places, edges, props, doors, lights)");
-  common::CheckYamlKeys(root, path, "", {"name", "ambient", "up_axis", "lights", "doors", "props", "places", "edges"});
+  common::CheckYamlKeys(root, path, "", {"name", "ambient", "up_axis", "lights", "doors", "props", "fixtures", "places", "edges"});
   const GtReader r{path};
   if (root["name"]) world->name = r.Get<std::string>(root, "name", "", world->name);
   world->ambient = r.Get<float>(root, "ambient", "", world->ambient);
@@ -128,7 +148,7 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     *y_up = up == "y";
   }
   // Lights.
-  const auto lights = r.List(root, "lights", {"p", "color", "intensity"});
+  const auto lights = r.List(root, "lights", {"p", "color", "intensity", "size", "yaw", "panel_z"});
   for (size_t i = 0; i < lights.size(); ++i) {
     const auto& n = lights[i];
     const std::string f = "lights[" + std::to_string(i) + "]";
@@ -136,6 +156,12 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     l.p_W = r.Vec3(n, "p", f);
     if (n["color"]) l.color = r.Vec3(n, "color", f);
     l.intensity = r.Get<float>(n, "intensity", f, 1.0f);
+    const auto size = r.Get<std::vector<float>>(n, "size", f, {0, 0});
+    if (size.size() != 2 || size[0] < 0 || size[1] < 0)
+      Fail(common::YamlWhere(path, n["size"]), f + ".size", "expected [length, width] >= 0");
+    l.size = {size[0], size[1]};
+    l.yaw = r.Get<float>(n, "yaw", f, 0.0f);
+    l.panel_z = r.Get<float>(n, "panel_z", f, 0.0f);
     world->lights.push_back(l);
   }
   // Doors.
@@ -173,6 +199,19 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     p.size = {sz[0], sz[1]};
     p.text = r.Get<std::string>(n, "text", f, "");
     world->truth.props.push_back(p);
+  }
+  // Fixtures.
+  const auto fixtures = r.List(root, "fixtures", {"kind", "p", "yaw", "size", "corridor"});
+  for (size_t i = 0; i < fixtures.size(); ++i) {
+    const auto& n = fixtures[i];
+    const std::string f = "fixtures[" + std::to_string(i) + "]";
+    Fixture x;
+    x.kind = r.Get<std::string>(n, "kind", f, "");
+    x.p_W = r.Vec3(n, "p", f);
+    x.yaw = r.Get<float>(n, "yaw", f, 0.0f);
+    x.size = r.Vec3(n, "size", f);
+    x.corridor = r.Get<std::string>(n, "corridor", f, "");
+    world->truth.fixtures.push_back(x);
   }
   // Places and edges.
   const auto places = r.List(root, "places", {"id", "x", "y", "yaw", "corridor"});

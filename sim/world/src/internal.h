@@ -21,6 +21,21 @@ namespace sim::internal {
   throw common::InputError(file, field, value, problem);
 }
 
+// "" when `c` is empty (the default) or [r, g, b] in [0, 1] (plan colours, after "#rrggbb"
+// was rewritten as a list).
+inline std::string CheckColour(const char* key, const std::vector<double>& c) {
+  if (c.empty()) return "";
+  bool ok = c.size() == 3;
+  for (const double x : c) ok = ok && x >= 0 && x <= 1;
+  return ok ? "" : std::string(key) + " = <list>: expected [r, g, b] in [0, 1] or \"#rrggbb\"";
+}
+
+// A plan colour [r, g, b] as a cv::Vec3f, or `fallback` when it is empty (the default).
+inline cv::Vec3f ColourOr(const std::vector<double>& c, cv::Vec3f fallback) {
+  if (c.empty()) return fallback;
+  return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
+}
+
 // FNV-1a, a stable string hash for seeding per-object generators.
 inline uint64_t Fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull) {
   for (unsigned char c : s) { h ^= c; h *= 1099511628211ull; }
@@ -28,6 +43,15 @@ inline uint64_t Fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull)
 }
 
 // ---- Procedural textures (textures.cpp). Colours are RGB in [0,1]; images BGR. ----
+// An RGB colour as an 8-bit BGR scalar (0..255), scaled and clamped.
+cv::Scalar Bgr(const cv::Vec3f& rgb, float scale = 1.0f);
+// A float BGR image in [0, 1] as 8-bit; a w x h float BGR image of one colour.
+cv::Mat ToU8(const cv::Mat& img32);
+cv::Mat Filled(int w, int h, const cv::Vec3f& rgb);
+// Text in a DejaVu font (`font` a file name) centred horizontally at `cx` with its cap line
+// at `top`, shrunk until it fits `max_w`.
+void CenteredText(cv::Mat& img, const std::string& text, const std::string& font, int height, int cx, int top,
+                  const cv::Scalar& color, int max_w);
 cv::Mat WallTexture(const std::string& kind, const cv::Vec3f& rgb, uint64_t seed, int size);
 cv::Mat RoomPlateTexture(const std::string& number, const cv::Vec3f& rgb, int w, int h);
 cv::Mat NamePlateTexture(const std::string& name, const cv::Vec3f& rgb, int w, int h);
@@ -37,7 +61,7 @@ cv::Mat LogoTexture(const std::string& text, int logo_index, uint64_t seed, int 
 cv::Mat BulletinTexture(uint64_t seed, int w, int h);
 cv::Mat ExitSignTexture(int w, int h);
 cv::Mat ElevatorTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h);
-cv::Mat DoorLeafTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h);
+cv::Mat DoorLeafTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h, bool kick_plate = true);
 cv::Mat SignTexture(const std::string& text, const cv::Vec3f& bg, const cv::Vec3f& fg,
                     int w, int h);
 

@@ -14,6 +14,8 @@
 
 #include "common/errors.h"
 #include "common/format.h"
+#include "builder.h"
+#include "dressing.h"
 #include "internal.h"
 #include "sim/world/build.h"
 
@@ -46,7 +48,21 @@ void HexColoursToLists(YAML::Node root, const std::string& file) {
   };
   if (root["materials"] && root["materials"].IsMap()) {
     for (auto kv : root["materials"]) {
-      if (kv.first.IsScalar()) fix(kv.second, "color", "materials." + kv.first.Scalar() + ".color");
+      if (!kv.first.IsScalar()) continue;
+      fix(kv.second, "color", "materials." + kv.first.Scalar() + ".color");
+      fix(kv.second, "joint_color", "materials." + kv.first.Scalar() + ".joint_color");
+    }
+  }
+  // The dressing's colours, plan-level and per corridor.
+  auto fix_dressing = [&](YAML::Node dressing, const std::string& dotted) {
+    if (dressing && dressing.IsMap() && dressing["walls"] && dressing["walls"].IsMap())
+      fix(dressing["walls"], "baseboard_color", dotted + ".walls.baseboard_color");
+  };
+  fix_dressing(root["dressing"], "dressing");
+  if (root["corridors"] && root["corridors"].IsSequence()) {
+    for (size_t i = 0; i < root["corridors"].size(); ++i) {
+      YAML::Node c = root["corridors"][i];
+      if (c.IsMap()) fix_dressing(c["dressing"], "corridors[" + std::to_string(i) + "].dressing");
     }
   }
   for (const char* list : {"doors", "props"}) {
@@ -59,18 +75,9 @@ void HexColoursToLists(YAML::Node root, const std::string& file) {
   }
 }
 
-// "" when `c` is empty (the default) or [r, g, b] in [0, 1].
-std::string CheckColour(const char* key, const std::vector<double>& c) {
-  if (c.empty()) return "";
-  bool ok = c.size() == 3;
-  for (const double x : c) ok = ok && x >= 0 && x <= 1;
-  return ok ? "" : std::string(key) + " = <list>: expected [r, g, b] in [0, 1] or \"#rrggbb\"";
-}
+using internal::CheckColour;
 
-cv::Vec3f ColourOr(const std::vector<double>& c, cv::Vec3f fallback) {
-  if (c.empty()) return fallback;
-  return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
-}
+using internal::ColourOr;
 
 std::string Item(const char* list, size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
 
@@ -93,11 +100,38 @@ void PlanMaterial::Visit(common::OptionsVisitor& v) {
   common::VisitEnum(v, "kind", &kind, KindNames(), "procedural texture");
   v.Field("color", &color, "[r, g, b] in [0, 1] or \"#rrggbb\"; [] = grey 0.8");
   v.Field("tile", &tile, "metres per texture tile, [0.05, 10]; 0 = the kind's default");
+  v.Field("element", &element, "dressed: [w, h] of a block or tile, m; [] = the kind's standard size");
+  v.Field("joint", &joint, "dressed: mortar / seam / grid width, m, [0, 0.05]; -1 = the kind's");
+  v.Field("joint_color", &joint_color, "dressed: mortar / seam / grid colour; [] = the kind's");
+  v.Field("variants", &variants, "dressed: distinct element textures, [1, 64]; -1 = the kind's");
+  v.Field("tone", &tone, "dressed: sd of an element's tone, [0, 0.5]; -1 = the kind's");
+  v.Field("specular", &specular, "dressed: highlight strength, [0, 1]; -1 = the kind's");
+  v.Field("shininess", &shininess, "dressed: Blinn-Phong exponent, [1, 1000]; -1 = 40");
+}
+
+std::string PlanMaterial::FirstDressedKey() const {
+  if (!element.empty()) return "element";
+  if (joint != -1) return "joint";
+  if (!joint_color.empty()) return "joint_color";
+  if (variants != -1) return "variants";
+  if (tone != -1) return "tone";
+  if (specular != -1) return "specular";
+  if (shininess != -1) return "shininess";
+  return "";
 }
 
 std::string PlanMaterial::Validate() const {
-  return common::FirstError(
-      {CheckColour("color", color), tile == 0 ? "" : common::CheckRange("tile", tile, 0.05, 10)});
+  std::string e = common::FirstError(
+      {CheckColour("color", color), tile == 0 ? "" : common::CheckRange("tile", tile, 0.05, 10),
+       joint == -1 ? "" : common::CheckRange("joint", joint, 0, 0.05), CheckColour("joint_color", joint_color),
+       variants == -1 ? "" : common::CheckRange("variants", variants, 1, 64),
+       tone == -1 ? "" : common::CheckRange("tone", tone, 0, 0.5),
+       specular == -1 ? "" : common::CheckRange("specular", specular, 0, 1),
+       shininess == -1 ? "" : common::CheckRange("shininess", shininess, 1, 1000)});
+  if (e.empty() && !element.empty() &&
+      (element.size() != 2 || element[0] < 0.05 || element[0] > 3 || element[1] < 0.05 || element[1] > 3))
+    e = "element = <list>: expected [w, h], each in [0.05, 3] m";
+  return e;
 }
 
 void PlanCorridor::Visit(common::OptionsVisitor& v) {
@@ -111,6 +145,8 @@ void PlanCorridor::Visit(common::OptionsVisitor& v) {
   v.Field("floor", &floor, "floor material");
   v.Field("ceiling", &ceiling, "ceiling material");
   v.Field("light_spacing", &light_spacing, "ceiling lights along the centre line, m, [0.5, 50]");
+  v.Section("dressing", "overrides of the plan's dressing, key by key",
+            [this](common::OptionsVisitor& s) { dressing.Visit(s); });
 }
 
 std::string PlanCorridor::Validate() const {
@@ -197,6 +233,8 @@ void Plan::Visit(common::OptionsVisitor& v) {
   common::VisitList(v, "corridors", &corridors, "corridors");
   common::VisitList(v, "doors", &doors, "doors along the corridors' walls");
   common::VisitList(v, "props", &props, "labelled props");
+  v.Section("dressing", "opt-in: wear, drop ceiling, fixtures, door hardware (sim/world/dressing.h)",
+            [this](common::OptionsVisitor& s) { dressing.Visit(s); });
 }
 
 std::string Plan::Validate() const {
@@ -204,9 +242,14 @@ std::string Plan::Validate() const {
                                       common::CheckRange("place_spacing", place_spacing, 0.2, 10)});
   for (const PlanMaterial& m : materials) {
     if (e.empty()) e = common::Prefixed("materials." + m.name, m.Validate());
+    if (e.empty() && !dressed && !m.FirstDressedKey().empty())
+      e = "materials." + m.name + "." + m.FirstDressedKey() +
+          " = <set>: a per-element material key needs the plan's dressing: section";
   }
+  if (e.empty() && dressed) e = common::Prefixed("dressing", dressing.Validate());
   for (size_t i = 0; i < corridors.size() && e.empty(); ++i) {
     e = common::Prefixed(Item("corridors", i), corridors[i].Validate());
+    if (e.empty() && dressed) e = common::Prefixed(Item("corridors", i) + ".dressing", corridors[i].dressing.Validate());
     for (size_t j = 0; j < i && e.empty(); ++j) {
       if (corridors[j].name == corridors[i].name) e = Item("corridors", i) + ".name = " + corridors[i].name + ": duplicate corridor";
     }
@@ -251,6 +294,20 @@ Plan PlanFromYaml(YAML::Node root, const std::string& source) {
   for (size_t i = 0; i < plan.props.size(); ++i) {
     common::RequireKeys(plan.lines, source, Item("props", i), {"kind", "corridor", "side", "at"});
   }
+  // Dressing: the plan's, and each corridor's overrides applied over a copy of it.
+  plan.dressed = plan.lines.count("dressing") > 0;
+  for (size_t i = 0; i < plan.corridors.size(); ++i) {
+    const std::string key = Item("corridors", i) + ".dressing";
+    PlanCorridor& c = plan.corridors[i];
+    c.dressing = plan.dressing;
+    if (!plan.lines.count(key)) continue;
+    if (!plan.dressed) {
+      throw common::InputError(source + ":" + std::to_string(plan.lines.at(key)), key, "",
+                               "a corridor's dressing overrides the plan's: add a plan-level dressing: section");
+    }
+    const YAML::Node node = root["corridors"][i]["dressing"];
+    common::ApplyYaml(node, source, key, [&c](common::OptionsVisitor& v) { c.dressing.Visit(v); }, {}, &plan.lines);
+  }
   common::ThrowIfInvalid(plan.Validate(), source, "", &plan.lines);
   return plan;
 }
@@ -263,185 +320,8 @@ Plan LoadPlan(const std::string& plan_path) { return PlanFromYaml(common::ReadYa
 
 namespace {
 
-glm::vec3 Lin(const cv::Vec3f& c) { return {c[0], c[1], c[2]}; }
 
-// ---------------------------------------------------------------------------------------
-// Geometry accumulation: one mesh per (material, label, collides, door) key.
-struct MeshKey {
-  int material, label, door;
-  bool collides;
-  bool operator<(const MeshKey& o) const {
-    return std::tie(material, label, door, collides) < std::tie(o.material, o.label, o.door, o.collides);
-  }
-};
-
-struct Builder {
-  const Plan* plan = nullptr;         // not owned
-  uint64_t seed = 1;
-  World world;
-  std::map<std::string, int> material_index;
-  std::map<MeshKey, int> mesh_index;
-  std::vector<std::pair<glm::vec2, glm::vec2>> walls2d;  // kept wall pieces, for adjacency
-  int texture_count = 0;
-
-  int Material(const std::string& name, cv::Mat texture, glm::vec3 color, float emissive) {
-    auto it = material_index.find(name);
-    if (it != material_index.end()) return it->second;
-    sim::Material m;
-    m.name = name;
-    m.texture_bgr = std::move(texture);
-    if (!m.texture_bgr.empty()) m.texture_path = "textures/" + name + ".png";
-    m.color = color;
-    m.emissive = emissive;
-    world.materials.push_back(std::move(m));
-    return material_index[name] = static_cast<int>(world.materials.size()) - 1;
-  }
-
-  Mesh& MeshFor(int material, int label = 0, bool collides = true, int door = -1,
-                const std::string& name = "") {
-    MeshKey key{material, label, door, collides};
-    auto it = mesh_index.find(key);
-    if (it != mesh_index.end()) return world.meshes[it->second];
-    Mesh m;
-    m.name = name.empty() ? world.materials[material].name : name;
-    m.material = material;
-    m.label = label;
-    m.collides = collides;
-    m.door = door;
-    world.meshes.push_back(std::move(m));
-    mesh_index[key] = static_cast<int>(world.meshes.size()) - 1;
-    return world.meshes.back();
-  }
-};
-
-// A quad p00 (uv00) .. p11: p00-p10 along u, p00-p01 along v.
-void AddQuad(Mesh& m, glm::vec3 p00, glm::vec3 p10, glm::vec3 p01, glm::vec3 p11, glm::vec3 n,
-             glm::vec2 uv00, glm::vec2 uv10, glm::vec2 uv01, glm::vec2 uv11) {
-  const uint32_t b = static_cast<uint32_t>(m.positions.size());
-  m.positions.insert(m.positions.end(), {p00, p10, p01, p11});
-  m.normals.insert(m.normals.end(), {n, n, n, n});
-  m.uvs.insert(m.uvs.end(), {uv00, uv10, uv01, uv11});
-  m.indices.insert(m.indices.end(), {b, b + 1, b + 3, b, b + 3, b + 2});
-}
-
-// A vertical rectangle on a wall: from 2-D point a along unit e for `w` metres, from z0
-// to z1, facing n (horizontal). Texture covers the rectangle once (v = 0 at the top).
-void AddPanel(Mesh& m, glm::vec2 a, glm::vec2 e, float w, float z0, float z1, glm::vec2 n,
-              float offset) {
-  const glm::vec3 o(a + n * offset, 0.0f), ev(e, 0.0f), nv(n, 0.0f);
-  AddQuad(m, o + glm::vec3(0, 0, z1), o + ev * w + glm::vec3(0, 0, z1), o + glm::vec3(0, 0, z0),
-          o + ev * w + glm::vec3(0, 0, z0), nv, {0, 0}, {1, 0}, {0, 1}, {1, 1});
-}
-
-// A box centred at c with axes ex, ey, ez (unit) and half sizes `half`, every face
-// outward. Each face's texture is upright: on vertical faces v runs down, u to the
-// viewer's right; on horizontal faces u, v follow the box's x and y.
-void AddBox(Mesh& m, glm::vec3 c, glm::vec3 ex, glm::vec3 ey, glm::vec3 ez, glm::vec3 half) {
-  const glm::vec3 axes[3] = {ex, ey, ez};
-  auto extent = [&](glm::vec3 dir) {
-    float e = 0.0f;
-    for (int i = 0; i < 3; ++i) e += std::fabs(glm::dot(dir, axes[i])) * half[i];
-    return e;
-  };
-  for (int a = 0; a < 3; ++a)
-    for (int s = -1; s <= 1; s += 2) {
-      const glm::vec3 n = axes[a] * static_cast<float>(s);
-      glm::vec3 up(0, 0, 1);
-      if (std::fabs(n.z) > 0.5f) up = axes[(a + 2) % 3];
-      const glm::vec3 right = glm::normalize(glm::cross(-n, up));
-      up = glm::cross(right, -n);
-      const glm::vec3 u = right * extent(right), v = up * extent(up);
-      const glm::vec3 f = c + n * half[a];
-      AddQuad(m, f - u + v, f + u + v, f - u - v, f + u - v, n, {0, 0}, {1, 0}, {0, 1}, {1, 1});
-    }
-}
-
-// A vertical cylinder (n-sided prism) with caps.
-void AddCylinder(Mesh& m, glm::vec3 base, float r, float h, int n) {
-  for (int i = 0; i < n; ++i) {
-    const float a0 = 2.0f * float(M_PI) * i / n, a1 = 2.0f * float(M_PI) * (i + 1) / n;
-    const glm::vec3 d0(std::cos(a0), std::sin(a0), 0), d1(std::cos(a1), std::sin(a1), 0);
-    const glm::vec3 nm = glm::normalize(d0 + d1);
-    AddQuad(m, base + d0 * r + glm::vec3(0, 0, h), base + d1 * r + glm::vec3(0, 0, h),
-            base + d0 * r, base + d1 * r, nm, {float(i) / n, 0}, {float(i + 1) / n, 0},
-            {float(i) / n, 1}, {float(i + 1) / n, 1});
-    const uint32_t b = static_cast<uint32_t>(m.positions.size());
-    const glm::vec3 top = base + glm::vec3(0, 0, h);
-    m.positions.insert(m.positions.end(), {top, top + d0 * r, top + d1 * r});
-    m.normals.insert(m.normals.end(), 3, glm::vec3(0, 0, 1));
-    m.uvs.insert(m.uvs.end(), 3, glm::vec2(0.5f, 0.5f));
-    m.indices.insert(m.indices.end(), {b, b + 1, b + 2});
-  }
-}
-
-// ---------------------------------------------------------------------------------------
-// Corridors: polylines of segments; each segment's free space is a rectangle extended by
-// half the width past both ends, so consecutive segments overlap at corners.
-struct Segment {
-  int corridor;
-  glm::vec2 a, b, d, left;  // endpoints, unit direction, unit left normal
-  float len, width, height;
-  float s0;                 // distance along the polyline at a
-  bool cap_start, cap_end;
-};
-
-struct Corridor {
-  std::string name;
-  float width, height;
-  int wall_mat[2];          // 0 = left, 1 = right
-  int floor_mat, ceiling_mat;
-  float light_spacing;
-  std::vector<int> segments;
-  float length = 0.0f;
-};
-
-// Interval of t in which o + t·e lies strictly inside segment rectangle s (shrunk by eps).
-std::optional<std::pair<float, float>> InsideInterval(const Segment& s, glm::vec2 o, glm::vec2 e,
-                                                      float eps) {
-  const float ext = s.width * 0.5f;
-  float lo = -1e9f, hi = 1e9f;
-  auto slab = [&](glm::vec2 axis, float a, float b) {
-    const float p = glm::dot(o, axis), q = glm::dot(e, axis);
-    if (std::fabs(q) < 1e-9f) {
-      if (p <= a || p >= b) lo = 1, hi = 0;
-      return;
-    }
-    float t0 = (a - p) / q, t1 = (b - p) / q;
-    if (t0 > t1) std::swap(t0, t1);
-    lo = std::max(lo, t0);
-    hi = std::min(hi, t1);
-  };
-  const float ad = glm::dot(s.a, s.d), al = glm::dot(s.a, s.left);
-  slab(s.d, ad - ext + eps, ad + s.len + ext - eps);
-  slab(s.left, al - ext + eps, al + ext - eps);
-  if (hi <= lo) return std::nullopt;
-  return std::make_pair(lo, hi);
-}
-
-// Subtracts [a, b] from a sorted list of disjoint intervals.
-void Subtract(std::vector<std::pair<float, float>>& iv, float a, float b) {
-  std::vector<std::pair<float, float>> out;
-  for (auto [x, y] : iv) {
-    if (b <= x || a >= y) { out.emplace_back(x, y); continue; }
-    if (a > x) out.emplace_back(x, a);
-    if (b < y) out.emplace_back(b, y);
-  }
-  iv.swap(out);
-}
-
-// An opening in a wall line (door), in wall-line parameter t.
-struct Opening { float t0, t1, height; };
-
-bool SegmentsCross(glm::vec2 p, glm::vec2 q, glm::vec2 a, glm::vec2 b) {
-  auto cross = [](glm::vec2 u, glm::vec2 v) { return u.x * v.y - u.y * v.x; };
-  const float d1 = cross(q - p, a - p), d2 = cross(q - p, b - p);
-  const float d3 = cross(b - a, p - a), d4 = cross(b - a, q - a);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
-         d4 != 0;
-}
-
-// Where a distance along a corridor falls: segment, point on the centre line.
-struct Anchor { int seg; glm::vec2 p; float t_local; };
+using namespace internal;  // Builder, geometry helpers, segments (builder.h)
 
 class PlanBuilder {
  public:
@@ -454,11 +334,17 @@ class PlanBuilder {
     place_spacing_ = static_cast<float>(plan_.place_spacing);
     ReadMaterials();
     ReadCorridors();
+    if (plan_.dressed) dresser_ = std::make_unique<internal::Dresser>(plan_, &b_, &segs_, &corridors_);
     ReadDoors();
     BuildWalls();
     BuildFloorsCeilingsLights();
     ReadProps();
+    if (dresser_) dresser_->Finish();
     BuildPlaces();
+    // An undressed plan's meshes carry the classes the loader infers, so they are not
+    // written (the worlds built before surface classes keep their bytes).
+    if (!plan_.dressed)
+      for (Mesh& m : b_.world.meshes) m.surface = InferSurfaceClass(m, b_.world.materials);
     return std::move(b_.world);
   }
 
@@ -477,6 +363,11 @@ class PlanBuilder {
   std::vector<Segment> segs_;
   std::map<std::pair<int, int>, std::vector<Opening>> openings_;  // (segment, side)
   float place_spacing_ = 1.0f;
+  std::unique_ptr<internal::Dresser> dresser_;  // plans with `dressing:` only
+
+  bool Dressed(int corridor) const { return dresser_ && dresser_->Dressed(corridor); }
+  // Identifies a wall line for the dressing's seeded draws: side 0, 1 or an end cap 2, 3.
+  static uint64_t LineId(size_t seg, int side) { return static_cast<uint64_t>(seg) * 4 + static_cast<uint64_t>(side); }
 
   // Plan materials: kind (smooth, cinder_block, floor_tile, ceiling_tile, carpet) + colour.
   void ReadMaterials() {
@@ -506,10 +397,17 @@ class PlanBuilder {
       cor.width = static_cast<float>(c.width);
       cor.height = static_cast<float>(c.height);
       cor.light_spacing = static_cast<float>(c.light_spacing);
-      cor.wall_mat[0] = SurfaceMaterial(c.left, f + ".left");
-      cor.wall_mat[1] = SurfaceMaterial(c.right, f + ".right");
-      cor.floor_mat = SurfaceMaterial(c.floor, f + ".floor");
-      cor.ceiling_mat = SurfaceMaterial(c.ceiling, f + ".ceiling");
+      if (plan_.dressed && c.dressing.enabled) {
+        // Dressed: the dresser makes its own materials from these names.
+        for (const auto& [name, key] : {std::pair{c.left, ".left"}, {c.right, ".right"}, {c.floor, ".floor"}, {c.ceiling, ".ceiling"}})
+          if (!mat_defs_.count(name)) Bad(f + key, name, "unknown material");
+        cor.wall_mat[0] = cor.wall_mat[1] = cor.floor_mat = cor.ceiling_mat = -1;
+      } else {
+        cor.wall_mat[0] = SurfaceMaterial(c.left, f + ".left");
+        cor.wall_mat[1] = SurfaceMaterial(c.right, f + ".right");
+        cor.floor_mat = SurfaceMaterial(c.floor, f + ".floor");
+        cor.ceiling_mat = SurfaceMaterial(c.ceiling, f + ".ceiling");
+      }
       const bool closed = c.closed;
       std::vector<glm::vec2> p;
       for (const std::vector<double>& q : c.points) p.emplace_back(q[0], q[1]);  // [x, y] (validated)
@@ -554,14 +452,7 @@ class PlanBuilder {
     return {c.segments.back(), s.b, s.len};
   }
 
-  // A wall line of segment s, side 0 = left, 1 = right: origin (at t = 0, i.e. the
-  // extended start), direction, inward normal (towards the corridor centre).
-  struct WallLine { glm::vec2 o, e, n; float length; };
-  WallLine Line(const Segment& s, int side) const {
-    const float h = s.width * 0.5f;
-    const glm::vec2 off = side == 0 ? s.left * h : -s.left * h;
-    return {s.a - s.d * h + off, s.d, -glm::normalize(off), s.len + s.width};
-  }
+  WallLine Line(const Segment& s, int side) const { return WallLineOf(s, side); }
 
   // Doors: openings in walls, leaves hinged in them, frames, closets behind, plates.
   void ReadDoors() {
@@ -615,12 +506,20 @@ class PlanBuilder {
     X_WM[1] = glm::vec4(yM, 0);
     X_WM[2] = glm::vec4(zM, 0);
     X_WM[3] = glm::vec4(door.hinge_W, 1);
-    const std::string key = cv::format("door_leaf_%02x%02x%02x", int(color[0] * 255),
-                                       int(color[1] * 255), int(color[2] * 255));
-    const int leaf_mat = b_.Material(
-        key, internal::DoorLeafTexture(color, internal::Fnv1a(key, b_.seed), 64, 150), Lin(color), 0);
-    const int handle_mat = b_.Material("door_handle", {}, {0.75f, 0.75f, 0.72f}, 0);
-    {
+    const bool dressed = Dressed(ci);
+    internal::DoorSite site;
+    if (dressed) {
+      site.corridor = ci, site.seg = an.seg, site.side = side, site.door = door_index, site.wl = wl;
+      site.t0 = tc - kW / 2, site.t1 = tc + kW / 2, site.height = kH, site.hinge_end = hinge_end;
+      site.X_WM = X_WM, site.sgn = sgn, site.color = color;
+      dresser_->DoorLeaf(site, kW, kH);
+      dresser_->AddDoorSite(site);
+    } else {
+      const std::string key = cv::format("door_leaf_%02x%02x%02x", int(color[0] * 255),
+                                         int(color[1] * 255), int(color[2] * 255));
+      const int leaf_mat = b_.Material(
+          key, internal::DoorLeafTexture(color, internal::Fnv1a(key, b_.seed), 64, 150), Lin(color), 0);
+      const int handle_mat = b_.Material("door_handle", {}, {0.75f, 0.75f, 0.72f}, 0);
       Mesh leaf;
       leaf.name = "door leaf " + number;
       leaf.material = leaf_mat;
@@ -642,14 +541,14 @@ class PlanBuilder {
 
     // Frame trim around the opening, slightly proud of the wall.
     const int frame_mat = b_.Material("door_frame", {}, {0.35f, 0.33f, 0.3f}, 0);
-    Mesh& fm = b_.MeshFor(frame_mat, 0, false);
+    Mesh& fm = b_.MeshFor(frame_mat, 0, false, -1, "", SurfaceClass::kDoor);
     AddPanel(fm, start - wl.e * kFrame, wl.e, kFrame, 0, kH + kFrame, wl.n, 0.004f);
     AddPanel(fm, end, wl.e, kFrame, 0, kH + kFrame, wl.n, 0.004f);
     AddPanel(fm, start, wl.e, kW, kH, kH + kFrame, wl.n, 0.004f);
 
     // A closet behind the door, so an open door shows a dim room.
-    const int room_mat = b_.Material("room_interior", {}, {0.45f, 0.42f, 0.38f}, 0);
-    Mesh& rm = b_.MeshFor(room_mat, 0, true);
+    const int room_mat = dressed ? dresser_->RoomMaterial(site) : b_.Material("room_interior", {}, {0.45f, 0.42f, 0.38f}, 0);
+    Mesh& rm = b_.MeshFor(room_mat, 0, true, -1, "", SurfaceClass::kOther);
     const float depth = 1.5f, wide = 0.2f, top = kH + 0.05f;
     const glm::vec2 r = -wl.n;  // into the room
     const glm::vec2 c0 = start - wl.e * wide, c1 = end + wl.e * wide;
@@ -665,6 +564,7 @@ class PlanBuilder {
             {0, 0}, {1, 0}, {0, 1}, {1, 1});
     AddQuad(rm, v3(c0, top), v3(c1, top), v3(c0 + r * depth, top), v3(c1 + r * depth, top), -z,
             {0, 0}, {1, 0}, {0, 1}, {1, 1});
+    if (dressed) dresser_->RoomLight(site, c0, c1, r, depth, top);
 
     // Room-number plate on the latch side at 1.6 m (0.15 m x 0.12 m), optional name
     // plate below it (0.25 m x 0.06 m).
@@ -677,6 +577,10 @@ class PlanBuilder {
       AddWallProp("name_plate", "name plate " + number, name, plate_c, wl.e, wl.n, 1.46f,
                   {0.25f, 0.06f}, internal::NamePlateTexture(name, {0.92f, 0.9f, 0.85f}, 500, 120),
                   0.0f, 0.006f);
+    if (dressed) {
+      const float tp = glm::dot(plate_c - wl.o, wl.e);
+      dresser_->Occupy(an.seg, side, tp - 0.125f, tp + 0.125f, name.empty() ? 1.54f : 1.43f, 1.66f, "room_plate");
+    }
   }
 
   // A flat labelled prop on a wall, centred at 2-D point c, height z (centre).
@@ -719,10 +623,27 @@ class PlanBuilder {
         auto& ops = openings_[{static_cast<int>(si), side}];
         std::vector<std::pair<float, float>> full = keep;
         for (const auto& o : ops) Subtract(full, o.t0, o.t1);
-        const float tile = mat_tile_[b_.world.materials[c.wall_mat[side]].name];
-        Mesh& m = b_.MeshFor(c.wall_mat[side]);
-        for (auto [t0, t1] : full) WallQuad(m, wl, t0, t1, 0.0f, s.height, tile);
-        for (const auto& o : ops) WallQuad(m, wl, o.t0, o.t1, o.height, s.height, tile);
+        if (Dressed(s.corridor)) {
+          // Dressed: the material's elements, then per kept piece its base, trim, guards (an
+          // end strictly inside the line is where another corridor's space cut it: convex).
+          const PlanCorridor& pc = plan_.corridors[static_cast<size_t>(s.corridor)];
+          const std::string& mat = side == 0 ? pc.left : pc.right;
+          const uint64_t line = LineId(si, side);
+          for (auto [t0, t1] : full) dresser_->WallRect(line, wl, t0, t1, 0.0f, s.height, s.height, mat);
+          for (const auto& o : ops) dresser_->WallRect(line, wl, o.t0, o.t1, o.height, s.height, s.height, mat);
+          for (auto [t0, t1] : keep) {
+            std::vector<Opening> in;
+            for (const auto& o : ops)
+              if (o.t0 >= t0 && o.t1 <= t1) in.push_back(o);
+            dresser_->WallPiece(s.corridor, static_cast<int>(si), side, line, wl, t0, t1, t0 > 1e-4f,
+                                t1 < wl.length - 1e-4f, s.height, in, mat);
+          }
+        } else {
+          const float tile = mat_tile_[b_.world.materials[c.wall_mat[side]].name];
+          Mesh& m = b_.MeshFor(c.wall_mat[side], 0, true, -1, "", SurfaceClass::kWall);
+          for (auto [t0, t1] : full) WallQuad(m, wl, t0, t1, 0.0f, s.height, tile);
+          for (const auto& o : ops) WallQuad(m, wl, o.t0, o.t1, o.height, s.height, tile);
+        }
         for (auto [t0, t1] : keep)
           b_.walls2d.emplace_back(wl.o + wl.e * t0, wl.o + wl.e * t1);
       }
@@ -739,11 +660,18 @@ class PlanBuilder {
           if (sj == si) continue;
           if (auto iv = InsideInterval(segs_[sj], o, e, -1e-3f)) Subtract(keep, iv->first, iv->second);
         }
-        const int mat = c.wall_mat[0];
-        Mesh& m = b_.MeshFor(mat);
         WallLine wl{o, e, n, s.width};
         for (auto [t0, t1] : keep) {
-          WallQuad(m, wl, t0, t1, 0.0f, s.height, mat_tile_[b_.world.materials[mat].name]);
+          if (Dressed(s.corridor)) {
+            const std::string& mat = plan_.corridors[static_cast<size_t>(s.corridor)].left;
+            const uint64_t line = LineId(si, 2 + end);
+            dresser_->WallRect(line, wl, t0, t1, 0.0f, s.height, s.height, mat);
+            dresser_->WallPiece(s.corridor, static_cast<int>(si), 2 + end, line, wl, t0, t1, false, false, s.height, {}, mat);
+          } else {
+            const int mat = c.wall_mat[0];
+            WallQuad(b_.MeshFor(mat, 0, true, -1, "", SurfaceClass::kWall), wl, t0, t1, 0.0f, s.height,
+                     mat_tile_[b_.world.materials[mat].name]);
+          }
           b_.walls2d.emplace_back(o + e * t0, o + e * t1);
         }
       }
@@ -764,23 +692,20 @@ class PlanBuilder {
 
   // Floors and ceilings per segment rectangle; ceiling lights along the centre line.
   void BuildFloorsCeilingsLights() {
-    const int light_mat = b_.Material("ceiling_light", {}, {1.0f, 0.98f, 0.92f}, 1.0f);
+    // (made first, as it always was, unless the plan is dressed)
+    int light_mat = plan_.dressed ? -1 : b_.Material("ceiling_light", {}, {1.0f, 0.98f, 0.92f}, 1.0f);
     for (size_t si = 0; si < segs_.size(); ++si) {
       const Segment& s = segs_[si];
       const Corridor& c = corridors_[s.corridor];
-      const float h = s.width * 0.5f;
-      const glm::vec2 p0 = s.a - s.d * h + s.left * h, p1 = s.b + s.d * h + s.left * h;
-      const glm::vec2 p2 = s.a - s.d * h - s.left * h, p3 = s.b + s.d * h - s.left * h;
-      const float dz = 0.0004f * static_cast<float>(s.corridor);  // no z-fighting at junctions
-      auto uv = [](glm::vec2 p, float tile) { return glm::vec2(p.x / tile, -p.y / tile); };
-      const float tf = mat_tile_[b_.world.materials[c.floor_mat].name];
-      const float tc = mat_tile_[b_.world.materials[c.ceiling_mat].name];
-      AddQuad(b_.MeshFor(c.floor_mat), glm::vec3(p0, dz), glm::vec3(p1, dz), glm::vec3(p2, dz),
-              glm::vec3(p3, dz), {0, 0, 1}, uv(p0, tf), uv(p1, tf), uv(p2, tf), uv(p3, tf));
-      const float zc = s.height - dz;
-      AddQuad(b_.MeshFor(c.ceiling_mat, 0, false), glm::vec3(p0, zc), glm::vec3(p1, zc),
-              glm::vec3(p2, zc), glm::vec3(p3, zc), {0, 0, -1}, uv(p0, tc), uv(p1, tc), uv(p2, tc),
-              uv(p3, tc));
+      if (Dressed(s.corridor)) {
+        // Dressed: tiles, the drop ceiling and its troffers; a plain ceiling keeps the panels.
+        dresser_->FloorAndCeiling(static_cast<int>(si));
+        const std::string& ceiling = plan_.corridors[static_cast<size_t>(s.corridor)].ceiling;
+        if (mat_defs_.at(ceiling).first == "ceiling_tile") continue;
+      } else {
+        BuildFloorCeiling(s, c);
+      }
+      if (light_mat < 0) light_mat = b_.Material("ceiling_light", {}, {1.0f, 0.98f, 0.92f}, 1.0f);
       // Lights: 1.2 m x 0.3 m panels, skipped where another light is within 1 m.
       for (float t = c.light_spacing * 0.5f; t < s.len; t += c.light_spacing) {
         const glm::vec2 p = s.a + s.d * t;
@@ -791,12 +716,29 @@ class PlanBuilder {
         l.p_W = glm::vec3(p, s.height - 0.1f);
         l.intensity = 0.55f;
         b_.world.lights.push_back(l);
-        Mesh& lm = b_.MeshFor(light_mat, 0, false);
+        Mesh& lm = b_.MeshFor(light_mat, 0, false, -1, "", SurfaceClass::kFixture);
         const glm::vec3 a(p - s.d * 0.6f, s.height - 0.01f), e(s.d * 1.2f, 0), w(s.left * 0.3f, 0);
         AddQuad(lm, a + w * 0.5f, a + e + w * 0.5f, a - w * 0.5f, a + e - w * 0.5f, {0, 0, -1},
                 {0, 0}, {1, 0}, {0, 1}, {1, 1});
       }
     }
+  }
+
+  // The undressed floor and ceiling of a segment: one quad each over its rectangle.
+  void BuildFloorCeiling(const Segment& s, const Corridor& c) {
+      const float h = s.width * 0.5f;
+      const glm::vec2 p0 = s.a - s.d * h + s.left * h, p1 = s.b + s.d * h + s.left * h;
+      const glm::vec2 p2 = s.a - s.d * h - s.left * h, p3 = s.b + s.d * h - s.left * h;
+      const float dz = 0.0004f * static_cast<float>(s.corridor);  // no z-fighting at junctions
+      auto uv = [](glm::vec2 p, float tile) { return glm::vec2(p.x / tile, -p.y / tile); };
+      const float tf = mat_tile_[b_.world.materials[c.floor_mat].name];
+      const float tc = mat_tile_[b_.world.materials[c.ceiling_mat].name];
+      AddQuad(b_.MeshFor(c.floor_mat, 0, true, -1, "", SurfaceClass::kFloor), glm::vec3(p0, dz), glm::vec3(p1, dz), glm::vec3(p2, dz),
+              glm::vec3(p3, dz), {0, 0, 1}, uv(p0, tf), uv(p1, tf), uv(p2, tf), uv(p3, tf));
+      const float zc = s.height - dz;
+      AddQuad(b_.MeshFor(c.ceiling_mat, 0, false, -1, "", SurfaceClass::kCeiling), glm::vec3(p0, zc), glm::vec3(p1, zc),
+              glm::vec3(p2, zc), glm::vec3(p3, zc), {0, 0, -1}, uv(p0, tc), uv(p1, tc), uv(p2, tc),
+              uv(p3, tc));
   }
 
   // Props: kind, corridor, side, at (m along the corridor), optional z (centre
@@ -853,6 +795,13 @@ class PlanBuilder {
                     0, 0.01f);
       } else {  // emergency_light, fire_extinguisher, water_fountain
         AddSolidProp(kind, name, c, wl.e, wl.n);
+      }
+      // Its wall space, which the dressing's fixtures keep clear of.
+      if (Dressed(ci)) {
+        const Prop& pr = b_.world.truth.props.back();
+        const float tc = an.t_local + s.width * 0.5f;
+        dresser_->Occupy(an.seg, side, tc - pr.size.x / 2, tc + pr.size.x / 2, pr.p_W.z - pr.size.y / 2,
+                         pr.p_W.z + pr.size.y / 2, kind);
       }
     }
   }

@@ -30,12 +30,13 @@ cv::freetype::FreeType2& Font(const std::string& file) {
   return *fonts.back().second;
 }
 
-cv::Scalar Bgr(const cv::Vec3f& rgb, float scale = 1.0f) {
+}  // namespace
+
+cv::Scalar Bgr(const cv::Vec3f& rgb, float scale) {
   auto c = [&](float v) { return std::clamp(v * scale, 0.0f, 1.0f) * 255.0f; };
   return cv::Scalar(c(rgb[2]), c(rgb[1]), c(rgb[0]));
 }
 
-// Text centred horizontally at `cx` with its cap line at `top`, fitted to `max_w`.
 void CenteredText(cv::Mat& img, const std::string& text, const std::string& font,
                   int height, int cx, int top, const cv::Scalar& color, int max_w) {
   auto& ft = Font(font);
@@ -48,6 +49,8 @@ void CenteredText(cv::Mat& img, const std::string& text, const std::string& font
   ft.putText(img, text, cv::Point(cx - size.width / 2, top), height, color, -1, cv::LINE_AA,
              false);
 }
+
+namespace {
 
 // Smooth low-frequency noise in [-1, 1]: upsampled random grid.
 cv::Mat LowNoise(cv::RNG& rng, cv::Size size, int cells) {
@@ -72,6 +75,8 @@ void AddVariation(cv::Mat& img32, cv::RNG& rng, float grain, float low, int cell
   img32 = img32.mul(m3);
 }
 
+}  // namespace
+
 cv::Mat ToU8(const cv::Mat& img32) {
   cv::Mat out;
   img32.convertTo(out, CV_8UC3, 255.0);
@@ -82,7 +87,6 @@ cv::Mat Filled(int w, int h, const cv::Vec3f& rgb) {
   return cv::Mat(h, w, CV_32FC3, cv::Scalar(rgb[2], rgb[1], rgb[0]));
 }
 
-}  // namespace
 
 // Wall, floor and ceiling textures. One texture tile covers the material's tile size:
 // cinder_block 0.8 m (2 x 4 blocks of 0.4 x 0.2 m), floor_tile 1.2 m (4 x 4 tiles of
@@ -313,8 +317,8 @@ cv::Mat ElevatorTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h) {
   return img;
 }
 
-// A painted wooden door leaf: grain streaks and a kick plate.
-cv::Mat DoorLeafTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h) {
+// A painted wooden door leaf: grain streaks and (unless the plate is built) a painted kick plate.
+cv::Mat DoorLeafTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h, bool kick_plate) {
   cv::RNG rng(seed);
   cv::Mat img32 = Filled(w, h, rgb);
   cv::Mat streak(1, w, CV_32F);
@@ -323,8 +327,9 @@ cv::Mat DoorLeafTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) img32.at<cv::Vec3f>(y, x) *= 1.0f + streak.at<float>(0, x);
   cv::Mat img = ToU8(img32);
-  cv::rectangle(img, cv::Rect(w / 20, h * 92 / 100, w - w / 10, h * 6 / 100),
-                cv::Scalar(150, 150, 150), -1);
+  if (kick_plate)
+    cv::rectangle(img, cv::Rect(w / 20, h * 92 / 100, w - w / 10, h * 6 / 100),
+                  cv::Scalar(150, 150, 150), -1);
   return img;
 }
 

@@ -1,5 +1,6 @@
 // World queries (nearest place, door poses, static collision), loading dispatch and
 // writing of built worlds.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -42,6 +43,43 @@ std::optional<DoorState> DoorStateFromName(const std::string& name) {
     if (name == names[i]) return static_cast<DoorState>(i);
   }
   return std::nullopt;
+}
+
+const std::vector<const char*>& SurfaceClassNames() {
+  static const std::vector<const char*> names = {"other", "floor", "wall", "ceiling", "door", "fixture", "prop"};
+  return names;
+}
+
+const char* ToString(SurfaceClass surface) { return SurfaceClassNames().at(static_cast<size_t>(surface)); }
+
+SurfaceClass InferSurfaceClass(const Mesh& mesh, const std::vector<Material>& materials) {
+  if (mesh.door >= 0) return SurfaceClass::kDoor;
+  if (mesh.label > 0) return SurfaceClass::kProp;
+  const Material* mat =
+      mesh.material >= 0 && mesh.material < static_cast<int>(materials.size()) ? &materials[mesh.material] : nullptr;
+  if (mat) {
+    // The builder's own materials (sim/world/src/plan.cpp).
+    const auto starts = [&](const char* prefix) { return mat->name.rfind(prefix, 0) == 0; };
+    if (starts("door_frame") || starts("door_handle")) return SurfaceClass::kDoor;
+    if (starts("room_interior")) return SurfaceClass::kOther;
+    if (mat->emissive > 0) return SurfaceClass::kFixture;
+  }
+  // By the normals in W.
+  if (mesh.normals.empty()) return SurfaceClass::kOther;
+  const glm::mat3 R_WM(mesh.X_WM);
+  bool up = true, down = true, level = true;
+  for (const glm::vec3& n_M : mesh.normals) {
+    const glm::vec3 n = R_WM * n_M;
+    const float len = glm::length(n);
+    const float z = len > 0 ? n.z / len : 0.0f;
+    up = up && z > 0.9f;
+    down = down && z < -0.9f;
+    level = level && std::fabs(z) < 0.1f;
+  }
+  if (up) return SurfaceClass::kFloor;
+  if (down) return SurfaceClass::kCeiling;
+  if (level) return SurfaceClass::kWall;
+  return SurfaceClass::kOther;
 }
 
 float DoorOpenAngle(DoorState state) {

@@ -1,5 +1,6 @@
 // sim/render with real OSMesa rendering: depth accuracy and range, label alignment with
-// projected prop corners, determinism, world state (lights, hidden/moved props, doors).
+// projected prop corners, determinism, world state (lights, hidden/moved props, doors), the
+// surface-class image, specular floors and multiply decals.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "../../support/corridor_plan.h"
+#include "../../support/dressed_plan.h"
 #include "sim/render/renderer.h"
 #include "sim/robot_create/create.h"
 #include "sim/world/build.h"
@@ -236,4 +238,118 @@ TEST_CASE("world state - light level and hidden and moved props and door states"
   sim::WorldState bad;
   bad.doors = {sim::DoorState::kOpen, sim::DoorState::kOpen};
   CHECK_THROWS_AS(r.RenderDepth(X_WD_door, bad, 0), std::invalid_argument);
+}
+
+namespace {
+
+const sim::World& DressedWorld() {
+  static const sim::World w = sim::BuildWorldFromPlanText(splintr::testing::DressedPlan(), "dressed.yaml");
+  return w;
+}
+
+bool In(sim::SurfaceClass c, std::initializer_list<sim::SurfaceClass> set) {
+  return std::find(set.begin(), set.end(), c) != set.end();
+}
+
+}  // namespace
+
+TEST_CASE("surface classes: ceiling above the wall/ceiling edge, wall below it", "[render][surface]") {
+  using S = sim::SurfaceClass;
+  for (const bool high_res : {false, true}) {
+    INFO("high_res = " << high_res);
+    Cameras o;
+    o.webcam.color.high_res = high_res;
+    sim::Renderer r(DressedWorld(), o.webcam, o.depth);
+    // The robot in `block` facing its left wall (y = 1), the wall's top edge at z = 2.75.
+    const glm::mat4 X_WR = sim::ToMat4(sim::Pose2{6.2, 0.0, M_PI / 2});
+    const glm::mat4 X_WC = X_WR * o.webcam.X_RC();
+    const sim::Views v = r.CaptureAt(X_WR, {}, 0);
+    REQUIRE(v.surface.type() == CV_8UC1);
+    REQUIRE(v.surface.size() == v.rgb.size());
+    // The edge's image row at each column (a straight line: project two points of it).
+    glm::vec2 a, b;
+    REQUIRE(sim::ProjectToWebcam({5.0f, 1.0f, 2.75f}, X_WC, o.webcam, &a));
+    REQUIRE(sim::ProjectToWebcam({7.4f, 1.0f, 2.75f}, X_WC, o.webcam, &b));
+    constexpr int kMargin = 4;  // px: the wall angle trim (22 mm) and rasterisation at the edge
+    int above = 0, above_ok = 0, below = 0, below_ok = 0;
+    int counts[8] = {0};
+    for (int y = 0; y < v.surface.rows; ++y)
+      for (int x = 0; x < v.surface.cols; ++x) {
+        const int value = std::min<int>(v.surface.at<uint8_t>(y, x), 7);
+        ++counts[value];
+        const float edge = a.y + (b.y - a.y) * (x + 0.5f - a.x) / (b.x - a.x);
+        const S c = static_cast<S>(value);
+        if (y + 0.5f < edge - kMargin) ++above, above_ok += In(c, {S::kCeiling, S::kFixture});
+        if (y + 0.5f > edge + kMargin) ++below, below_ok += In(c, {S::kWall, S::kDoor, S::kFixture, S::kProp});
+      }
+    CHECK(counts[7] == 0);  // every value a SurfaceClass
+    CHECK(above > 30000);
+    CHECK(below > 30000);
+    CHECK(above_ok > 0.97 * above);
+    CHECK(below_ok > 0.97 * below);
+    CHECK(counts[static_cast<int>(S::kCeiling)] > 30000);
+    CHECK(counts[static_cast<int>(S::kWall)] > 30000);
+    CHECK(counts[static_cast<int>(S::kFixture)] > 0);  // the ceiling's fixtures at least
+  }
+  // A world built before surface classes renders its inferred classes.
+  Cameras o;
+  sim::Renderer r(TestWorld(), o.webcam, o.depth);
+  const sim::Views v = r.CaptureAt(sim::ToMat4(sim::Pose2{3.0, 0.0, M_PI / 2}), {}, 0);
+  CHECK(cv::countNonZero(v.surface == static_cast<int>(sim::SurfaceClass::kWall)) > 30000);
+  CHECK(cv::countNonZero(v.surface == static_cast<int>(sim::SurfaceClass::kCeiling)) > 30000);
+}
+
+TEST_CASE("specular: a waxed floor shows highlights of the ceiling lights, a matte one does not", "[render][shading]") {
+  // The webcam tilted down at the floor of `block` under its lights.
+  Cameras o;
+  o.webcam.mount.pitch_up_rad = -0.6;
+  const glm::mat4 X_WR = sim::ToMat4(sim::Pose2{3.0, 0.0, 0.0});
+  sim::World matte = DressedWorld();
+  int waxed = 0;
+  for (sim::Material& m : matte.materials)
+    if (m.name == "vct_tiles") waxed += m.specular > 0, m.specular = 0;
+  REQUIRE(waxed == 1);
+  sim::Renderer rs(DressedWorld(), o.webcam, o.depth), rm(matte, o.webcam, o.depth);
+  const sim::Views s = rs.CaptureAt(X_WR, {}, 0), m = rm.CaptureAt(X_WR, {}, 0);
+  const cv::Mat floor = s.surface == static_cast<int>(sim::SurfaceClass::kFloor);
+  REQUIRE(cv::countNonZero(floor) > 50000);
+  cv::Mat gs, gm;
+  cv::cvtColor(s.rgb, gs, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(m.rgb, gm, cv::COLOR_BGR2GRAY);
+  // Never darker, and somewhere much brighter (a highlight), only on the floor.
+  cv::Mat diff;
+  cv::subtract(gs, gm, diff, cv::noArray(), CV_16S);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(diff, &lo, &hi, nullptr, nullptr, floor);
+  CHECK(lo >= 0);
+  CHECK(hi > 40);
+  // Away from the floor (2 px: the 640x480 image averages the 1600x1200 render) nothing changes.
+  cv::Mat near_floor;
+  cv::dilate(floor, near_floor, cv::Mat(), cv::Point(-1, -1), 2);
+  cv::minMaxLoc(diff, &lo, &hi, nullptr, nullptr, ~near_floor);
+  CHECK(hi == 0);
+  CHECK(lo == 0);
+}
+
+TEST_CASE("decals darken what they cover and never brighten it; ids are the surface's", "[render][shading]") {
+  // The webcam level and low, facing the left wall of `block` (base grime, scuffs).
+  Cameras o;
+  o.webcam.mount.pitch_up_rad = -0.35;
+  const glm::mat4 X_WR = sim::ToMat4(sim::Pose2{8.5, 0.0, M_PI / 2});
+  sim::World bare = DressedWorld();
+  int removed = 0;
+  for (sim::Mesh& m : bare.meshes)
+    if (m.material >= 0 && bare.materials[m.material].blend == sim::Material::Blend::kMultiply)
+      m.indices.clear(), ++removed;
+  REQUIRE(removed >= 2);
+  sim::Renderer rd(DressedWorld(), o.webcam, o.depth), rb(bare, o.webcam, o.depth);
+  const sim::Views d = rd.CaptureAt(X_WR, {}, 0), b = rb.CaptureAt(X_WR, {}, 0);
+  cv::Mat darker, brighter;
+  cv::compare(d.rgb.reshape(1), b.rgb.reshape(1), darker, cv::CMP_LT);
+  cv::compare(d.rgb.reshape(1), b.rgb.reshape(1), brighter, cv::CMP_GT);
+  CHECK(cv::countNonZero(brighter) == 0);
+  CHECK(cv::countNonZero(darker) > 2000);
+  CHECK(cv::countNonZero(d.labels != b.labels) == 0);
+  CHECK(cv::countNonZero(d.surface != b.surface) == 0);
+  CHECK(cv::countNonZero(d.depth_mm != b.depth_mm) == 0);
 }

@@ -1,6 +1,7 @@
 // The Create in a shipped world (assets/hallways/boyd_floor1) through sim_world's
 // StaticCollision: shipped routes run without getting stuck, stops land where the route
-// says, and the hallway walls stop the robot and fire the bumper.
+// says, the hallway walls stop the robot and fire the bumper, and a dressed world's fixtures
+// leave its corridors drivable.
 #include <cmath>
 #include <string>
 
@@ -66,6 +67,32 @@ TEST_CASE("world: a hallway wall stops the robot and fires the bumper", "[integr
   CHECK(bumped);
   CHECK(min_y > -1.0 + robot.options().body_radius_m - 0.01);
   CHECK(min_y < -1.0 + robot.options().body_radius_m + 0.05);
+}
+
+TEST_CASE("world: the dressed dressing_demo corridors stay drivable along and beside their centre lines",
+          "[integration]") {
+  // Its fixtures (baseboards, corner guards, handrails, pull stations, door hardware ...)
+  // collide like its walls; lanes 0.4 m off the centre line leave the Create's edge 0.27 m
+  // from the wall, nearer than any route drives.
+  static const World world = LoadWorld("dressing_demo");
+  struct Lane { Pose2 start; double length_m; };
+  const Lane lanes[] = {{{0.5, 0.0, 0.0}, 14.5}, {{0.5, 0.4, 0.0}, 14.5}, {{0.5, -0.4, 0.0}, 14.5},
+                        {{16.0, 1.2, kPi / 2}, 10.0}, {{16.4, 1.2, kPi / 2}, 10.0},
+                        {{15.6, 1.2, kPi / 2}, 10.0}};
+  for (const Lane& lane : lanes) {
+    CreateSim robot(StaticCollision(world, {}), CreateOptions{}, OdometryOptions{}, lane.start, 5);
+    robot.Drive(0.4, 0.0);
+    bool bumped = false;
+    const int steps = static_cast<int>(lane.length_m / 0.4 * 60);
+    for (int i = 0; i < steps; ++i) {
+      robot.Step();
+      bumped = bumped || robot.Bump().any();
+    }
+    const Pose2 end = robot.TruePose_W();
+    INFO("lane from " << lane.start.x << ", " << lane.start.y << " ends at " << end.x << ", " << end.y);
+    CHECK_FALSE(bumped);
+    CHECK(std::hypot(end.x - lane.start.x, end.y - lane.start.y) > 0.9 * lane.length_m);
+  }
 }
 
 }  // namespace

@@ -4,3 +4,5 @@ splintr_add_test(sim_world_io_tests integration SOURCES world_io_test.cpp LIBS s
 splintr_add_test(sim_build_world_cli_tests integration SOURCES build_world_cli_test.cpp LIBS sim_world)
 target_compile_definitions(sim_build_world_cli_tests PRIVATE SPLINTR_SIM_BIN="${CMAKE_BINARY_DIR}/bin/splintr-sim")
 add_dependencies(sim_build_world_cli_tests splintr-sim)
+splintr_add_test(sim_dressing_plan_tests unit SOURCES dressing_plan_test.cpp LIBS sim_world)
+splintr_add_test(sim_dressing_tests integration SOURCES dressing_test.cpp LIBS sim_world)

@@ -1,6 +1,6 @@
 // sim::Renderer — OSMesa off-screen OpenGL (4.5 core, llvmpipe) renderer of a sim::World:
-// a Logitech-like webcam (RGB at 1600x1200 downsampled to 640x480, plus a label image
-// aligned with the 640x480 RGB) and a Kinect-like depth camera (640x480, millimetres).
+// a Logitech-like webcam (RGB at 1600x1200 downsampled to 640x480, plus a label image and
+// a surface-class image aligned with the 640x480 RGB) and a Kinect-like depth camera (640x480, millimetres).
 //
 // Frames: camera frames C (webcam) and D (depth camera) are REP-103 link frames:
 // x = viewing direction, y left, z up. The renderer converts to GL/optical internally.
@@ -52,6 +52,8 @@ struct Views {
   cv::Mat rgb;        // webcam output size CV_8UC3 BGR (INTER_AREA from rgb_hi)
   cv::Mat depth_mm;   // depth camera, CV_16UC1 millimetres, 0 = invalid
   cv::Mat labels;     // aligned with `rgb`, CV_16UC1 prop label, 0 = none
+  cv::Mat surface;    // aligned with `rgb`, CV_8UC1 sim::SurfaceClass of each pixel (0 = other,
+                      // also where nothing was drawn); decals and glass leave it unchanged
 };
 
 // A labelled prop seen in a labels image.

@@ -16,6 +16,11 @@
 //   doors: [{corridor, side, at, number, name, state, color, plate_color, hinge, count,
 //            spacing, number_step}]                  count > 1 repeats the door
 //   props: [{kind, corridor, side, at, name, title, text, z, width, height, color}]
+//   dressing: {enabled, walls: {...}, floor: {...}, ceiling: {...}, fixtures: {...},
+//              doors: {...}}                     opt-in (sim/world/dressing.h); corridors may
+//                                                override it with their own `dressing:`
+//   materials get optional per-element keys for dressed plans: element, joint, joint_color,
+//   variants, tone, specular, shininess
 // A colour is [r, g, b] in [0, 1] or "#rrggbb". Unknown keys, wrong types, missing required
 // keys and out-of-range values throw common::InputError naming the file, the line and the
 // dotted key ("corridors[1].width").
@@ -30,6 +35,7 @@
 #include <vector>
 
 #include "common/options.h"
+#include "sim/world/dressing.h"
 #include "sim/world/world.h"
 
 namespace YAML { class Node; }
@@ -50,6 +56,29 @@ struct PlanMaterial {
   double tile = 0.0;                // metres per texture tile, [0.05, 10]; 0 = the kind's
                                     // default (cinder block 0.8, smooth and carpet 1.0, floor
                                     // and ceiling tiles 1.2)
+  // Per-element variation, for plans with `dressing:` only (an undressed plan rejects them);
+  // -1 / [] = the kind's default. Dressed, cinder block, floor and ceiling tiles are built
+  // element by element (each block or tile its own quad with a variant texture, flip and
+  // tone), smooth walls get a low-frequency tone over the wall.
+  std::vector<double> element;      // [w, h] of one block or tile, m, each [0.05, 3]: cinder_block
+                                    // [0.4064, 0.2032] (CMU 16 x 8 in nominal, ASTM C90 modular
+                                    // sizes), floor_tile [0.3048, 0.3048] (12 in vinyl composition
+                                    // tile, ASTM F1066), ceiling_tile [0.6096, 0.6096] (2 x 2 ft
+                                    // lay-in; [0.6096, 1.2192] is 2 x 4 ft: w across the corridor)
+  double joint = -1;                // m, [0, 0.05]: mortar 0.0095 (3/8 in, TMS 602 3.3 B), vinyl
+                                    // tile 0.0008 (butt joints), ceiling grid face 0.0238 (15/16 in
+                                    // tee, ASTM C635)
+  std::vector<double> joint_color;  // mortar / seam / grid colour; [] = 0.78 x the block colour,
+                                    // 0.7 x the tile colour, white grid (0.93, 0.93, 0.91)
+  int variants = -1;                // distinct element textures, [1, 64]; -1 = 16 blocks, 8 tiles
+  double tone = -1;                 // sd of an element's tone, [0, 0.5]; -1 = 0.04 blocks (our
+                                    // estimate), 0.03 floor tiles, 0.012 ceiling tiles, 0.02
+                                    // smooth walls (low-frequency)
+  double specular = -1;             // Fresnel reflectance at normal incidence F0, [0, 1]; -1 = 0.04
+                                    // for floor_tile (a waxed polymer finish, n ~ 1.5), else 0
+  double shininess = -1;            // gloss (Blinn-Phong exponent; blur 1/sqrt rad), [1, 1000];
+                                    // -1 = 150 for floor_tile, else 40
+  std::string FirstDressedKey() const;  // the first per-element key set, "" = none
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -63,6 +92,9 @@ struct PlanCorridor {
   double height = 2.8;                        // wall height, m, [1.8, 10]
   std::string left, right, floor, ceiling;    // material names; required
   double light_spacing = 3.0;                 // ceiling lights along the centre line, m, [0.5, 50]
+  PlanDressing dressing;                      // `dressing:` overrides of the plan's dressing, key
+                                              // by key (needs a plan-level `dressing:`); after
+                                              // loading, the corridor's effective dressing
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -118,6 +150,8 @@ struct Plan {
   std::vector<PlanCorridor> corridors;        // at least one; required
   std::vector<PlanDoor> doors;
   std::vector<PlanProp> props;
+  PlanDressing dressing;                      // `dressing:` (see sim/world/dressing.h)
+  bool dressed = false;                       // the plan has a `dressing:` section (not a key)
   std::string source;                         // the file it came from (not a key)
   common::YamlLines lines;                    // line of every key read, for build errors
 

@@ -1,0 +1,224 @@
+name: dressing_demo
+ambient: 0.35
+lights:
+  - {p: [0.9895999, 5.960464e-08, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5595999], yaw: 1.570796, panel_z: 2.765}
+  - {p: [3.428, 5.960464e-08, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.765}
+  - {p: [5.8664, -0.3047999, 2.65], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 2.765}
+  - {p: [8.3048, 5.960464e-08, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.765}
+  - {p: [10.7432, 5.960464e-08, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.765}
+  - {p: [15.62, -0.3047999, 2.65], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 2.765}
+  - {p: [16, 1.7328, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.765}
+  - {p: [16, 3.5616, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.765}
+  - {p: [16, 6, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.765}
+  - {p: [16, 8.4384, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.765}
+  - {p: [16, 10.8768, 2.65], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.765}
+doors:
+  - {id: door 140, room_number: 140, hinge: [1.55, 1, 0], open_sign: 1, state: closed}
+  - {id: door 142, room_number: 142, hinge: [4.95, 1, 0], open_sign: 1, state: closed}
+  - {id: door 144, room_number: 144, hinge: [8.35, 1, 0], open_sign: 1, state: closed}
+  - {id: door 146, room_number: 146, hinge: [11.75, 1, 0], open_sign: 1, state: closed}
+  - {id: door 141, room_number: 141, hinge: [3.15, -1, 0], open_sign: -1, state: closed}
+  - {id: door 143, room_number: 143, hinge: [6.95, -1, 0], open_sign: -1, state: closed}
+  - {id: door 145, room_number: 145, hinge: [10.75, -1, 0], open_sign: -1, state: closed}
+  - {id: door 150, room_number: 150, hinge: [15, 2.05, 0], open_sign: 1, state: ajar}
+  - {id: door 152, room_number: 152, hinge: [15, 6.55, 0], open_sign: 1, state: closed}
+  - {id: door 151, room_number: 151, hinge: [17, 5.05, 0], open_sign: 1, state: closed}
+  - {id: door 153, room_number: 153, hinge: [17, 8.95, 0], open_sign: -1, state: open}
+props:
+  - {label: 1, name: room plate 140, kind: room_plate, p: [2.66, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "140"}
+  - {label: 2, name: room plate 142, kind: room_plate, p: [6.06, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "142"}
+  - {label: 3, name: room plate 144, kind: room_plate, p: [9.46, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "144"}
+  - {label: 4, name: room plate 146, kind: room_plate, p: [12.86, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "146"}
+  - {label: 5, name: room plate 141, kind: room_plate, p: [4.26, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "141"}
+  - {label: 6, name: room plate 143, kind: room_plate, p: [8.059999, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "143"}
+  - {label: 7, name: room plate 145, kind: room_plate, p: [11.86, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "145"}
+  - {label: 8, name: room plate 150, kind: room_plate, p: [15.006, 3.16, 1.6], yaw: -0, size: [0.15, 0.12], text: "150"}
+  - {label: 9, name: name plate 150, kind: name_plate, p: [15.006, 3.16, 1.46], yaw: -0, size: [0.25, 0.06], text: "Chemistry Lab"}
+  - {label: 10, name: room plate 152, kind: room_plate, p: [15.006, 7.66, 1.6], yaw: -0, size: [0.15, 0.12], text: "152"}
+  - {label: 11, name: name plate 152, kind: name_plate, p: [15.006, 7.66, 1.46], yaw: -0, size: [0.25, 0.06], text: "Dr. A. Moreno"}
+  - {label: 12, name: room plate 151, kind: room_plate, p: [16.994, 3.94, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "151"}
+  - {label: 13, name: name plate 151, kind: name_plate, p: [16.994, 3.94, 1.46], yaw: 3.141593, size: [0.25, 0.06], text: "Storage"}
+  - {label: 14, name: room plate 153, kind: room_plate, p: [16.994, 10.06, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "153"}
+  - {label: 15, name: name plate 153, kind: name_plate, p: [16.994, 10.06, 1.46], yaw: 3.141593, size: [0.25, 0.06], text: "Seminar"}
+  - {label: 16, name: exit sign west, kind: exit_sign, p: [0.8, 0.97, 2.45], yaw: -1.570796, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 17, name: exit sign north, kind: exit_sign, p: [16.97, 11.4, 2.45], yaw: 3.141593, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 18, name: fire extinguisher block hall, kind: fire_extinguisher, p: [9.6, -0.9, 1.2], yaw: 1.570796, size: [0.16, 0.6], text: ""}
+  - {label: 19, name: emergency light block hall, kind: emergency_light, p: [12.2, 0.95, 2.4], yaw: -1.570796, size: [0.32, 0.12], text: ""}
+  - {label: 20, name: water fountain paint hall, kind: water_fountain, p: [15.18, 10.3, 0.75], yaw: -0, size: [0.45, 0.3], text: ""}
+fixtures:
+  - {kind: lever_handle, p: [2.33, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: lever_handle, p: [2.33, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: kick_plate, p: [2, 1.01, 0.131], yaw: -1.570796, size: [0.8492, 0.254, 0.0012], corridor: block_hall}
+  - {kind: door_closer, p: [1.75, 0.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: block_hall}
+  - {kind: lever_handle, p: [5.73, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: lever_handle, p: [5.73, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: door_closer, p: [5.15, 0.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: block_hall}
+  - {kind: vision_lite, p: [9.0365, 1.01, 1.47], yaw: -1.570796, size: [0.127, 0.76, 0.04], corridor: block_hall}
+  - {kind: lever_handle, p: [9.13, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: lever_handle, p: [9.13, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: door_closer, p: [8.55, 0.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: block_hall}
+  - {kind: lever_handle, p: [12.53, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: lever_handle, p: [12.53, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: kick_plate, p: [12.2, 1.01, 0.131], yaw: -1.570796, size: [0.8492, 0.254, 0.0012], corridor: block_hall}
+  - {kind: door_closer, p: [11.95, 0.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: block_hall}
+  - {kind: lever_handle, p: [3.93, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: lever_handle, p: [3.93, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: kick_plate, p: [3.6, -1.01, 0.131], yaw: 1.570796, size: [0.8492, 0.254, 0.0012], corridor: block_hall}
+  - {kind: door_closer, p: [3.35, -0.98, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: block_hall}
+  - {kind: lever_handle, p: [7.73, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: lever_handle, p: [7.73, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: kick_plate, p: [7.4, -1.01, 0.131], yaw: 1.570796, size: [0.8492, 0.254, 0.0012], corridor: block_hall}
+  - {kind: door_closer, p: [7.15, -0.98, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: block_hall}
+  - {kind: lever_handle, p: [11.53, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: lever_handle, p: [11.53, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: block_hall}
+  - {kind: lever_handle, p: [15.02, 2.83, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: paint_hall}
+  - {kind: lever_handle, p: [14.92, 2.83, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: paint_hall}
+  - {kind: door_closer, p: [15.02, 2.25, 1.98], yaw: -0, size: [0.28, 0.07, 0.056], corridor: paint_hall}
+  - {kind: vision_lite, p: [14.99, 7.2365, 1.47], yaw: -0, size: [0.127, 0.76, 0.04], corridor: paint_hall}
+  - {kind: lever_handle, p: [15.02, 7.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: paint_hall}
+  - {kind: lever_handle, p: [14.92, 7.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: paint_hall}
+  - {kind: kick_plate, p: [14.99, 7, 0.131], yaw: -0, size: [0.8492, 0.254, 0.0012], corridor: paint_hall}
+  - {kind: lever_handle, p: [16.98, 4.27, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: paint_hall}
+  - {kind: lever_handle, p: [17.08, 4.27, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: paint_hall}
+  - {kind: kick_plate, p: [17.01, 4.6, 0.131], yaw: 3.141593, size: [0.8492, 0.254, 0.0012], corridor: paint_hall}
+  - {kind: lever_handle, p: [16.98, 9.73, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: paint_hall}
+  - {kind: lever_handle, p: [17.08, 9.73, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: paint_hall}
+  - {kind: kick_plate, p: [17.01, 9.4, 0.131], yaw: 3.141593, size: [0.8492, 0.254, 0.0012], corridor: paint_hall}
+  - {kind: door_closer, p: [16.98, 9.15, 1.98], yaw: 3.141593, size: [0.28, 0.07, 0.056], corridor: paint_hall}
+  - {kind: corner_guard, p: [15.0001, 1, 0.7116001], yaw: -1.570796, size: [0.038, 1.22, 0.0015], corridor: block_hall}
+  - {kind: corner_guard, p: [15, 0.9999, 0.7116001], yaw: -0, size: [0.038, 1.22, 0.0015], corridor: paint_hall}
+  - {kind: troffer_2x4, p: [0.9895999, 5.960464e-08, 2.745], yaw: 1.570796, size: [1.2192, 0.03, 0.6095999], corridor: block_hall}
+  - {kind: troffer_2x4, p: [3.428, 5.960464e-08, 2.745], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: block_hall}
+  - {kind: troffer_2x2, p: [5.8664, -0.3047999, 2.745], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: block_hall}
+  - {kind: troffer_2x4, p: [8.3048, 5.960464e-08, 2.745], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: block_hall}
+  - {kind: troffer_2x4, p: [10.7432, 5.960464e-08, 2.745], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: block_hall}
+  - {kind: troffer_2x4_off, p: [13.1816, 5.960464e-08, 2.745], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: block_hall}
+  - {kind: troffer_2x2, p: [15.62, -0.3047999, 2.745], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: block_hall}
+  - {kind: sprinkler, p: [1.5992, 0.3048001, 2.724], yaw: 0, size: [0.072, 0.053, 0.072], corridor: block_hall}
+  - {kind: speaker, p: [4.0376, -0.3047999, 2.746], yaw: 0, size: [0.3, 0.008, 0.3], corridor: block_hall}
+  - {kind: supply_diffuser, p: [4.0376, 0.3048001, 2.745], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: block_hall}
+  - {kind: smoke_detector, p: [4.6472, 0.3048001, 2.7275], yaw: 0, size: [0.13, 0.045, 0.13], corridor: block_hall}
+  - {kind: sprinkler, p: [5.2568, 0.3048001, 2.724], yaw: 0, size: [0.072, 0.053, 0.072], corridor: block_hall}
+  - {kind: ceiling_access_panel, p: [6.476, 0.3048001, 2.745], yaw: 0, size: [0.6095996, 0.02, 0.6096], corridor: block_hall}
+  - {kind: return_grille, p: [8.9144, -0.3047999, 2.745], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: block_hall}
+  - {kind: sprinkler, p: [8.9144, 0.3048001, 2.724], yaw: 0, size: [0.072, 0.053, 0.072], corridor: block_hall}
+  - {kind: sprinkler, p: [11.3528, 0.3048001, 2.724], yaw: 0, size: [0.072, 0.053, 0.072], corridor: block_hall}
+  - {kind: speaker, p: [11.9624, -0.3047999, 2.746], yaw: 0, size: [0.3, 0.008, 0.3], corridor: block_hall}
+  - {kind: supply_diffuser, p: [11.9624, 0.3048001, 2.745], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: block_hall}
+  - {kind: smoke_detector, p: [12.572, 0.3048001, 2.7275], yaw: 0, size: [0.13, 0.045, 0.13], corridor: block_hall}
+  - {kind: sprinkler, p: [14.4008, 0.3048001, 2.724], yaw: 0, size: [0.072, 0.053, 0.072], corridor: block_hall}
+  - {kind: ceiling_access_panel, p: [16.2296, -0.3047999, 2.745], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: block_hall}
+  - {kind: troffer_2x4, p: [16, 1.7328, 2.745], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: paint_hall}
+  - {kind: troffer_2x4, p: [16, 3.5616, 2.745], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: paint_hall}
+  - {kind: troffer_2x4, p: [16, 6, 2.745], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: paint_hall}
+  - {kind: troffer_2x4, p: [16, 8.4384, 2.745], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: paint_hall}
+  - {kind: troffer_2x4, p: [16, 10.8768, 2.745], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: paint_hall}
+  - {kind: smoke_detector, p: [16.3048, 2.3424, 2.7275], yaw: 1.570796, size: [0.13, 0.045, 0.13], corridor: paint_hall}
+  - {kind: sprinkler, p: [15.6952, 2.3424, 2.724], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: paint_hall}
+  - {kind: supply_diffuser, p: [16.3048, 2.952, 2.745], yaw: 1.570796, size: [0.6095998, 0.02, 0.6096], corridor: paint_hall}
+  - {kind: speaker, p: [15.6952, 2.952, 2.746], yaw: 1.570796, size: [0.3, 0.008, 0.3], corridor: paint_hall}
+  - {kind: sprinkler, p: [15.6952, 4.7808, 2.724], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: paint_hall}
+  - {kind: return_grille, p: [16.3048, 6.6096, 2.745], yaw: 1.570796, size: [0.6095996, 0.02, 0.6096], corridor: paint_hall}
+  - {kind: sprinkler, p: [15.6952, 7.2192, 2.724], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: paint_hall}
+  - {kind: supply_diffuser, p: [16.3048, 9.048, 2.745], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: paint_hall}
+  - {kind: speaker, p: [15.6952, 9.048, 2.746], yaw: 1.570796, size: [0.3, 0.008, 0.3], corridor: paint_hall}
+  - {kind: smoke_detector, p: [16.3048, 9.6576, 2.7275], yaw: 1.570796, size: [0.13, 0.045, 0.13], corridor: paint_hall}
+  - {kind: sprinkler, p: [15.6952, 10.2672, 2.724], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: paint_hall}
+  - {kind: light_switch, p: [9.495001, 0.997, 1.16], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: light_switch, p: [4.295, -0.997, 1.16], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: light_switch, p: [15.003, 7.695001, 1.16], yaw: -0, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: light_switch, p: [16.997, 3.905, 1.16], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: pull_station, p: [0, -0.9775, 1.17], yaw: 1.570796, size: [0.1, 0.13, 0.045], corridor: block_hall}
+  - {kind: strobe, p: [4.57, -0.975, 2.2], yaw: 1.570796, size: [0.13, 0.13, 0.05], corridor: block_hall}
+  - {kind: strobe, p: [11.43, 0.975, 2.2], yaw: -1.570796, size: [0.13, 0.13, 0.05], corridor: block_hall}
+  - {kind: thermostat, p: [8.195977, 0.985, 1.2], yaw: -1.570796, size: [0.09, 0.12, 0.03], corridor: block_hall}
+  - {kind: electrical_panel, p: [8.539442, -0.994, 1.525], yaw: 1.570796, size: [0.51, 0.91, 0.012], corridor: block_hall}
+  - {kind: wall_access_panel, p: [6.493307, -0.996, 2.1], yaw: 1.570796, size: [0.305, 0.305, 0.008], corridor: block_hall}
+  - {kind: pull_station, p: [15.0225, 12, 1.17], yaw: -0, size: [0.1, 0.13, 0.045], corridor: paint_hall}
+  - {kind: strobe, p: [15.025, 4.57, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: paint_hall}
+  - {kind: strobe, p: [16.975, 7.43, 2.2], yaw: 3.141593, size: [0.13, 0.13, 0.05], corridor: paint_hall}
+  - {kind: thermostat, p: [16.985, 6.481427, 1.2], yaw: 3.141593, size: [0.09, 0.12, 0.03], corridor: paint_hall}
+  - {kind: wall_access_panel, p: [16.996, 7.089936, 2.1], yaw: 3.141593, size: [0.305, 0.305, 0.008], corridor: paint_hall}
+  - {kind: outlet, p: [0.245, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [3.7, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [7.1, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [10.5, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [13.85505, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [0.02250004, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [2.0675, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [5.5, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [9.299999, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [13.0325, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [15.6775, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: block_hall}
+  - {kind: outlet, p: [15.003, 1.49495, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: outlet, p: [15.003, 4.75, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: outlet, p: [15.003, 8.8825, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: outlet, p: [15.003, 11.6275, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: outlet, p: [16.997, 0.2725, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: outlet, p: [16.997, 2.8175, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: outlet, p: [16.997, 6.054999, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: outlet, p: [16.997, 7.945, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: outlet, p: [16.997, 11.455, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: paint_hall}
+  - {kind: handrail, p: [16.9715, 1.52, 0.891], yaw: 3.141593, size: [4.84, 0.038, 0.076], corridor: paint_hall}
+  - {kind: handrail, p: [16.9715, 6.999999, 0.891], yaw: 3.141593, size: [3.479999, 0.038, 0.076], corridor: paint_hall}
+  - {kind: handrail, p: [16.9715, 11.48, 0.891], yaw: 3.141593, size: [2.839999, 0.038, 0.076], corridor: paint_hall}
+places:
+  - {id: 0, x: 0, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 1, x: 1, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 2, x: 2, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 3, x: 3, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 4, x: 4, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 5, x: 5, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 6, x: 6, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 7, x: 7, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 8, x: 8, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 9, x: 9, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 10, x: 10, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 11, x: 11, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 12, x: 12, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 13, x: 13, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 14, x: 14, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 15, x: 15, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 16, x: 16, y: 0, yaw: 0, corridor: block_hall}
+  - {id: 17, x: 16, y: 1, yaw: 1.570796, corridor: paint_hall}
+  - {id: 18, x: 16, y: 2, yaw: 1.570796, corridor: paint_hall}
+  - {id: 19, x: 16, y: 3, yaw: 1.570796, corridor: paint_hall}
+  - {id: 20, x: 16, y: 4, yaw: 1.570796, corridor: paint_hall}
+  - {id: 21, x: 16, y: 5, yaw: 1.570796, corridor: paint_hall}
+  - {id: 22, x: 16, y: 6, yaw: 1.570796, corridor: paint_hall}
+  - {id: 23, x: 16, y: 7, yaw: 1.570796, corridor: paint_hall}
+  - {id: 24, x: 16, y: 8, yaw: 1.570796, corridor: paint_hall}
+  - {id: 25, x: 16, y: 9, yaw: 1.570796, corridor: paint_hall}
+  - {id: 26, x: 16, y: 10, yaw: 1.570796, corridor: paint_hall}
+  - {id: 27, x: 16, y: 11, yaw: 1.570796, corridor: paint_hall}
+  - {id: 28, x: 16, y: 12, yaw: 1.570796, corridor: paint_hall}
+edges:
+  - [0, 1]
+  - [1, 2]
+  - [2, 3]
+  - [3, 4]
+  - [4, 5]
+  - [5, 6]
+  - [6, 7]
+  - [7, 8]
+  - [8, 9]
+  - [9, 10]
+  - [10, 11]
+  - [11, 12]
+  - [12, 13]
+  - [13, 14]
+  - [14, 15]
+  - [15, 16]
+  - [15, 17]
+  - [16, 17]
+  - [17, 18]
+  - [18, 19]
+  - [19, 20]
+  - [20, 21]
+  - [21, 22]
+  - [22, 23]
+  - [23, 24]
+  - [24, 25]
+  - [25, 26]
+  - [26, 27]
+  - [27, 28]
