@@ -17,11 +17,6 @@ namespace {
 
 constexpr const char* kFontDir = "/usr/share/fonts/truetype/dejavu/";
 
-cv::Scalar Bgr(const cv::Vec3f& rgb, float scale = 1.0f) {
-  auto c = [&](float v) { return std::clamp(v * scale, 0.0f, 1.0f) * 255.0f; };
-  return cv::Scalar(c(rgb[2]), c(rgb[1]), c(rgb[0]));
-}
-
 // Smooth low-frequency noise in [-1, 1]: upsampled random grid.
 cv::Mat LowNoise(cv::RNG& rng, cv::Size size, int cells) {
   cv::Mat grid(cells, cells, CV_32F);
@@ -45,6 +40,13 @@ void AddVariation(cv::Mat& img32, cv::RNG& rng, float grain, float low, int cell
   img32 = img32.mul(m3);
 }
 
+}  // namespace
+
+cv::Scalar Bgr(const cv::Vec3f& rgb, float scale) {
+  auto c = [&](float v) { return std::clamp(v * scale, 0.0f, 1.0f) * 255.0f; };
+  return cv::Scalar(c(rgb[2]), c(rgb[1]), c(rgb[0]));
+}
+
 cv::Mat ToU8(const cv::Mat& img32) {
   cv::Mat out;
   img32.convertTo(out, CV_8UC3, 255.0);
@@ -55,7 +57,6 @@ cv::Mat Filled(int w, int h, const cv::Vec3f& rgb) {
   return cv::Mat(h, w, CV_32FC3, cv::Scalar(rgb[2], rgb[1], rgb[0]));
 }
 
-}  // namespace
 
 // One FreeType2 renderer per font file, created on first use.
 cv::freetype::FreeType2& Font(const std::string& file) {
@@ -319,8 +320,8 @@ cv::Mat ElevatorTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h) {
   return img;
 }
 
-// A painted wooden door leaf: grain streaks and a kick plate.
-cv::Mat DoorLeafTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h) {
+// A painted wooden door leaf: grain streaks and (unless the plate is built) a painted kick plate.
+cv::Mat DoorLeafTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h, bool kick_plate) {
   cv::RNG rng(seed);
   cv::Mat img32 = Filled(w, h, rgb);
   cv::Mat streak(1, w, CV_32F);
@@ -329,8 +330,9 @@ cv::Mat DoorLeafTexture(const cv::Vec3f& rgb, uint64_t seed, int w, int h) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) img32.at<cv::Vec3f>(y, x) *= 1.0f + streak.at<float>(0, x);
   cv::Mat img = ToU8(img32);
-  cv::rectangle(img, cv::Rect(w / 20, h * 92 / 100, w - w / 10, h * 6 / 100),
-                cv::Scalar(150, 150, 150), -1);
+  if (kick_plate)
+    cv::rectangle(img, cv::Rect(w / 20, h * 92 / 100, w - w / 10, h * 6 / 100),
+                  cv::Scalar(150, 150, 150), -1);
   return img;
 }
 

@@ -8,3 +8,5 @@ add_dependencies(sim_build_world_cli_tests splintr-sim)
 # fonts and corpora, so integration; flyers_test checks the layouts of sim/world/src/flyers.h.
 splintr_add_test(sim_furniture_tests integration SOURCES furniture_test.cpp flyers_test.cpp LIBS sim_world)
 target_include_directories(sim_furniture_tests PRIVATE ${CMAKE_SOURCE_DIR}/sim/world/src)
+splintr_add_test(sim_dressing_plan_tests unit SOURCES dressing_plan_test.cpp LIBS sim_world)
+splintr_add_test(sim_dressing_tests integration SOURCES dressing_test.cpp LIBS sim_world)
