@@ -1,16 +1,17 @@
-# The default scenario: the thesis's Boyd first-floor run (§5.2.6) in the simulated
-# boyd_floor1 world. The robot drives the outer hallway's south leg, the elevator connector
-# and the inner (IAI) hallway back to the start and on 4 m past it (the thesis's run, too,
-# went on after its loop closed: 60 -> 3 of 67 locations), capturing four views every metre;
-# SPLINTR gets the left and right views fused (§4.2.1), threshold 0.7. The inner loop should
-# close; the repetitive outer hallway is where aliasing shows. The object ridge has an
+# The default scenario: the thesis's Boyd first-floor run (§5.2.6, Figs. 5.4 and 5.5) in the
+# simulated boyd_floor1 world. Like the thesis's robot (locations 1-67), it starts in the
+# inner (IAI) hallway, drives it, comes back along the outer cinder-block hallway and
+# re-enters the inner hallway past its start (the thesis's loop closed there, node 60 ->
+# node 3), 68 stops a metre apart, capturing four views at each; SPLINTR gets the left and
+# right views fused (§4.2.1), threshold 0.7. The thesis found the inner hallway separable and
+# the outer one a coil of nodes; the goals below are that pattern, per corridor. The object ridge has an
 # object database (SIFT recognition of reference images taken from the world's textures,
 # assets/objects/) and the shipped Haar cascades (assets/cascades/, issue 7,
 # docs/cascades.md); `--set splintr.ridges.object.enabled=false` runs without it.
 name: boyd_floor1
 seed: 1
 world: boyd_floor1
-route: ../assets/routes/boyd_floor1_loop_revisit.yaml
+route: ../assets/routes/boyd_floor1_thesis_loop.yaml
 views: [left, right]
 sim: {webcam: {color: {high_res: true}}}  # 1600x1200 companions for the text ridge
 score: {tolerance_m: 1.5}
@@ -19,11 +20,16 @@ baselines: [keypoint_only, keypoint_count, colour_only]
 # What the run must meet (exit 1 otherwise).
 expect:
   min_edge_recall: 0.5           # the map joins at least half the adjacencies it drove
-# Issue 6's targets, reported against in the summary and the report.
+# Targets, reported against in the summary and the report: issue 6's, and the thesis's
+# pattern per corridor (issue 12): the loop closes in the inner hallway with no false
+# closure there, the inner hallway separable, the outer one coiled.
 goals:
   min_correct_loop_closures: 1   # the loop back to the start closes (thesis: 60 -> 3)
   min_recall_at_100p: 0.9
   min_edge_precision: 0.95
+  corridors:
+    - {corridor: inner, max_places_per_node: 1.3, max_false_loop_closures: 0}
+    - {corridor: outer, min_places_per_node: 2.0}
 splintr:
   compare: {threshold: 0.7}
   ridges:

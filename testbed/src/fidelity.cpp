@@ -14,6 +14,7 @@
 #include "common/errors.h"
 #include "common/file.h"
 #include "common/format.h"
+#include "sim/world/world.h"
 #include "splintr/compare.h"
 #include "splintr/fingerprint.h"
 #include "splintr/keypoint_ridge.h"
@@ -176,7 +177,7 @@ Fidelity MeasureFidelity(const std::string& run_dir) {
   std::map<std::string, bool> ceiling_complete;
   for (size_t k = 0; k < fp.size(); ++k) {
     const splintr::RidgeData* kp = fp[k].Find("keypoint");
-    const int surface_ceiling = 3;  // sim::SurfaceClass::kCeiling (filled in with the surface images)
+    const int surface_ceiling = static_cast<int>(sim::SurfaceClass::kCeiling);
     const std::pair<int, int> c =
         keypoint ? CeilingKeypoints(run, truth[k].step, s.views, splintr::SiftOptions{}, surface_ceiling)
                  : std::pair<int, int>{0, 0};

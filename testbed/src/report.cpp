@@ -66,7 +66,9 @@ std::map<int, std::vector<std::pair<std::string, fs::path>>> ListFrames(const fs
     if (us == std::string::npos || us == 5) continue;
     const std::string digits = name.substr(5, us - 5);
     if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
-    out[std::stoi(digits)].emplace_back(name.substr(us + 1, name.size() - us - 1 - 4), p);
+    const std::string view = name.substr(us + 1, name.size() - us - 1 - 4);
+    if (view.size() > 8 && view.compare(view.size() - 8, 8, "_surface") == 0) continue;  // surface classes
+    out[std::stoi(digits)].emplace_back(view, p);
   }
   auto rank = [&](const std::string& v) { return std::find(views.begin(), views.end(), v) - views.begin(); };
   for (auto& [step, list] : out) {

@@ -301,6 +301,12 @@ class ScenarioRun {
         cv::imencode(".png", views[k].rgb, png);
         common::WriteFileAtomic((out_ / name).string(), std::string(png.begin(), png.end()));
         if (k == 0) next.thumbnail = name;
+        // The view's surface classes (sim::SurfaceClass per pixel), for `splintr-sim fidelity`.
+        if (!views[k].surface.empty()) {
+          std::snprintf(name, sizeof(name), "frames/step_%03d_%s_surface.png", step, s_.views[k].c_str());
+          cv::imencode(".png", views[k].surface, png);
+          common::WriteFileAtomic((out_ / name).string(), std::string(png.begin(), png.end()));
+        }
       }
     }
     next.ridge_ms = std::make_shared<std::vector<std::pair<std::string, double>>>();

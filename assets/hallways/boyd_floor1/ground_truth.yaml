@@ -1,29 +1,29 @@
 name: boyd_floor1
 ambient: 0.35
 lights:
-  - {p: [1.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [4.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [7.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [10.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [13.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [16.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [19.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [22, 1.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [22, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [22, 7.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [0, 1.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [0, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [0, 7.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [1.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [4.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [7.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [10.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [13.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [16.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [19.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [11, 1.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [11, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [11, 7.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [1.5512, 5.960464e-08, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.815}
+  - {p: [4.5992, -0.3047999, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 2.815}
+  - {p: [7.6472, 5.960464e-08, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.815}
+  - {p: [10.6952, -0.3047999, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 2.815}
+  - {p: [13.7432, 5.960464e-08, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5595991], yaw: 1.570796, panel_z: 2.815}
+  - {p: [16.7912, 5.960464e-08, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.815}
+  - {p: [19.2296, 0.3048001, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 2.815}
+  - {p: [22.3048, 1.452, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 1.570796, panel_z: 2.815}
+  - {p: [22, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [22, 7.547999, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [-5.960464e-08, 1.452, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [-5.960464e-08, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [-0.3048001, 7.547999, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 1.570796, panel_z: 2.815}
+  - {p: [1.5512, 9.3048, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 2.815}
+  - {p: [4.5992, 8.6952, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 2.815}
+  - {p: [7.6472, 9, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.815}
+  - {p: [10.6952, 9, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.815}
+  - {p: [13.7432, 9, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5595991], yaw: 1.570796, panel_z: 2.815}
+  - {p: [16.7912, 9, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 1.570796, panel_z: 2.815}
+  - {p: [19.2296, 9.3048, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 2.815}
+  - {p: [11, 1.452, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [11, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [11, 7.547999, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
 doors:
   - {id: door 1101, room_number: 1101, hinge: [2.05, 1, 0], open_sign: 1, state: closed}
   - {id: door 1103, room_number: 1103, hinge: [5.05, 1, 0], open_sign: 1, state: closed}
@@ -91,13 +91,13 @@ props:
   - {label: 36, name: room plate 128, kind: room_plate, p: [18.66, 8.006, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "128"}
   - {label: 37, name: name plate 128, kind: name_plate, p: [18.66, 8.006, 1.46], yaw: 1.570796, size: [0.25, 0.06], text: "Reading Room"}
   - {label: 38, name: poster AI seminar, kind: poster, p: [-0.995, 2, 1.6], yaw: -0, size: [0.6, 0.9], text: "AI SEMINAR"}
-  - {label: 39, name: bulletin board west, kind: bulletin_board, p: [-0.98, 5, 1.5], yaw: -0, size: [1.2, 0.9], text: ""}
+  - {label: 39, name: bulletin board west, kind: bulletin_board, p: [-0.98, 5, 1.5], yaw: -0, size: [1.2, 0.9], text: "STUDY GROUP|BAKE SALE|FOR SALE|BOOK SWAP|CHOIR REHEARSAL|PHOTO CLUB|ROCKETRY CLUB|ROOM FOR RENT|VOLUNTEERS WANTED|CHOIR REHEARSAL|SEMINAR|COFFEE HOUR|COFFEE HOUR"}
   - {label: 40, name: water fountain inner, kind: water_fountain, p: [-0.82, 7.6, 0.75], yaw: -0, size: [0.45, 0.3], text: ""}
   - {label: 41, name: emergency light inner west, kind: emergency_light, p: [0.95, 4.8, 2.4], yaw: 3.141593, size: [0.32, 0.12], text: ""}
   - {label: 42, name: exit sign inner south, kind: exit_sign, p: [0.97, 1.6, 2.4], yaw: 3.141593, size: [0.32, 0.2], text: "EXIT"}
   - {label: 43, name: poster robotics, kind: poster, p: [5, 9.995, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "ROBOTICS"}
   - {label: 44, name: IAI logo, kind: logo, p: [9.200001, 9.995, 1.8], yaw: -1.570796, size: [0.5, 0.5], text: "IAI"}
-  - {label: 45, name: bulletin board north, kind: bulletin_board, p: [11, 9.98, 1.5], yaw: -1.570796, size: [1.2, 0.9], text: ""}
+  - {label: 45, name: bulletin board north, kind: bulletin_board, p: [11, 9.98, 1.5], yaw: -1.570796, size: [1.2, 0.9], text: "OPEN HOUSE|BAKE SALE|LOST CAT|ASTRONOMY NIGHT|SPACE LECTURE|CHESS CLUB|STUDY GROUP|RIDE SHARE|TUTORING|PHOTO CLUB|ROOM FOR RENT|PHOTO CLUB|STUDY GROUP|GUEST LECTURE|ASTRONOMY NIGHT|SPACE LECTURE|SEMINAR|STUDY GROUP"}
   - {label: 46, name: poster logic programming, kind: poster, p: [13, 9.995, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "PROLOG"}
   - {label: 47, name: poster genetic algorithms, kind: poster, p: [17, 9.995, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "GENETIC ALGORITHMS"}
   - {label: 48, name: exit sign inner east, kind: exit_sign, p: [21.4, 9.97, 2.4], yaw: -1.570796, size: [0.32, 0.2], text: "EXIT"}
@@ -113,6 +113,300 @@ props:
   - {label: 58, name: elevator B, kind: elevator_door, p: [10.01, 5.5, 1.05], yaw: -0, size: [1.1, 2.1], text: ""}
   - {label: 59, name: elevator sign, kind: sign, p: [11.995, 4.5, 2], yaw: 3.141593, size: [0.6, 0.15], text: "ELEVATORS"}
   - {label: 60, name: fire extinguisher connector, kind: fire_extinguisher, p: [11.9, 6.5, 1.2], yaw: 3.141593, size: [0.16, 0.6], text: ""}
+  - {label: 61, name: bench west, kind: model, p: [-0.7605, 5, 0.254], yaw: -0, size: [1.701, 0.508], text: "", depth: 0.459, model: "Blend Swap CC-0#bench"}
+  - {label: 62, name: bin west, kind: model, p: [-0.8735, 6.3, 0.175], yaw: -0, size: [0.233, 0.35], text: "", depth: 0.233, model: "Blend Swap CC-0#dustbin"}
+  - {label: 63, name: poster space lecture, kind: poster, p: [-0.995, 3.4, 1.6], yaw: -0, size: [0.6, 0.9], text: "SPACE LECTURE"}
+  - {label: 64, name: poster coffee hour, kind: poster, p: [0.995, 8, 1.6], yaw: 3.141593, size: [0.6, 0.9], text: "COFFEE HOUR"}
+  - {label: 65, name: poster astronomy, kind: poster, p: [1.4, 9.995, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "ASTRONOMY NIGHT"}
+  - {label: 66, name: bulletin board seminar, kind: bulletin_board, p: [1.6, 8.02, 1.6], yaw: 1.570796, size: [1.2, 0.9], text: "CHOIR REHEARSAL|CHOIR REHEARSAL|BAKE SALE|BOOK SWAP|ROOM FOR RENT|ROCKETRY CLUB|ROOM FOR RENT|VOLUNTEERS WANTED|CHESS CLUB|CHOIR REHEARSAL|RIDE SHARE|PHOTO CLUB|VOLUNTEERS WANTED"}
+  - {label: 67, name: chair seminar 1, kind: model, p: [1.2, 8.262, 0.453], yaw: 1.570796, size: [0.433, 0.906], text: "", depth: 0.504, model: "Blend Swap CC-BY#chair3"}
+  - {label: 68, name: chair seminar 2, kind: model, p: [1.9, 8.291524, 0.453], yaw: 1.720796, size: [0.433, 0.906], text: "", depth: 0.504, model: "Blend Swap CC-BY#chair3"}
+  - {label: 69, name: plant seminar, kind: model, p: [2.8, 8.335, 0.29], yaw: 1.570796, size: [0.59, 0.58], text: "", depth: 0.65, model: "Scopia#maceta"}
+  - {label: 70, name: chair north 1, kind: model, p: [4.3, 9.738, 0.453], yaw: -1.570796, size: [0.433, 0.906], text: "", depth: 0.504, model: "Blend Swap CC-BY#chair3"}
+  - {label: 71, name: chair north 2, kind: model, p: [5, 9.717645, 0.453], yaw: -1.670796, size: [0.433, 0.906], text: "", depth: 0.504, model: "Blend Swap CC-BY#chair3"}
+  - {label: 72, name: bin north, kind: model, p: [10.4, 8.1265, 0.175], yaw: 1.570796, size: [0.233, 0.35], text: "", depth: 0.233, model: "Blend Swap CC-0#dustbin"}
+  - {label: 73, name: whiteboard robotics, kind: model, p: [12.7, 8.28554, 0.645], yaw: 1.570796, size: [1.2465, 1.29], text: "", depth: 0.55108, model: "Blend Swap CC-0#whiteBoard"}
+  - {label: 74, name: poster rocketry, kind: poster, p: [15, 8.005, 1.6], yaw: 1.570796, size: [0.6, 0.9], text: "ROCKETRY CLUB"}
+  - {label: 75, name: plant north, kind: model, p: [19.3, 8.335, 0.29], yaw: 1.570796, size: [0.59, 0.58], text: "", depth: 0.65, model: "Scopia#maceta"}
+  - {label: 76, name: bookcase reading room, kind: model, p: [20.4, 9.8165, 1.105], yaw: -1.570796, size: [0.898, 2.21], text: "", depth: 0.347, model: "Kator Legaz#full-bookcase"}
+  - {label: 77, name: bin outer, kind: model, p: [21, 0.8735, 0.175], yaw: -1.570796, size: [0.233, 0.35], text: "", depth: 0.233, model: "Blend Swap CC-0#dustbin"}
+  - {label: 78, name: bench elevators, kind: model, p: [11.7605, 1.8, 0.254], yaw: -3.141593, size: [1.701, 0.508], text: "", depth: 0.459, model: "Blend Swap CC-0#bench"}
+  - {label: 79, name: plant elevators, kind: model, p: [10.335, 7.6, 0.29], yaw: -0, size: [0.59, 0.58], text: "", depth: 0.65, model: "Scopia#maceta"}
+fixtures:
+  - {kind: lever_handle, p: [2.83, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [2.83, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: door_closer, p: [2.25, 0.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [5.83, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [5.83, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: kick_plate, p: [5.5, 1.01, 0.131], yaw: -1.570796, size: [0.8492, 0.254, 0.0012], corridor: outer}
+  - {kind: door_closer, p: [5.25, 0.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [8.83, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [8.83, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: vision_lite, p: [13.7365, 1.01, 1.47], yaw: -1.570796, size: [0.127, 0.76, 0.04], corridor: outer}
+  - {kind: lever_handle, p: [13.83, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [13.83, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: kick_plate, p: [13.5, 1.01, 0.131], yaw: -1.570796, size: [0.8492, 0.254, 0.0012], corridor: outer}
+  - {kind: door_closer, p: [13.25, 0.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: vision_lite, p: [16.7365, 1.01, 1.47], yaw: -1.570796, size: [0.127, 0.76, 0.04], corridor: outer}
+  - {kind: lever_handle, p: [16.83, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [16.83, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: door_closer, p: [16.25, 0.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [19.83, 0.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [19.83, 1.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: vision_lite, p: [4.2365, -1.01, 1.47], yaw: 1.570796, size: [0.127, 0.76, 0.04], corridor: outer}
+  - {kind: lever_handle, p: [4.33, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [4.33, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: door_closer, p: [3.75, -0.98, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [7.33, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [7.33, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: kick_plate, p: [7, -1.01, 0.131], yaw: 1.570796, size: [0.8492, 0.254, 0.0012], corridor: outer}
+  - {kind: lever_handle, p: [10.33, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [10.33, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [13.33, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [13.33, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: kick_plate, p: [13, -1.01, 0.131], yaw: 1.570796, size: [0.8492, 0.254, 0.0012], corridor: outer}
+  - {kind: door_closer, p: [12.75, -0.98, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: vision_lite, p: [16.2365, -1.01, 1.47], yaw: 1.570796, size: [0.127, 0.76, 0.04], corridor: outer}
+  - {kind: lever_handle, p: [16.33, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [16.33, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: door_closer, p: [15.75, -0.98, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [19.33, -0.98, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [19.33, -1.08, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: door_closer, p: [18.75, -0.98, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [21.02, 3.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [20.92, 3.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: door_closer, p: [21.02, 2.75, 1.98], yaw: -0, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [21.02, 6.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [20.92, 6.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: kick_plate, p: [20.99, 6, 0.131], yaw: -0, size: [0.8492, 0.254, 0.0012], corridor: outer}
+  - {kind: door_closer, p: [21.02, 5.75, 1.98], yaw: -0, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [22.98, 2.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [23.08, 2.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: kick_plate, p: [23.01, 2, 0.131], yaw: 3.141593, size: [0.8492, 0.254, 0.0012], corridor: outer}
+  - {kind: door_closer, p: [22.98, 1.75, 1.98], yaw: 3.141593, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [22.98, 5.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [23.08, 5.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: kick_plate, p: [23.01, 5, 0.131], yaw: 3.141593, size: [0.8492, 0.254, 0.0012], corridor: outer}
+  - {kind: door_closer, p: [22.98, 4.75, 1.98], yaw: 3.141593, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [22.98, 8.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: lever_handle, p: [23.08, 8.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: outer}
+  - {kind: door_closer, p: [22.98, 7.75, 1.98], yaw: 3.141593, size: [0.28, 0.07, 0.056], corridor: outer}
+  - {kind: lever_handle, p: [0.98, 3.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [1.08, 3.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: kick_plate, p: [1.01, 3, 0.131], yaw: 3.141593, size: [0.8492, 0.254, 0.0012], corridor: inner}
+  - {kind: lever_handle, p: [0.98, 6.83, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [1.08, 6.83, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: kick_plate, p: [1.01, 6.5, 0.131], yaw: 3.141593, size: [0.8492, 0.254, 0.0012], corridor: inner}
+  - {kind: door_closer, p: [0.98, 6.25, 1.98], yaw: 3.141593, size: [0.28, 0.07, 0.056], corridor: inner}
+  - {kind: lever_handle, p: [3.33, 9.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [3.33, 10.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: kick_plate, p: [3, 10.01, 0.131], yaw: -1.570796, size: [0.8492, 0.254, 0.0012], corridor: inner}
+  - {kind: door_closer, p: [2.75, 9.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: inner}
+  - {kind: lever_handle, p: [7.33, 9.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [7.33, 10.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: kick_plate, p: [7, 10.01, 0.131], yaw: -1.570796, size: [0.8492, 0.254, 0.0012], corridor: inner}
+  - {kind: door_closer, p: [6.75, 9.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: inner}
+  - {kind: lever_handle, p: [15.33, 9.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [15.33, 10.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: kick_plate, p: [15, 10.01, 0.131], yaw: -1.570796, size: [0.8492, 0.254, 0.0012], corridor: inner}
+  - {kind: vision_lite, p: [19.2365, 10.01, 1.47], yaw: -1.570796, size: [0.127, 0.76, 0.04], corridor: inner}
+  - {kind: lever_handle, p: [19.33, 9.98, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [19.33, 10.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: kick_plate, p: [19, 10.01, 0.131], yaw: -1.570796, size: [0.8492, 0.254, 0.0012], corridor: inner}
+  - {kind: door_closer, p: [18.75, 9.98, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: inner}
+  - {kind: lever_handle, p: [4.33, 8.02, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [4.33, 7.92, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: door_closer, p: [3.75, 8.02, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: inner}
+  - {kind: vision_lite, p: [7.7635, 7.99, 1.47], yaw: 1.570796, size: [0.127, 0.76, 0.04], corridor: inner}
+  - {kind: lever_handle, p: [7.67, 8.02, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [7.67, 7.92, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: door_closer, p: [8.25, 8.02, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: inner}
+  - {kind: vision_lite, p: [14.2365, 7.99, 1.47], yaw: 1.570796, size: [0.127, 0.76, 0.04], corridor: inner}
+  - {kind: lever_handle, p: [14.33, 8.02, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [14.33, 7.92, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: kick_plate, p: [14, 7.99, 0.131], yaw: 1.570796, size: [0.8492, 0.254, 0.0012], corridor: inner}
+  - {kind: lever_handle, p: [18.33, 8.02, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: lever_handle, p: [18.33, 7.92, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: inner}
+  - {kind: kick_plate, p: [18, 7.99, 0.131], yaw: 1.570796, size: [0.8492, 0.254, 0.0012], corridor: inner}
+  - {kind: door_closer, p: [17.75, 8.02, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: inner}
+  - {kind: corner_guard, p: [0.9999, 1, 0.7116001], yaw: -1.570796, size: [0.038, 1.22, 0.0015], corridor: outer}
+  - {kind: corner_guard, p: [10.0001, 1, 0.7116001], yaw: -1.570796, size: [0.038, 1.22, 0.0015], corridor: outer}
+  - {kind: corner_guard, p: [11.9999, 1, 0.7116001], yaw: -1.570796, size: [0.038, 1.22, 0.0015], corridor: outer}
+  - {kind: corner_guard, p: [21.0001, 1, 0.7116001], yaw: -1.570796, size: [0.038, 1.22, 0.0015], corridor: outer}
+  - {kind: corner_guard, p: [21, 0.9999, 0.7116001], yaw: -0, size: [0.038, 1.22, 0.0015], corridor: outer}
+  - {kind: corner_guard, p: [21, 8.0001, 0.7116001], yaw: -0, size: [0.038, 1.22, 0.0015], corridor: outer}
+  - {kind: corner_guard, p: [1, 0.9999, 0.7116001], yaw: 3.141593, size: [0.038, 1.22, 0.0015], corridor: inner}
+  - {kind: corner_guard, p: [1, 8.0001, 0.7116001], yaw: 3.141593, size: [0.038, 1.22, 0.0015], corridor: inner}
+  - {kind: corner_guard, p: [0.9999, 8, 0.7116001], yaw: 1.570796, size: [0.038, 1.22, 0.0015], corridor: inner}
+  - {kind: corner_guard, p: [10.0001, 8, 0.7116001], yaw: 1.570796, size: [0.038, 1.22, 0.0015], corridor: inner}
+  - {kind: corner_guard, p: [11.9999, 8, 0.7116001], yaw: 1.570796, size: [0.038, 1.22, 0.0015], corridor: inner}
+  - {kind: corner_guard, p: [21.0001, 8, 0.7116001], yaw: 1.570796, size: [0.038, 1.22, 0.0015], corridor: inner}
+  - {kind: corner_guard, p: [10, 0.9999, 0.7116001], yaw: -0, size: [0.038, 1.22, 0.0015], corridor: connector}
+  - {kind: corner_guard, p: [10, 8.0001, 0.7116001], yaw: -0, size: [0.038, 1.22, 0.0015], corridor: connector}
+  - {kind: corner_guard, p: [12, 0.9999, 0.7116001], yaw: 3.141593, size: [0.038, 1.22, 0.0015], corridor: connector}
+  - {kind: corner_guard, p: [12, 8.0001, 0.7116001], yaw: 3.141593, size: [0.038, 1.22, 0.0015], corridor: connector}
+  - {kind: troffer_2x4, p: [1.5512, 5.960464e-08, 2.795], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: outer}
+  - {kind: troffer_2x2, p: [4.5992, -0.3047999, 2.795], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: outer}
+  - {kind: troffer_2x4, p: [7.6472, 5.960464e-08, 2.795], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: outer}
+  - {kind: troffer_2x2, p: [10.6952, -0.3047999, 2.795], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: outer}
+  - {kind: troffer_2x4, p: [13.7432, 5.960464e-08, 2.795], yaw: 1.570796, size: [1.2192, 0.03, 0.6095991], corridor: outer}
+  - {kind: troffer_2x4, p: [16.7912, 5.960464e-08, 2.795], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: outer}
+  - {kind: troffer_2x2, p: [19.2296, 0.3048001, 2.795], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: outer}
+  - {kind: ceiling_access_panel, p: [0.9415996, -0.3047999, 2.795], yaw: 0, size: [0.6095999, 0.02, 0.6096], corridor: outer}
+  - {kind: sprinkler, p: [2.1608, 0.3048001, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: ceiling_access_panel, p: [2.7704, -0.3047999, 2.795], yaw: 0, size: [0.6095998, 0.02, 0.6096], corridor: outer}
+  - {kind: speaker, p: [2.7704, 0.3048001, 2.796], yaw: 0, size: [0.3, 0.008, 0.3], corridor: outer}
+  - {kind: supply_diffuser, p: [3.38, 0.3048001, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: outer}
+  - {kind: smoke_detector, p: [3.9896, 0.3048001, 2.7775], yaw: 0, size: [0.13, 0.045, 0.13], corridor: outer}
+  - {kind: sprinkler, p: [4.5992, 0.3048001, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: return_grille, p: [5.2088, -0.3047999, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: outer}
+  - {kind: sprinkler, p: [8.2568, 0.3048001, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: speaker, p: [10.6952, 0.3048001, 2.796], yaw: 0, size: [0.3, 0.008, 0.3], corridor: outer}
+  - {kind: supply_diffuser, p: [11.3048, 0.3048001, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: outer}
+  - {kind: smoke_detector, p: [11.9144, 0.3048001, 2.7775], yaw: 0, size: [0.13, 0.045, 0.13], corridor: outer}
+  - {kind: sprinkler, p: [12.524, 0.3048001, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: sprinkler, p: [14.3528, 0.3048001, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: return_grille, p: [17.4008, -0.3047999, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: outer}
+  - {kind: sprinkler, p: [17.4008, 0.3048001, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: smoke_detector, p: [18.0104, 0.3048001, 2.7775], yaw: 0, size: [0.13, 0.045, 0.13], corridor: outer}
+  - {kind: supply_diffuser, p: [18.62, 0.3048001, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: outer}
+  - {kind: speaker, p: [19.8392, 0.3048001, 2.796], yaw: 0, size: [0.3, 0.008, 0.3], corridor: outer}
+  - {kind: sprinkler, p: [20.4488, 0.3048001, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: troffer_2x2, p: [22.3048, 1.452, 2.795], yaw: 1.570796, size: [0.6096001, 0.03, 0.6096], corridor: outer}
+  - {kind: troffer_2x4, p: [22, 4.5, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: outer}
+  - {kind: troffer_2x4, p: [22, 7.547999, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: outer}
+  - {kind: sprinkler, p: [21.6952, 1.452, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: smoke_detector, p: [22.3048, 3.8904, 2.7775], yaw: 1.570796, size: [0.13, 0.045, 0.13], corridor: outer}
+  - {kind: speaker, p: [21.6952, 3.8904, 2.796], yaw: 1.570796, size: [0.3, 0.008, 0.3], corridor: outer}
+  - {kind: supply_diffuser, p: [22.3048, 5.1096, 2.795], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: outer}
+  - {kind: return_grille, p: [21.6952, 5.1096, 2.795], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: outer}
+  - {kind: sprinkler, p: [21.6952, 5.7192, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: sprinkler, p: [21.6952, 8.157599, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: outer}
+  - {kind: troffer_2x4, p: [-5.960464e-08, 1.452, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: inner}
+  - {kind: troffer_2x4, p: [-5.960464e-08, 4.5, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: inner}
+  - {kind: troffer_2x2, p: [-0.3048001, 7.547999, 2.795], yaw: 1.570796, size: [0.6096001, 0.03, 0.6096], corridor: inner}
+  - {kind: sprinkler, p: [0.3047999, 2.0616, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: smoke_detector, p: [0.3047999, 3.8904, 2.7775], yaw: 1.570796, size: [0.13, 0.045, 0.13], corridor: inner}
+  - {kind: speaker, p: [-0.3048001, 3.8904, 2.796], yaw: 1.570796, size: [0.3, 0.008, 0.3], corridor: inner}
+  - {kind: supply_diffuser, p: [0.3047999, 5.1096, 2.795], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: inner}
+  - {kind: return_grille, p: [-0.3048001, 5.1096, 2.795], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: inner}
+  - {kind: sprinkler, p: [0.3047999, 5.7192, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: sprinkler, p: [0.3047999, 7.547999, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: troffer_2x2, p: [1.5512, 9.3048, 2.795], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: inner}
+  - {kind: troffer_2x2, p: [4.5992, 8.6952, 2.795], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: inner}
+  - {kind: troffer_2x4, p: [7.6472, 9, 2.795], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: inner}
+  - {kind: troffer_2x4, p: [10.6952, 9, 2.795], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: inner}
+  - {kind: troffer_2x4, p: [13.7432, 9, 2.795], yaw: 1.570796, size: [1.2192, 0.03, 0.6095991], corridor: inner}
+  - {kind: troffer_2x4, p: [16.7912, 9, 2.795], yaw: 1.570796, size: [1.2192, 0.03, 0.6096001], corridor: inner}
+  - {kind: troffer_2x2, p: [19.2296, 9.3048, 2.795], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: inner}
+  - {kind: sprinkler, p: [2.1608, 9.3048, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: supply_diffuser, p: [3.38, 8.6952, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: inner}
+  - {kind: speaker, p: [3.38, 9.3048, 2.796], yaw: 0, size: [0.3, 0.008, 0.3], corridor: inner}
+  - {kind: smoke_detector, p: [3.9896, 8.6952, 2.7775], yaw: 0, size: [0.13, 0.045, 0.13], corridor: inner}
+  - {kind: sprinkler, p: [4.5992, 9.3048, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: return_grille, p: [5.2088, 9.3048, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: inner}
+  - {kind: sprinkler, p: [8.2568, 9.3048, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: supply_diffuser, p: [11.3048, 8.6952, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: inner}
+  - {kind: speaker, p: [11.3048, 9.3048, 2.796], yaw: 0, size: [0.3, 0.008, 0.3], corridor: inner}
+  - {kind: smoke_detector, p: [11.9144, 8.6952, 2.7775], yaw: 0, size: [0.13, 0.045, 0.13], corridor: inner}
+  - {kind: sprinkler, p: [11.9144, 9.3048, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: sprinkler, p: [14.3528, 9.3048, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: return_grille, p: [17.4008, 9.3048, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: inner}
+  - {kind: sprinkler, p: [18.0104, 9.3048, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: supply_diffuser, p: [18.62, 8.6952, 2.795], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: inner}
+  - {kind: speaker, p: [18.62, 9.3048, 2.796], yaw: 0, size: [0.3, 0.008, 0.3], corridor: inner}
+  - {kind: smoke_detector, p: [19.2296, 8.6952, 2.7775], yaw: 0, size: [0.13, 0.045, 0.13], corridor: inner}
+  - {kind: sprinkler, p: [20.4488, 9.3048, 2.774], yaw: 0, size: [0.072, 0.053, 0.072], corridor: inner}
+  - {kind: troffer_2x4, p: [11, 1.452, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: connector}
+  - {kind: troffer_2x4, p: [11, 4.5, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: connector}
+  - {kind: troffer_2x4, p: [11, 7.547999, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: connector}
+  - {kind: sprinkler, p: [11.3048, 2.0616, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: connector}
+  - {kind: sprinkler, p: [11.3048, 3.2808, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: connector}
+  - {kind: smoke_detector, p: [11.3048, 3.8904, 2.7775], yaw: 1.570796, size: [0.13, 0.045, 0.13], corridor: connector}
+  - {kind: return_grille, p: [11.3048, 5.1096, 2.795], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: connector}
+  - {kind: supply_diffuser, p: [10.6952, 5.1096, 2.795], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: connector}
+  - {kind: speaker, p: [11.3048, 5.7192, 2.796], yaw: 1.570796, size: [0.3, 0.008, 0.3], corridor: connector}
+  - {kind: sprinkler, p: [11.3048, 6.938399, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: connector}
+  - {kind: card_reader, p: [3.1, 0.99, 1.07], yaw: -1.570796, size: [0.05, 0.08, 0.02], corridor: outer}
+  - {kind: card_reader, p: [6.1, 0.99, 1.07], yaw: -1.570796, size: [0.05, 0.08, 0.02], corridor: outer}
+  - {kind: light_switch, p: [14.195, 0.997, 1.16], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: light_switch, p: [17.195, 0.997, 1.16], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: light_switch, p: [20.195, 0.997, 1.16], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: light_switch, p: [7.695001, -0.997, 1.16], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: card_reader, p: [13.6, -0.99, 1.07], yaw: 1.570796, size: [0.05, 0.08, 0.02], corridor: outer}
+  - {kind: card_reader, p: [0.99, 7.1, 1.07], yaw: 3.141593, size: [0.05, 0.08, 0.02], corridor: inner}
+  - {kind: light_switch, p: [0.997, 7.195001, 1.16], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: card_reader, p: [3.6, 9.99, 1.07], yaw: -1.570796, size: [0.05, 0.08, 0.02], corridor: inner}
+  - {kind: card_reader, p: [7.6, 9.99, 1.07], yaw: -1.570796, size: [0.05, 0.08, 0.02], corridor: inner}
+  - {kind: card_reader, p: [15.6, 9.99, 1.07], yaw: -1.570796, size: [0.05, 0.08, 0.02], corridor: inner}
+  - {kind: light_switch, p: [15.695, 9.997, 1.16], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: light_switch, p: [4.695, 8.003, 1.16], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: card_reader, p: [7.4, 8.01, 1.07], yaw: 1.570796, size: [0.05, 0.08, 0.02], corridor: inner}
+  - {kind: pull_station, p: [22.9775, 8.649999, 1.17], yaw: 3.141593, size: [0.1, 0.13, 0.045], corridor: outer}
+  - {kind: strobe, p: [4.62, -0.975, 2.2], yaw: 1.570796, size: [0.13, 0.13, 0.05], corridor: outer}
+  - {kind: strobe, p: [21.025, 4.43, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: outer}
+  - {kind: thermostat, p: [7.816728, -0.985, 1.2], yaw: 1.570796, size: [0.09, 0.12, 0.03], corridor: outer}
+  - {kind: thermostat, p: [22.985, 0.810648, 1.2], yaw: 3.141593, size: [0.09, 0.12, 0.03], corridor: outer}
+  - {kind: electrical_panel, p: [15.17705, -0.994, 1.525], yaw: 1.570796, size: [0.51, 0.91, 0.012], corridor: outer}
+  - {kind: wall_access_panel, p: [6.252575, -0.996, 2.1], yaw: 1.570796, size: [0.305, 0.305, 0.008], corridor: outer}
+  - {kind: wall_access_panel, p: [20.7888, 0.996, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: outer}
+  - {kind: pull_station, p: [0.9775, 2.4, 1.17], yaw: 3.141593, size: [0.1, 0.13, 0.045], corridor: inner}
+  - {kind: pull_station, p: [22, 9.9775, 1.17], yaw: -1.570796, size: [0.1, 0.13, 0.045], corridor: inner}
+  - {kind: strobe, p: [-0.975, 4.57, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: inner}
+  - {kind: strobe, p: [17.38, 8.025, 2.2], yaw: 1.570796, size: [0.13, 0.13, 0.05], corridor: inner}
+  - {kind: thermostat, p: [-0.985, 8.588083, 1.2], yaw: -0, size: [0.09, 0.12, 0.03], corridor: inner}
+  - {kind: thermostat, p: [15.37775, 8.015, 1.2], yaw: 1.570796, size: [0.09, 0.12, 0.03], corridor: inner}
+  - {kind: electrical_panel, p: [6.624889, 8.006, 1.525], yaw: 1.570796, size: [0.51, 0.91, 0.012], corridor: inner}
+  - {kind: wall_access_panel, p: [0.996, 5.761148, 2.1], yaw: 3.141593, size: [0.305, 0.305, 0.008], corridor: inner}
+  - {kind: wall_access_panel, p: [15.77142, 9.996, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: inner}
+  - {kind: strobe, p: [10.025, 4.5, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: connector}
+  - {kind: thermostat, p: [11.985, 5.348753, 1.2], yaw: 3.141593, size: [0.09, 0.12, 0.03], corridor: connector}
+  - {kind: wall_access_panel, p: [11.996, 5.86438, 2.1], yaw: 3.141593, size: [0.305, 0.305, 0.008], corridor: connector}
+  - {kind: outlet, p: [1.49495, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [4, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [7, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [9.505051, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [12.49495, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [15, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [18, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [20.50505, 0.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [0.1225001, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [2.3675, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [5.5, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [8.5, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [11.5, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [14.5, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [17.5, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [21.255, -0.997, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [21.003, 1.74495, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [21.003, 4.5, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [21.003, 7.25505, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [22.997, 0.245, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [22.997, 3.5, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [22.997, 6.5, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [22.997, 9.255, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: outer}
+  - {kind: outlet, p: [-0.997, 0.375, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [-0.997, 3.125, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [-0.997, 5.925, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [-0.997, 8.625, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [0.997, 1.74495, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [0.997, 4.75, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [0.997, 7.505051, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [0.745, 9.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [5.3, 9.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [9.255, 9.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [12.745, 9.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [17, 9.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [21.255, 9.997, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [2.24495, 8.003, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [6, 8.003, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [9.255051, 8.003, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [16, 8.003, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [19.75505, 8.003, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: inner}
+  - {kind: outlet, p: [10.003, 2.74995, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: connector}
+  - {kind: outlet, p: [10.003, 6.25005, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: connector}
+  - {kind: outlet, p: [11.997, 2.74995, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: connector}
+  - {kind: outlet, p: [11.997, 6.25005, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: connector}
 places:
   - {id: 0, x: 0, y: 0, yaw: 0, corridor: outer}
   - {id: 1, x: 1, y: 0, yaw: 0, corridor: outer}

@@ -1,8 +1,16 @@
 # boyd_floor1 — modelled on the first floor of UGA's Boyd Graduate Studies Research
-# Center (thesis Figs. 4.3 and 5.4): a strongly textured inner hallway (Institute for
-# Artificial Intelligence: painted walls, posters, logos, bulletin boards, name plates)
-# and a visually repetitive outer hallway (cinder block, identical doors that differ
-# only in their numbers), joined into two loops by a short connector. ≈71 m of corridor.
+# Center (thesis Figs. 4.3 and 5.4, §5.2.6): a strongly textured inner hallway (Institute
+# for Artificial Intelligence: painted walls, posters, logos, flyer-covered bulletin boards,
+# name plates, chairs, a bench, plants, a bookcase) and a visually repetitive outer hallway
+# (cinder block, identical doors that differ only in their numbers, almost nothing else),
+# joined into two loops by a short connector at the elevators. ≈71 m of corridor.
+# Issue 12 rebuilt it from the plan issues 2-11 used (kept as boyd_floor1_plain, same
+# layout, doors and props): every corridor is dressed like a real institutional building
+# (`dressing:`, sim/world/dressing.h: block-by-block cinder and tile variation, wear, a drop
+# ceiling with its services, wall fixtures, door hardware), the boards carry flyers, and
+# real furniture (sweethome3d-furniture) and photo posters (scikit-image) are added after
+# the old props, so the old props keep their textures. Content follows what such hallways
+# contain, never a score.
 # Frame W: metres, x east, y north, z up; floor at z = 0.
 # Build: splintr-sim build-world assets/hallways/boyd_floor1/plan.yaml -o assets/hallways/boyd_floor1/
 name: boyd_floor1
@@ -52,14 +60,14 @@ doors:
 props:
   # Inner hallway, west leg.
   - {kind: poster, corridor: inner, side: left, at: 2.0, name: "poster AI seminar", title: "AI SEMINAR", text: "Friday 3:30 pm|Room 120"}
-  - {kind: bulletin_board, corridor: inner, side: left, at: 5.0, name: "bulletin board west"}
+  - {kind: bulletin_board, corridor: inner, side: left, at: 5.0, name: "bulletin board west", flyers: 20}
   - {kind: water_fountain, corridor: inner, side: left, at: 7.6, name: "water fountain inner"}
   - {kind: emergency_light, corridor: inner, side: right, at: 4.8, name: "emergency light inner west"}
   - {kind: exit_sign, corridor: inner, side: right, at: 1.6, name: "exit sign inner south", z: 2.4}
   # Inner hallway, north leg (at 9..31 -> x = at - 9).
   - {kind: poster, corridor: inner, side: left, at: 14.0, name: "poster robotics", title: "ROBOTICS", text: "Autonomous robots|in the real world"}
   - {kind: logo, corridor: inner, side: left, at: 18.2, name: "IAI logo", title: "IAI"}
-  - {kind: bulletin_board, corridor: inner, side: left, at: 20.0, name: "bulletin board north"}
+  - {kind: bulletin_board, corridor: inner, side: left, at: 20.0, name: "bulletin board north", flyers: 24}
   - {kind: poster, corridor: inner, side: left, at: 22.0, name: "poster logic programming", title: "PROLOG", text: "Logic programming|workshop"}
   - {kind: poster, corridor: inner, side: left, at: 26.0, name: "poster genetic algorithms", title: "GENETIC ALGORITHMS", text: "Evolutionary|computation"}
   - {kind: exit_sign, corridor: inner, side: left, at: 30.4, name: "exit sign inner east", z: 2.4}
@@ -77,3 +85,34 @@ props:
   - {kind: elevator_door, corridor: connector, side: left, at: 5.5, name: "elevator B"}
   - {kind: sign, corridor: connector, side: right, at: 4.5, name: "elevator sign", title: "ELEVATORS", width: 0.6, height: 0.15, z: 2.0, color: [0.15, 0.2, 0.45]}
   - {kind: fire_extinguisher, corridor: connector, side: right, at: 6.5, name: "fire extinguisher connector"}
+  # Issue 12: furniture, photo posters and another flyer board (after the old props, so
+  # their textures, drawn from the seed and their place in this list, stay the same).
+  # Inner hallway: a departmental hallway's furniture and notices.
+  - {kind: model, corridor: inner, side: left, at: 5.0, name: "bench west", catalog: BlendSwap-CC-0, model: "Blend Swap CC-0#bench"}
+  - {kind: model, corridor: inner, side: left, at: 6.3, name: "bin west", catalog: BlendSwap-CC-0, model: Dustbin}
+  - {kind: poster, corridor: inner, side: left, at: 3.4, name: "poster space lecture", title: "SPACE LECTURE",
+     photo: astronaut, text_source: fortunes, font: liberation_sans}
+  - {kind: poster, corridor: inner, side: right, at: 8.0, name: "poster coffee hour", title: "COFFEE HOUR",
+     photo: coffee, text: "Fridays 3:30 pm|Room 120|All welcome", font: p052}
+  - {kind: poster, corridor: inner, side: left, at: 10.4, name: "poster astronomy", title: "ASTRONOMY NIGHT",
+     photo: hubble_deep_field, text_source: literature, font: nimbus_sans}
+  - {kind: bulletin_board, corridor: inner, side: right, at: 10.6, name: "bulletin board seminar", flyers: 16, z: 1.6}
+  - {kind: model, corridor: inner, side: right, at: 10.2, name: "chair seminar 1", catalog: BlendSwap-CC-BY, model: "Blend Swap CC-BY#chair3"}
+  - {kind: model, corridor: inner, side: right, at: 10.9, name: "chair seminar 2", catalog: BlendSwap-CC-BY, model: "Blend Swap CC-BY#chair3", yaw: 0.15}
+  - {kind: model, corridor: inner, side: right, at: 11.8, name: "plant seminar", catalog: Scopia, model: Plant}
+  - {kind: model, corridor: inner, side: left, at: 13.3, name: "chair north 1", catalog: BlendSwap-CC-BY, model: "Blend Swap CC-BY#chair3"}
+  - {kind: model, corridor: inner, side: left, at: 14.0, name: "chair north 2", catalog: BlendSwap-CC-BY, model: "Blend Swap CC-BY#chair3", yaw: -0.1}
+  - {kind: model, corridor: inner, side: right, at: 19.4, name: "bin north", catalog: BlendSwap-CC-0, model: Dustbin}
+  - {kind: model, corridor: inner, side: right, at: 21.7, name: "whiteboard robotics", catalog: BlendSwap-CC-0, model: White board}
+  - {kind: poster, corridor: inner, side: right, at: 24.0, name: "poster rocketry", title: "ROCKETRY CLUB",
+     photo: rocket, text_source: fortunes, font: urw_gothic}
+  - {kind: model, corridor: inner, side: right, at: 28.3, name: "plant north", catalog: Scopia, model: Plant}
+  - {kind: model, corridor: inner, side: left, at: 29.4, name: "bookcase reading room", catalog: KatorLegaz, model: Full bookcase}
+  # Outer hallway: one bin by the corner; nothing else is added.
+  - {kind: model, corridor: outer, side: left, at: 21.0, name: "bin outer", catalog: BlendSwap-CC-0, model: Dustbin}
+  # Connector: a bench and a plant by the elevators.
+  - {kind: model, corridor: connector, side: right, at: 1.8, name: "bench elevators", catalog: BlendSwap-CC-0, model: "Blend Swap CC-0#bench"}
+  - {kind: model, corridor: connector, side: left, at: 7.6, name: "plant elevators", catalog: Scopia, model: Plant}
+
+# Dress every corridor with the defaults of sim/world/dressing.h (codes and standards cited there).
+dressing: {}

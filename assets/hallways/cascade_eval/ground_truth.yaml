@@ -1,20 +1,20 @@
 name: cascade_eval
 ambient: 0.35
 lights:
-  - {p: [1.25, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
-  - {p: [3.75, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
-  - {p: [6.25, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
-  - {p: [8.75, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
-  - {p: [11.25, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
-  - {p: [13.75, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
-  - {p: [16.25, 0, 2.9], color: [1, 1, 1], intensity: 0.55}
-  - {p: [9, 1.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [9, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [9, 7.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [9, 10.5, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [7.5, 11, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [4.5, 11, 2.7], color: [1, 1, 1], intensity: 0.55}
-  - {p: [1.5, 11, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [1.6848, 2.980232e-08, 2.9], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596], yaw: 0, panel_z: 3.015}
+  - {p: [3.8184, 2.980232e-08, 2.9], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 3.015}
+  - {p: [6.5616, 2.980232e-08, 2.9], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596], yaw: 0, panel_z: 3.015}
+  - {p: [8.6952, 2.980232e-08, 2.9], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 3.015}
+  - {p: [11.4384, 2.980232e-08, 2.9], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596], yaw: 0, panel_z: 3.015}
+  - {p: [13.8768, 2.980232e-08, 2.9], color: [1, 1, 1], intensity: 0.55, size: [1.169199, 0.5596], yaw: 0, panel_z: 3.015}
+  - {p: [16.0104, 2.980232e-08, 2.9], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 0, panel_z: 3.015}
+  - {p: [8.6952, 2.1472, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 1.570796, panel_z: 2.815}
+  - {p: [9, 4.5856, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [9, 7.633599, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [9, 10.6816, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 3.141593, panel_z: 2.815}
+  - {p: [7.4384, 11, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 4.712389, panel_z: 2.815}
+  - {p: [4.3904, 11, 2.7], color: [1, 1, 1], intensity: 0.55, size: [1.1692, 0.5596001], yaw: 4.712389, panel_z: 2.815}
+  - {p: [1.342401, 10.6952, 2.7], color: [1, 1, 1], intensity: 0.38, size: [0.5596001, 0.5596], yaw: 3.141593, panel_z: 2.815}
 doors:
   - {id: door 301, room_number: 301, hinge: [1.55, -1.3, 0], open_sign: -1, state: closed}
   - {id: door 303, room_number: 303, hinge: [5.55, -1.3, 0], open_sign: -1, state: closed}
@@ -60,13 +60,159 @@ props:
   - {label: 29, name: emergency light main west, kind: emergency_light, p: [4, -1.25, 2.4], yaw: 1.570796, size: [0.32, 0.12], text: ""}
   - {label: 30, name: emergency light wing, kind: emergency_light, p: [8.05, 6.5, 2.4], yaw: -0, size: [0.32, 0.12], text: ""}
   - {label: 31, name: emergency light annex, kind: emergency_light, p: [6.5, 12.05, 2.4], yaw: -1.570796, size: [0.32, 0.12], text: ""}
-  - {label: 32, name: bulletin board main, kind: bulletin_board, p: [10.5, -1.28, 1.5], yaw: 1.570796, size: [1.2, 0.9], text: ""}
-  - {label: 33, name: bulletin board annex, kind: bulletin_board, p: [5.5, 9.92, 1.4], yaw: 1.570796, size: [1.2, 0.9], text: ""}
+  - {label: 32, name: bulletin board main, kind: bulletin_board, p: [10.5, -1.28, 1.5], yaw: 1.570796, size: [1.2, 0.9], text: "BOOK SWAP|ROCKETRY CLUB|TUTORING|BAKE SALE|VOLUNTEERS WANTED|SEMINAR|LOST CAT|COIN COLLECTORS|VOLUNTEERS WANTED|FOR SALE"}
+  - {label: 33, name: bulletin board annex, kind: bulletin_board, p: [5.5, 9.92, 1.4], yaw: 1.570796, size: [1.2, 0.9], text: "VOLUNTEERS WANTED|ASTRONOMY NIGHT|SPACE LECTURE|SEMINAR|COFFEE HOUR|LOST CAT|OPEN HOUSE|RIDE SHARE|ASTRONOMY NIGHT"}
   - {label: 34, name: department sign, kind: sign, p: [13, 1.295, 2.2], yaw: -1.570796, size: [1.3, 0.16], text: "DEPARTMENT OF COMPUTER SCIENCE"}
   - {label: 35, name: wing sign, kind: sign, p: [9.995, 3, 2.2], yaw: 3.141593, size: [0.6, 0.15], text: "ROOMS 330-339"}
   - {label: 36, name: fire extinguisher main, kind: fire_extinguisher, p: [11, 1.2, 1.2], yaw: -1.570796, size: [0.16, 0.6], text: ""}
   - {label: 37, name: fire extinguisher annex, kind: fire_extinguisher, p: [7.5, 12, 1.2], yaw: -1.570796, size: [0.16, 0.6], text: ""}
   - {label: 38, name: water fountain wing, kind: water_fountain, p: [8.18, 4.7, 0.75], yaw: -0, size: [0.45, 0.3], text: ""}
+  - {label: 39, name: poster photo club, kind: poster, p: [5.599999, -1.295, 1.6], yaw: 1.570796, size: [0.6, 0.9], text: "PHOTO CLUB"}
+  - {label: 40, name: poster cat adoption, kind: poster, p: [9.995, 7.4, 1.6], yaw: 3.141593, size: [0.6, 0.9], text: "ADOPT A CAT"}
+  - {label: 41, name: bench main, kind: model, p: [10.5, -1.0605, 0.254], yaw: 1.570796, size: [1.701, 0.508], text: "", depth: 0.459, model: "Blend Swap CC-0#bench"}
+  - {label: 42, name: bin main, kind: model, p: [9.6, 1.1735, 0.175], yaw: -1.570796, size: [0.233, 0.35], text: "", depth: 0.233, model: "Blend Swap CC-0#dustbin"}
+  - {label: 43, name: bookcase annex, kind: model, p: [3.800001, 11.9165, 1.105], yaw: -1.570796, size: [0.898, 2.21], text: "", depth: 0.347, model: "Kator Legaz#full-bookcase"}
+  - {label: 44, name: plant wing, kind: model, p: [9.665, 1, 0.29], yaw: -3.141593, size: [0.59, 0.58], text: "", depth: 0.65, model: "Scopia#maceta"}
+  - {label: 45, name: chair annex, kind: model, p: [8, 10.162, 0.453], yaw: 1.570796, size: [0.433, 0.906], text: "", depth: 0.504, model: "Blend Swap CC-BY#chair3"}
+fixtures:
+  - {kind: lever_handle, p: [2.33, -1.28, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: lever_handle, p: [2.33, -1.38, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: door_closer, p: [1.75, -1.28, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: main}
+  - {kind: lever_handle, p: [6.33, -1.28, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: lever_handle, p: [6.33, -1.38, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: kick_plate, p: [6, -1.31, 0.131], yaw: 1.570796, size: [0.8492, 0.254, 0.0012], corridor: main}
+  - {kind: door_closer, p: [5.75, -1.28, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: main}
+  - {kind: lever_handle, p: [13.33, -1.28, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: lever_handle, p: [13.33, -1.38, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: vision_lite, p: [16.7365, -1.31, 1.47], yaw: 1.570796, size: [0.127, 0.76, 0.04], corridor: main}
+  - {kind: lever_handle, p: [16.83, -1.28, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: lever_handle, p: [16.83, -1.38, 1], yaw: 1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: kick_plate, p: [16.5, -1.31, 0.131], yaw: 1.570796, size: [0.8492, 0.254, 0.0012], corridor: main}
+  - {kind: door_closer, p: [16.25, -1.28, 1.98], yaw: 1.570796, size: [0.28, 0.07, 0.056], corridor: main}
+  - {kind: vision_lite, p: [4.7365, 1.31, 1.47], yaw: -1.570796, size: [0.127, 0.76, 0.04], corridor: main}
+  - {kind: lever_handle, p: [4.83, 1.28, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: lever_handle, p: [4.83, 1.38, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: door_closer, p: [4.25, 1.28, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: main}
+  - {kind: lever_handle, p: [15.83, 1.28, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: lever_handle, p: [15.83, 1.38, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: main}
+  - {kind: vision_lite, p: [7.99, 3.2365, 1.47], yaw: -0, size: [0.127, 0.76, 0.04], corridor: wing}
+  - {kind: lever_handle, p: [8.02, 3.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: lever_handle, p: [7.92, 3.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: door_closer, p: [8.02, 2.75, 1.98], yaw: -0, size: [0.28, 0.07, 0.056], corridor: wing}
+  - {kind: lever_handle, p: [8.02, 6.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: lever_handle, p: [7.92, 6.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: kick_plate, p: [7.99, 6, 0.131], yaw: -0, size: [0.8492, 0.254, 0.0012], corridor: wing}
+  - {kind: lever_handle, p: [8.02, 9.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: lever_handle, p: [7.92, 9.33, 1], yaw: -0, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: lever_handle, p: [9.98, 5.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: lever_handle, p: [10.08, 5.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: kick_plate, p: [10.01, 5, 0.131], yaw: 3.141593, size: [0.8492, 0.254, 0.0012], corridor: wing}
+  - {kind: door_closer, p: [9.98, 4.75, 1.98], yaw: 3.141593, size: [0.28, 0.07, 0.056], corridor: wing}
+  - {kind: vision_lite, p: [10.01, 9.2365, 1.47], yaw: 3.141593, size: [0.127, 0.76, 0.04], corridor: wing}
+  - {kind: lever_handle, p: [9.98, 9.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: lever_handle, p: [10.08, 9.33, 1], yaw: 3.141593, size: [0.13, 0.06, 0.06], corridor: wing}
+  - {kind: door_closer, p: [9.98, 8.75, 1.98], yaw: 3.141593, size: [0.28, 0.07, 0.056], corridor: wing}
+  - {kind: lever_handle, p: [4.67, 12.08, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: annex}
+  - {kind: lever_handle, p: [4.67, 12.18, 1], yaw: -1.570796, size: [0.13, 0.06, 0.06], corridor: annex}
+  - {kind: door_closer, p: [5.25, 12.08, 1.98], yaw: -1.570796, size: [0.28, 0.07, 0.056], corridor: annex}
+  - {kind: corner_guard, p: [8.0001, 1.3, 0.7116001], yaw: -1.570796, size: [0.038, 1.22, 0.0015], corridor: main}
+  - {kind: corner_guard, p: [9.9999, 1.3, 0.7116001], yaw: -1.570796, size: [0.038, 1.22, 0.0015], corridor: main}
+  - {kind: corner_guard, p: [8, 1.2999, 0.7116001], yaw: -0, size: [0.038, 1.22, 0.0015], corridor: wing}
+  - {kind: corner_guard, p: [8, 9.9001, 0.7116001], yaw: -0, size: [0.038, 1.22, 0.0015], corridor: wing}
+  - {kind: corner_guard, p: [10, 1.2999, 0.7116001], yaw: 3.141593, size: [0.038, 1.22, 0.0015], corridor: wing}
+  - {kind: corner_guard, p: [10, 9.9001, 0.7116001], yaw: 3.141593, size: [0.038, 1.22, 0.0015], corridor: wing}
+  - {kind: corner_guard, p: [9.9999, 9.9, 0.7116001], yaw: 1.570796, size: [0.038, 1.22, 0.0015], corridor: annex}
+  - {kind: corner_guard, p: [8.0001, 9.9, 0.7116001], yaw: 1.570796, size: [0.038, 1.22, 0.0015], corridor: annex}
+  - {kind: troffer_2x4, p: [1.6848, 2.980232e-08, 2.995], yaw: 0, size: [1.2192, 0.03, 0.6096], corridor: main}
+  - {kind: troffer_2x2, p: [3.8184, 2.980232e-08, 2.995], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: main}
+  - {kind: troffer_2x4, p: [6.5616, 2.980232e-08, 2.995], yaw: 0, size: [1.2192, 0.03, 0.6096], corridor: main}
+  - {kind: troffer_2x2, p: [8.6952, 2.980232e-08, 2.995], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: main}
+  - {kind: troffer_2x4, p: [11.4384, 2.980232e-08, 2.995], yaw: 0, size: [1.2192, 0.03, 0.6096], corridor: main}
+  - {kind: troffer_2x4, p: [13.8768, 2.980232e-08, 2.995], yaw: 0, size: [1.219199, 0.03, 0.6096], corridor: main}
+  - {kind: troffer_2x2, p: [16.0104, 2.980232e-08, 2.995], yaw: 0, size: [0.6096001, 0.03, 0.6096], corridor: main}
+  - {kind: ceiling_access_panel, p: [0.1608002, 2.980232e-08, 2.995], yaw: 0, size: [0.6095999, 0.02, 0.6096], corridor: main}
+  - {kind: ceiling_access_panel, p: [0.7704, 2.980232e-08, 2.995], yaw: 0, size: [0.6095999, 0.02, 0.6096], corridor: main}
+  - {kind: sprinkler, p: [1.9896, 0.6096, 2.974], yaw: 0, size: [0.072, 0.053, 0.072], corridor: main}
+  - {kind: supply_diffuser, p: [4.428, 2.980232e-08, 2.995], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: main}
+  - {kind: smoke_detector, p: [5.037601, 2.980232e-08, 2.9775], yaw: 0, size: [0.13, 0.045, 0.13], corridor: main}
+  - {kind: speaker, p: [5.647201, 2.980232e-08, 2.996], yaw: 0, size: [0.3, 0.008, 0.3], corridor: main}
+  - {kind: sprinkler, p: [5.647201, 0.6096, 2.974], yaw: 0, size: [0.072, 0.053, 0.072], corridor: main}
+  - {kind: return_grille, p: [9.3048, 2.980232e-08, 2.995], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: main}
+  - {kind: sprinkler, p: [9.3048, 0.6096, 2.974], yaw: 0, size: [0.072, 0.053, 0.072], corridor: main}
+  - {kind: speaker, p: [12.3528, 2.980232e-08, 2.996], yaw: 0, size: [0.3, 0.008, 0.3], corridor: main}
+  - {kind: sprinkler, p: [12.3528, 0.6096, 2.974], yaw: 0, size: [0.072, 0.053, 0.072], corridor: main}
+  - {kind: supply_diffuser, p: [12.9624, 2.980232e-08, 2.995], yaw: 0, size: [0.6096001, 0.02, 0.6096], corridor: main}
+  - {kind: smoke_detector, p: [14.7912, 2.980232e-08, 2.9775], yaw: 0, size: [0.13, 0.045, 0.13], corridor: main}
+  - {kind: sprinkler, p: [16.0104, 0.6096, 2.974], yaw: 0, size: [0.072, 0.053, 0.072], corridor: main}
+  - {kind: troffer_2x2, p: [8.6952, 2.1472, 2.795], yaw: 1.570796, size: [0.6096001, 0.03, 0.6096], corridor: wing}
+  - {kind: troffer_2x4, p: [9, 4.5856, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: wing}
+  - {kind: troffer_2x4, p: [9, 7.633599, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: wing}
+  - {kind: troffer_2x4, p: [9, 10.6816, 2.795], yaw: 3.141593, size: [1.2192, 0.03, 0.6096001], corridor: wing}
+  - {kind: supply_diffuser, p: [9.3048, 2.7568, 2.795], yaw: 1.570796, size: [0.6095998, 0.02, 0.6096], corridor: wing}
+  - {kind: sprinkler, p: [8.6952, 2.7568, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: wing}
+  - {kind: smoke_detector, p: [9.3048, 3.3664, 2.7775], yaw: 1.570796, size: [0.13, 0.045, 0.13], corridor: wing}
+  - {kind: sprinkler, p: [8.6952, 3.976, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: wing}
+  - {kind: return_grille, p: [8.6952, 5.8048, 2.795], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: wing}
+  - {kind: speaker, p: [8.6952, 6.4144, 2.796], yaw: 1.570796, size: [0.3, 0.008, 0.3], corridor: wing}
+  - {kind: sprinkler, p: [8.6952, 7.023999, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: wing}
+  - {kind: supply_diffuser, p: [9.3048, 8.243199, 2.795], yaw: 1.570796, size: [0.6096001, 0.02, 0.6096], corridor: wing}
+  - {kind: smoke_detector, p: [9.3048, 8.852799, 2.7775], yaw: 1.570796, size: [0.13, 0.045, 0.13], corridor: wing}
+  - {kind: sprinkler, p: [8.6952, 9.462399, 2.774], yaw: 1.570796, size: [0.072, 0.053, 0.072], corridor: wing}
+  - {kind: troffer_2x4, p: [7.4384, 11, 2.795], yaw: 4.712389, size: [1.2192, 0.03, 0.6096001], corridor: annex}
+  - {kind: troffer_2x4, p: [4.3904, 11, 2.795], yaw: 4.712389, size: [1.2192, 0.03, 0.6096001], corridor: annex}
+  - {kind: troffer_2x2, p: [1.342401, 10.6952, 2.795], yaw: 3.141593, size: [0.6096001, 0.03, 0.6096], corridor: annex}
+  - {kind: sprinkler, p: [6.8288, 11.3048, 2.774], yaw: 3.141593, size: [0.072, 0.053, 0.072], corridor: annex}
+  - {kind: smoke_detector, p: [5.609601, 11.3048, 2.7775], yaw: 3.141593, size: [0.13, 0.045, 0.13], corridor: annex}
+  - {kind: speaker, p: [5.609601, 10.6952, 2.796], yaw: 3.141593, size: [0.3, 0.008, 0.3], corridor: annex}
+  - {kind: supply_diffuser, p: [5, 11.3048, 2.795], yaw: 3.141593, size: [0.6096001, 0.02, 0.6096], corridor: annex}
+  - {kind: return_grille, p: [5, 10.6952, 2.795], yaw: 3.141593, size: [0.6096001, 0.02, 0.6096], corridor: annex}
+  - {kind: sprinkler, p: [3.7808, 11.3048, 2.774], yaw: 3.141593, size: [0.072, 0.053, 0.072], corridor: annex}
+  - {kind: sprinkler, p: [2.561601, 11.3048, 2.774], yaw: 3.141593, size: [0.072, 0.053, 0.072], corridor: annex}
+  - {kind: card_reader, p: [2.6, -1.29, 1.07], yaw: 1.570796, size: [0.05, 0.08, 0.02], corridor: main}
+  - {kind: card_reader, p: [6.6, -1.29, 1.07], yaw: 1.570796, size: [0.05, 0.08, 0.02], corridor: main}
+  - {kind: light_switch, p: [17.195, -1.297, 1.16], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: light_switch, p: [5.195, 1.297, 1.16], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: light_switch, p: [16.195, 1.297, 1.16], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: light_switch, p: [8.003, 6.695, 1.16], yaw: -0, size: [0.07, 0.114, 0.006], corridor: wing}
+  - {kind: card_reader, p: [9.99, 5.6, 1.07], yaw: 3.141593, size: [0.05, 0.08, 0.02], corridor: wing}
+  - {kind: pull_station, p: [-0.3, -1.2775, 1.17], yaw: 1.570796, size: [0.1, 0.13, 0.045], corridor: main}
+  - {kind: pull_station, p: [18.3, -1.2775, 1.17], yaw: 1.570796, size: [0.1, 0.13, 0.045], corridor: main}
+  - {kind: strobe, p: [4.57, -1.275, 2.2], yaw: 1.570796, size: [0.13, 0.13, 0.05], corridor: main}
+  - {kind: strobe, p: [13.78, 1.275, 2.2], yaw: -1.570796, size: [0.13, 0.13, 0.05], corridor: main}
+  - {kind: thermostat, p: [8.560647, -1.285, 1.2], yaw: 1.570796, size: [0.09, 0.12, 0.03], corridor: main}
+  - {kind: electrical_panel, p: [8.977052, -1.294, 1.525], yaw: 1.570796, size: [0.51, 0.91, 0.012], corridor: main}
+  - {kind: wall_access_panel, p: [8.002575, -1.296, 2.1], yaw: 1.570796, size: [0.305, 0.305, 0.008], corridor: main}
+  - {kind: pull_station, p: [9.9775, 9.8, 1.17], yaw: 3.141593, size: [0.1, 0.13, 0.045], corridor: wing}
+  - {kind: strobe, p: [8.025, 4.57, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: wing}
+  - {kind: strobe, p: [9.975, 6.43, 2.2], yaw: 3.141593, size: [0.13, 0.13, 0.05], corridor: wing}
+  - {kind: thermostat, p: [8.015, 6.838083, 1.2], yaw: -0, size: [0.09, 0.12, 0.03], corridor: wing}
+  - {kind: wall_access_panel, p: [9.996, 7.905508, 2.1], yaw: 3.141593, size: [0.305, 0.305, 0.008], corridor: wing}
+  - {kind: pull_station, p: [0.8999996, 12.0775, 1.17], yaw: -1.570796, size: [0.1, 0.13, 0.045], corridor: annex}
+  - {kind: strobe, p: [4.35, 12.075, 2.2], yaw: -1.570796, size: [0.13, 0.13, 0.05], corridor: annex}
+  - {kind: wall_access_panel, p: [3.135621, 12.096, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: annex}
+  - {kind: outlet, p: [0.02250016, 1.297, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [2.6675, 1.297, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [6.50505, 1.297, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [11.24742, 1.297, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [13.74247, 1.297, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [17.655, 1.297, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [0.09500003, -1.297, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [4, -1.297, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [8.005, -1.297, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [14.75, -1.297, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [18.155, -1.297, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: main}
+  - {kind: outlet, p: [8.003, 1.89495, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: wing}
+  - {kind: outlet, p: [8.003, 4.5, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: wing}
+  - {kind: outlet, p: [8.003, 7.5, 0.46], yaw: -0, size: [0.07, 0.114, 0.006], corridor: wing}
+  - {kind: outlet, p: [9.997, 2.89495, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: wing}
+  - {kind: outlet, p: [9.997, 7, 0.46], yaw: 3.141593, size: [0.07, 0.114, 0.006], corridor: wing}
+  - {kind: outlet, p: [6.650084, 9.903, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: annex}
+  - {kind: outlet, p: [3.95005, 9.903, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: annex}
+  - {kind: outlet, p: [1.250017, 9.903, 0.46], yaw: 1.570796, size: [0.07, 0.114, 0.006], corridor: annex}
+  - {kind: outlet, p: [8.9525, 12.097, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: annex}
+  - {kind: outlet, p: [6.6575, 12.097, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: annex}
+  - {kind: outlet, p: [3.242501, 12.097, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: annex}
+  - {kind: outlet, p: [1.047501, 12.097, 0.46], yaw: -1.570796, size: [0.07, 0.114, 0.006], corridor: annex}
 places:
   - {id: 0, x: 0, y: 0, yaw: 0, corridor: main}
   - {id: 1, x: 1, y: 0, yaw: 0, corridor: main}

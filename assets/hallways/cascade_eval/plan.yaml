@@ -6,7 +6,9 @@
 # objects as boyd_floor1's: a logo's texture is drawn from the plan seed, its name and its
 # place among the posters and logos, so the seed, the names and those places are kept),
 # four exit signs and four emergency lights, plus distractors (another logo, posters, signs,
-# bulletin boards, fire extinguishers, a water fountain, doors with plates).
+# bulletin boards, fire extinguishers, a water fountain, doors with plates). Since issue 12 it
+# is built the way boyd_floor1 is: dressed (sim/world/dressing.h), flyer boards, furniture and
+# photo posters.
 # Frame W: metres, x east, y north, z up; floor at z = 0.
 # Build: splintr-sim build-world assets/hallways/cascade_eval/plan.yaml -o assets/hallways/cascade_eval/
 name: cascade_eval
@@ -65,10 +67,23 @@ props:
   - {kind: emergency_light, corridor: wing, side: left, at: 6.5, name: "emergency light wing"}
   - {kind: emergency_light, corridor: annex, side: right, at: 2.5, name: "emergency light annex"}
   # Distractors.
-  - {kind: bulletin_board, corridor: main, side: right, at: 10.5, name: "bulletin board main"}
-  - {kind: bulletin_board, corridor: annex, side: left, at: 3.5, name: "bulletin board annex", z: 1.4}
+  - {kind: bulletin_board, corridor: main, side: right, at: 10.5, name: "bulletin board main", flyers: 18}
+  - {kind: bulletin_board, corridor: annex, side: left, at: 3.5, name: "bulletin board annex", z: 1.4, flyers: 12}
   - {kind: sign, corridor: main, side: left, at: 13.0, name: "department sign", title: "DEPARTMENT OF COMPUTER SCIENCE", width: 1.3, height: 0.16, z: 2.2, color: [0.35, 0.1, 0.1]}
   - {kind: sign, corridor: wing, side: right, at: 3.0, name: "wing sign", title: "ROOMS 330-339", width: 0.6, height: 0.15, z: 2.2, color: [0.15, 0.2, 0.45]}
   - {kind: fire_extinguisher, corridor: main, side: left, at: 11.0, name: "fire extinguisher main"}
   - {kind: fire_extinguisher, corridor: annex, side: right, at: 1.5, name: "fire extinguisher annex"}
   - {kind: water_fountain, corridor: wing, side: left, at: 4.7, name: "water fountain wing"}
+  # Issue 12: built the way boyd_floor1 is (dressed, flyers, furniture, photo posters), after
+  # the props above so their textures stay the same.
+  - {kind: poster, corridor: main, side: right, at: 5.6, name: "poster photo club", title: "PHOTO CLUB",
+     photo: camera, text_source: fortunes, font: dejavu_serif}
+  - {kind: poster, corridor: wing, side: right, at: 7.4, name: "poster cat adoption", title: "ADOPT A CAT",
+     photo: chelsea, text_source: riddles, font: free_sans}
+  - {kind: model, corridor: main, side: right, at: 10.5, name: "bench main", catalog: BlendSwap-CC-0, model: "Blend Swap CC-0#bench"}
+  - {kind: model, corridor: main, side: left, at: 9.6, name: "bin main", catalog: BlendSwap-CC-0, model: Dustbin}
+  - {kind: model, corridor: annex, side: right, at: 5.2, name: "bookcase annex", catalog: KatorLegaz, model: Full bookcase}
+  - {kind: model, corridor: wing, side: right, at: 1.0, name: "plant wing", catalog: Scopia, model: Plant}
+  - {kind: model, corridor: annex, side: left, at: 1.0, name: "chair annex", catalog: BlendSwap-CC-BY, model: "Blend Swap CC-BY#chair3"}
+
+dressing: {}

@@ -187,7 +187,7 @@ TEST_CASE("malformed glTF and missing worlds give clear errors", "[world][io]") 
 }
 
 TEST_CASE("shipped worlds load by name and match their plans", "[world][io]") {
-  for (const std::string name : {"boyd_floor1", "aliasing_corridor", "elevator_lobbies", "furniture_demo", "dressing_demo"}) {
+  for (const std::string name : {"boyd_floor1", "boyd_floor1_plain", "aliasing_corridor", "elevator_lobbies", "furniture_demo", "dressing_demo"}) {
     INFO(name);
     const fs::path dir = fs::path(SPLINTR_SOURCE_DIR) / "assets" / "hallways" / name;
     const sim::World loaded = sim::LoadWorld(name);
@@ -209,7 +209,7 @@ TEST_CASE("shipped worlds load by name and match their plans", "[world][io]") {
 }
 
 TEST_CASE("plan: the shipped plans rebuild their shipped worlds byte for byte", "[world][io]") {
-  for (const std::string name : {"boyd_floor1", "aliasing_corridor", "elevator_lobbies", "cascade_eval", "furniture_demo", "dressing_demo"}) {
+  for (const std::string name : {"boyd_floor1", "boyd_floor1_plain", "aliasing_corridor", "elevator_lobbies", "cascade_eval", "furniture_demo", "dressing_demo"}) {
     INFO(name);
     const fs::path shipped = fs::path(SPLINTR_SOURCE_DIR) / "assets" / "hallways" / name;
     const fs::path out = fs::temp_directory_path() / ("splintr_rebuild_" + name + "_" + std::to_string(::getpid()));

@@ -1,0 +1,266 @@
+name: boyd_floor1_plain
+ambient: 0.35
+lights:
+  - {p: [1.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [4.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [7.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [10.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [13.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [16.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [19.5, 0, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [22, 1.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [22, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [22, 7.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [0, 1.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [0, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [0, 7.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [1.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [4.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [7.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [10.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [13.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [16.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [19.5, 9, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [11, 1.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [11, 4.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+  - {p: [11, 7.5, 2.7], color: [1, 1, 1], intensity: 0.55}
+doors:
+  - {id: door 1101, room_number: 1101, hinge: [2.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 1103, room_number: 1103, hinge: [5.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 1105, room_number: 1105, hinge: [8.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 1107, room_number: 1107, hinge: [13.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 1109, room_number: 1109, hinge: [16.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 1111, room_number: 1111, hinge: [19.05, 1, 0], open_sign: 1, state: closed}
+  - {id: door 1100, room_number: 1100, hinge: [3.55, -1, 0], open_sign: -1, state: closed}
+  - {id: door 1102, room_number: 1102, hinge: [6.55, -1, 0], open_sign: -1, state: closed}
+  - {id: door 1104, room_number: 1104, hinge: [9.55, -1, 0], open_sign: -1, state: closed}
+  - {id: door 1106, room_number: 1106, hinge: [12.55, -1, 0], open_sign: -1, state: closed}
+  - {id: door 1108, room_number: 1108, hinge: [15.55, -1, 0], open_sign: -1, state: closed}
+  - {id: door 1110, room_number: 1110, hinge: [18.55, -1, 0], open_sign: -1, state: closed}
+  - {id: door 1113, room_number: 1113, hinge: [21, 2.55, 0], open_sign: 1, state: closed}
+  - {id: door 1115, room_number: 1115, hinge: [21, 5.55, 0], open_sign: 1, state: closed}
+  - {id: door 1112, room_number: 1112, hinge: [23, 1.55, 0], open_sign: -1, state: closed}
+  - {id: door 1114, room_number: 1114, hinge: [23, 4.55, 0], open_sign: -1, state: closed}
+  - {id: door 1116, room_number: 1116, hinge: [23, 7.55, 0], open_sign: -1, state: closed}
+  - {id: door 111, room_number: 111, hinge: [1, 2.55, 0], open_sign: -1, state: closed}
+  - {id: door 113, room_number: 113, hinge: [1, 6.05, 0], open_sign: -1, state: ajar}
+  - {id: door 121, room_number: 121, hinge: [2.55, 10, 0], open_sign: 1, state: closed}
+  - {id: door 123, room_number: 123, hinge: [6.55, 10, 0], open_sign: 1, state: open}
+  - {id: door 127, room_number: 127, hinge: [14.55, 10, 0], open_sign: 1, state: closed}
+  - {id: door 129, room_number: 129, hinge: [18.55, 10, 0], open_sign: 1, state: closed}
+  - {id: door 120, room_number: 120, hinge: [3.55, 8, 0], open_sign: -1, state: closed}
+  - {id: door 122, room_number: 122, hinge: [8.45, 8, 0], open_sign: 1, state: closed}
+  - {id: door 126, room_number: 126, hinge: [13.55, 8, 0], open_sign: -1, state: closed}
+  - {id: door 128, room_number: 128, hinge: [17.55, 8, 0], open_sign: -1, state: ajar}
+props:
+  - {label: 1, name: room plate 1101, kind: room_plate, p: [3.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "1101"}
+  - {label: 2, name: room plate 1103, kind: room_plate, p: [6.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "1103"}
+  - {label: 3, name: room plate 1105, kind: room_plate, p: [9.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "1105"}
+  - {label: 4, name: room plate 1107, kind: room_plate, p: [14.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "1107"}
+  - {label: 5, name: room plate 1109, kind: room_plate, p: [17.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "1109"}
+  - {label: 6, name: room plate 1111, kind: room_plate, p: [20.16, 0.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "1111"}
+  - {label: 7, name: room plate 1100, kind: room_plate, p: [4.66, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "1100"}
+  - {label: 8, name: room plate 1102, kind: room_plate, p: [7.66, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "1102"}
+  - {label: 9, name: room plate 1104, kind: room_plate, p: [10.66, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "1104"}
+  - {label: 10, name: room plate 1106, kind: room_plate, p: [13.66, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "1106"}
+  - {label: 11, name: room plate 1108, kind: room_plate, p: [16.66, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "1108"}
+  - {label: 12, name: room plate 1110, kind: room_plate, p: [19.66, -0.994, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "1110"}
+  - {label: 13, name: room plate 1113, kind: room_plate, p: [21.006, 3.66, 1.6], yaw: -0, size: [0.15, 0.12], text: "1113"}
+  - {label: 14, name: room plate 1115, kind: room_plate, p: [21.006, 6.66, 1.6], yaw: -0, size: [0.15, 0.12], text: "1115"}
+  - {label: 15, name: room plate 1112, kind: room_plate, p: [22.994, 2.66, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "1112"}
+  - {label: 16, name: room plate 1114, kind: room_plate, p: [22.994, 5.66, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "1114"}
+  - {label: 17, name: room plate 1116, kind: room_plate, p: [22.994, 8.66, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "1116"}
+  - {label: 18, name: room plate 111, kind: room_plate, p: [0.994, 3.66, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "111"}
+  - {label: 19, name: name plate 111, kind: name_plate, p: [0.994, 3.66, 1.46], yaw: 3.141593, size: [0.25, 0.06], text: "Dr. W. D. Potter"}
+  - {label: 20, name: room plate 113, kind: room_plate, p: [0.994, 7.16, 1.6], yaw: 3.141593, size: [0.15, 0.12], text: "113"}
+  - {label: 21, name: name plate 113, kind: name_plate, p: [0.994, 7.16, 1.46], yaw: 3.141593, size: [0.25, 0.06], text: "AI Lab"}
+  - {label: 22, name: room plate 121, kind: room_plate, p: [3.66, 9.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "121"}
+  - {label: 23, name: name plate 121, kind: name_plate, p: [3.66, 9.994, 1.46], yaw: -1.570796, size: [0.25, 0.06], text: "Dr. S. Thompson"}
+  - {label: 24, name: room plate 123, kind: room_plate, p: [7.66, 9.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "123"}
+  - {label: 25, name: name plate 123, kind: name_plate, p: [7.66, 9.994, 1.46], yaw: -1.570796, size: [0.25, 0.06], text: "Graduate Office"}
+  - {label: 26, name: room plate 127, kind: room_plate, p: [15.66, 9.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "127"}
+  - {label: 27, name: name plate 127, kind: name_plate, p: [15.66, 9.994, 1.46], yaw: -1.570796, size: [0.25, 0.06], text: "Robotics Lab"}
+  - {label: 28, name: room plate 129, kind: room_plate, p: [19.66, 9.994, 1.6], yaw: -1.570796, size: [0.15, 0.12], text: "129"}
+  - {label: 29, name: name plate 129, kind: name_plate, p: [19.66, 9.994, 1.46], yaw: -1.570796, size: [0.25, 0.06], text: "Dr. K. Rasheed"}
+  - {label: 30, name: room plate 120, kind: room_plate, p: [4.66, 8.006, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "120"}
+  - {label: 31, name: name plate 120, kind: name_plate, p: [4.66, 8.006, 1.46], yaw: 1.570796, size: [0.25, 0.06], text: "Seminar Room"}
+  - {label: 32, name: room plate 122, kind: room_plate, p: [7.34, 8.006, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "122"}
+  - {label: 33, name: name plate 122, kind: name_plate, p: [7.34, 8.006, 1.46], yaw: 1.570796, size: [0.25, 0.06], text: "Dr. M. Covington"}
+  - {label: 34, name: room plate 126, kind: room_plate, p: [14.66, 8.006, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "126"}
+  - {label: 35, name: name plate 126, kind: name_plate, p: [14.66, 8.006, 1.46], yaw: 1.570796, size: [0.25, 0.06], text: "Dr. F. Maier"}
+  - {label: 36, name: room plate 128, kind: room_plate, p: [18.66, 8.006, 1.6], yaw: 1.570796, size: [0.15, 0.12], text: "128"}
+  - {label: 37, name: name plate 128, kind: name_plate, p: [18.66, 8.006, 1.46], yaw: 1.570796, size: [0.25, 0.06], text: "Reading Room"}
+  - {label: 38, name: poster AI seminar, kind: poster, p: [-0.995, 2, 1.6], yaw: -0, size: [0.6, 0.9], text: "AI SEMINAR"}
+  - {label: 39, name: bulletin board west, kind: bulletin_board, p: [-0.98, 5, 1.5], yaw: -0, size: [1.2, 0.9], text: ""}
+  - {label: 40, name: water fountain inner, kind: water_fountain, p: [-0.82, 7.6, 0.75], yaw: -0, size: [0.45, 0.3], text: ""}
+  - {label: 41, name: emergency light inner west, kind: emergency_light, p: [0.95, 4.8, 2.4], yaw: 3.141593, size: [0.32, 0.12], text: ""}
+  - {label: 42, name: exit sign inner south, kind: exit_sign, p: [0.97, 1.6, 2.4], yaw: 3.141593, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 43, name: poster robotics, kind: poster, p: [5, 9.995, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "ROBOTICS"}
+  - {label: 44, name: IAI logo, kind: logo, p: [9.200001, 9.995, 1.8], yaw: -1.570796, size: [0.5, 0.5], text: "IAI"}
+  - {label: 45, name: bulletin board north, kind: bulletin_board, p: [11, 9.98, 1.5], yaw: -1.570796, size: [1.2, 0.9], text: ""}
+  - {label: 46, name: poster logic programming, kind: poster, p: [13, 9.995, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "PROLOG"}
+  - {label: 47, name: poster genetic algorithms, kind: poster, p: [17, 9.995, 1.6], yaw: -1.570796, size: [0.6, 0.9], text: "GENETIC ALGORITHMS"}
+  - {label: 48, name: exit sign inner east, kind: exit_sign, p: [21.4, 9.97, 2.4], yaw: -1.570796, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 49, name: poster vision, kind: poster, p: [6, 8.005, 1.6], yaw: 1.570796, size: [0.6, 0.9], text: "COMPUTER VISION"}
+  - {label: 50, name: fire extinguisher inner, kind: fire_extinguisher, p: [9.6, 8.1, 1.2], yaw: 1.570796, size: [0.16, 0.6], text: ""}
+  - {label: 51, name: IAI sign, kind: sign, p: [16, 8.005, 2.15], yaw: 1.570796, size: [1.4, 0.16], text: "INSTITUTE FOR ARTIFICIAL INTELLIGENCE"}
+  - {label: 52, name: emergency light inner north, kind: emergency_light, p: [20.5, 8.05, 2.4], yaw: 1.570796, size: [0.32, 0.12], text: ""}
+  - {label: 53, name: UGA CS logo, kind: logo, p: [11.5, 8.005, 1.8], yaw: 1.570796, size: [0.4, 0.4], text: "UGA CS"}
+  - {label: 54, name: fire extinguisher outer, kind: fire_extinguisher, p: [11.5, -0.9, 1.2], yaw: 1.570796, size: [0.16, 0.6], text: ""}
+  - {label: 55, name: emergency light outer, kind: emergency_light, p: [17.9, 0.95, 2.4], yaw: -1.570796, size: [0.32, 0.12], text: ""}
+  - {label: 56, name: exit sign outer east, kind: exit_sign, p: [22.97, 7.799999, 2.4], yaw: 3.141593, size: [0.32, 0.2], text: "EXIT"}
+  - {label: 57, name: elevator A, kind: elevator_door, p: [10.01, 3.5, 1.05], yaw: -0, size: [1.1, 2.1], text: ""}
+  - {label: 58, name: elevator B, kind: elevator_door, p: [10.01, 5.5, 1.05], yaw: -0, size: [1.1, 2.1], text: ""}
+  - {label: 59, name: elevator sign, kind: sign, p: [11.995, 4.5, 2], yaw: 3.141593, size: [0.6, 0.15], text: "ELEVATORS"}
+  - {label: 60, name: fire extinguisher connector, kind: fire_extinguisher, p: [11.9, 6.5, 1.2], yaw: 3.141593, size: [0.16, 0.6], text: ""}
+places:
+  - {id: 0, x: 0, y: 0, yaw: 0, corridor: outer}
+  - {id: 1, x: 1, y: 0, yaw: 0, corridor: outer}
+  - {id: 2, x: 2, y: 0, yaw: 0, corridor: outer}
+  - {id: 3, x: 3, y: 0, yaw: 0, corridor: outer}
+  - {id: 4, x: 4, y: 0, yaw: 0, corridor: outer}
+  - {id: 5, x: 5, y: 0, yaw: 0, corridor: outer}
+  - {id: 6, x: 6, y: 0, yaw: 0, corridor: outer}
+  - {id: 7, x: 7, y: 0, yaw: 0, corridor: outer}
+  - {id: 8, x: 8, y: 0, yaw: 0, corridor: outer}
+  - {id: 9, x: 9, y: 0, yaw: 0, corridor: outer}
+  - {id: 10, x: 10, y: 0, yaw: 0, corridor: outer}
+  - {id: 11, x: 11, y: 0, yaw: 0, corridor: outer}
+  - {id: 12, x: 12, y: 0, yaw: 0, corridor: outer}
+  - {id: 13, x: 13, y: 0, yaw: 0, corridor: outer}
+  - {id: 14, x: 14, y: 0, yaw: 0, corridor: outer}
+  - {id: 15, x: 15, y: 0, yaw: 0, corridor: outer}
+  - {id: 16, x: 16, y: 0, yaw: 0, corridor: outer}
+  - {id: 17, x: 17, y: 0, yaw: 0, corridor: outer}
+  - {id: 18, x: 18, y: 0, yaw: 0, corridor: outer}
+  - {id: 19, x: 19, y: 0, yaw: 0, corridor: outer}
+  - {id: 20, x: 20, y: 0, yaw: 0, corridor: outer}
+  - {id: 21, x: 21, y: 0, yaw: 0, corridor: outer}
+  - {id: 22, x: 22, y: 0, yaw: 0, corridor: outer}
+  - {id: 23, x: 22, y: 1, yaw: 1.570796, corridor: outer}
+  - {id: 24, x: 22, y: 2, yaw: 1.570796, corridor: outer}
+  - {id: 25, x: 22, y: 3, yaw: 1.570796, corridor: outer}
+  - {id: 26, x: 22, y: 4, yaw: 1.570796, corridor: outer}
+  - {id: 27, x: 22, y: 5, yaw: 1.570796, corridor: outer}
+  - {id: 28, x: 22, y: 6, yaw: 1.570796, corridor: outer}
+  - {id: 29, x: 22, y: 7, yaw: 1.570796, corridor: outer}
+  - {id: 30, x: 22, y: 8, yaw: 1.570796, corridor: outer}
+  - {id: 31, x: 22, y: 9, yaw: 1.570796, corridor: outer}
+  - {id: 32, x: 0, y: 1, yaw: 1.570796, corridor: inner}
+  - {id: 33, x: 0, y: 2, yaw: 1.570796, corridor: inner}
+  - {id: 34, x: 0, y: 3, yaw: 1.570796, corridor: inner}
+  - {id: 35, x: 0, y: 4, yaw: 1.570796, corridor: inner}
+  - {id: 36, x: 0, y: 5, yaw: 1.570796, corridor: inner}
+  - {id: 37, x: 0, y: 6, yaw: 1.570796, corridor: inner}
+  - {id: 38, x: 0, y: 7, yaw: 1.570796, corridor: inner}
+  - {id: 39, x: 0, y: 8, yaw: 1.570796, corridor: inner}
+  - {id: 40, x: 0, y: 9, yaw: 1.570796, corridor: inner}
+  - {id: 41, x: 1, y: 9, yaw: 0, corridor: inner}
+  - {id: 42, x: 2, y: 9, yaw: 0, corridor: inner}
+  - {id: 43, x: 3, y: 9, yaw: 0, corridor: inner}
+  - {id: 44, x: 4, y: 9, yaw: 0, corridor: inner}
+  - {id: 45, x: 5, y: 9, yaw: 0, corridor: inner}
+  - {id: 46, x: 6, y: 9, yaw: 0, corridor: inner}
+  - {id: 47, x: 7, y: 9, yaw: 0, corridor: inner}
+  - {id: 48, x: 8, y: 9, yaw: 0, corridor: inner}
+  - {id: 49, x: 9, y: 9, yaw: 0, corridor: inner}
+  - {id: 50, x: 10, y: 9, yaw: 0, corridor: inner}
+  - {id: 51, x: 11, y: 9, yaw: 0, corridor: inner}
+  - {id: 52, x: 12, y: 9, yaw: 0, corridor: inner}
+  - {id: 53, x: 13, y: 9, yaw: 0, corridor: inner}
+  - {id: 54, x: 14, y: 9, yaw: 0, corridor: inner}
+  - {id: 55, x: 15, y: 9, yaw: 0, corridor: inner}
+  - {id: 56, x: 16, y: 9, yaw: 0, corridor: inner}
+  - {id: 57, x: 17, y: 9, yaw: 0, corridor: inner}
+  - {id: 58, x: 18, y: 9, yaw: 0, corridor: inner}
+  - {id: 59, x: 19, y: 9, yaw: 0, corridor: inner}
+  - {id: 60, x: 20, y: 9, yaw: 0, corridor: inner}
+  - {id: 61, x: 21, y: 9, yaw: 0, corridor: inner}
+  - {id: 62, x: 11, y: 1, yaw: 1.570796, corridor: connector}
+  - {id: 63, x: 11, y: 2, yaw: 1.570796, corridor: connector}
+  - {id: 64, x: 11, y: 3, yaw: 1.570796, corridor: connector}
+  - {id: 65, x: 11, y: 4, yaw: 1.570796, corridor: connector}
+  - {id: 66, x: 11, y: 5, yaw: 1.570796, corridor: connector}
+  - {id: 67, x: 11, y: 6, yaw: 1.570796, corridor: connector}
+  - {id: 68, x: 11, y: 7, yaw: 1.570796, corridor: connector}
+  - {id: 69, x: 11, y: 8, yaw: 1.570796, corridor: connector}
+edges:
+  - [0, 1]
+  - [0, 32]
+  - [1, 2]
+  - [1, 32]
+  - [2, 3]
+  - [3, 4]
+  - [4, 5]
+  - [5, 6]
+  - [6, 7]
+  - [7, 8]
+  - [8, 9]
+  - [9, 10]
+  - [10, 11]
+  - [10, 62]
+  - [11, 12]
+  - [11, 62]
+  - [12, 13]
+  - [12, 62]
+  - [13, 14]
+  - [14, 15]
+  - [15, 16]
+  - [16, 17]
+  - [17, 18]
+  - [18, 19]
+  - [19, 20]
+  - [20, 21]
+  - [21, 22]
+  - [21, 23]
+  - [22, 23]
+  - [23, 24]
+  - [24, 25]
+  - [25, 26]
+  - [26, 27]
+  - [27, 28]
+  - [28, 29]
+  - [29, 30]
+  - [30, 31]
+  - [30, 61]
+  - [31, 61]
+  - [32, 33]
+  - [33, 34]
+  - [34, 35]
+  - [35, 36]
+  - [36, 37]
+  - [37, 38]
+  - [38, 39]
+  - [39, 40]
+  - [39, 41]
+  - [40, 41]
+  - [41, 42]
+  - [42, 43]
+  - [43, 44]
+  - [44, 45]
+  - [45, 46]
+  - [46, 47]
+  - [47, 48]
+  - [48, 49]
+  - [49, 50]
+  - [50, 51]
+  - [50, 69]
+  - [51, 52]
+  - [51, 69]
+  - [52, 53]
+  - [52, 69]
+  - [53, 54]
+  - [54, 55]
+  - [55, 56]
+  - [56, 57]
+  - [57, 58]
+  - [58, 59]
+  - [59, 60]
+  - [60, 61]
+  - [62, 63]
+  - [63, 64]
+  - [64, 65]
+  - [65, 66]
+  - [66, 67]
+  - [67, 68]
+  - [68, 69]
