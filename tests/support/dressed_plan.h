@@ -2,7 +2,7 @@
 // corridors, `block` along +x from (0, 0) to (10, 0) in cinder block and `paint` along +y from
 // (10, 0) to (10, 8) in painted drywall with handrails on both walls; doors on both, exit
 // signs near the two open ends. The door hardware and switch fractions are 1 and the
-// thermostat, panel and access-door spacings short, so every fixture kind appears a known
+// thermostat, panel, access-door and cabinet spacings short, so every fixture kind appears a known
 // number of times.
 #pragma once
 
@@ -33,7 +33,7 @@ props:
   - {kind: fire_extinguisher, corridor: block, side: right, at: 7.5}
 dressing:
   fixtures: {switch_fraction: 1, card_reader_fraction: 1, thermostat_spacing: 5, panel_spacing: 8,
-             access_panel_spacing: 6}
+             access_panel_spacing: 6, cabinet_spacing: 9}
   doors: {kick_plate_fraction: 1, vision_fraction: 1, closer_fraction: 1}
 )" + extra_dressing;
 }

@@ -133,7 +133,8 @@ fixtures:
   - {kind: strobe, p: [11.43, 0.975, 2.2], yaw: -1.570796, size: [0.13, 0.13, 0.05], corridor: block_hall}
   - {kind: thermostat, p: [8.195977, 0.985, 1.2], yaw: -1.570796, size: [0.09, 0.12, 0.03], corridor: block_hall}
   - {kind: electrical_panel, p: [8.539442, -0.994, 1.525], yaw: 1.570796, size: [0.51, 0.91, 0.012], corridor: block_hall}
-  - {kind: wall_access_panel, p: [6.493307, -0.996, 2.1], yaw: 1.570796, size: [0.305, 0.305, 0.008], corridor: block_hall}
+  - {kind: wall_cabinet, p: [6.493307, -0.95, 1.19], yaw: 1.570796, size: [0.41, 0.56, 0.1], corridor: block_hall}
+  - {kind: wall_access_panel, p: [7.969597, 0.996, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: block_hall}
   - {kind: pull_station, p: [15.0225, 12, 1.17], yaw: -0, size: [0.1, 0.13, 0.045], corridor: paint_hall}
   - {kind: strobe, p: [15.025, 4.57, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: paint_hall}
   - {kind: strobe, p: [16.975, 7.43, 2.2], yaw: 3.141593, size: [0.13, 0.13, 0.05], corridor: paint_hall}

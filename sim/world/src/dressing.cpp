@@ -520,6 +520,8 @@ void Dresser::PlaceWallFixtures() {
   const int strobe_face = mat("strobe", [] { return StrobeTexture(64, 64); }, {0.72f, 0.08f, 0.08f});
   const int thermo_face = mat("thermostat", [] { return ThermostatTexture(40, 56); }, {0.88f, 0.86f, 0.8f});
   const int panel_face = mat("electrical_panel", [] { return PanelDoorTexture(96, 168); }, {0.66f, 0.66f, 0.65f});
+  const int cabinet_face = mat("wall_cabinet", [] { return CabinetTexture(80, 110); }, {0.92f, 0.93f, 0.93f});
+  const int cabinet_body = mat("fixture_white", nullptr, {0.9f, 0.91f, 0.91f});
 
   // Beside doors: light switch and card reader on the latch side.
   for (const DoorSite& ds : doors_) {
@@ -605,6 +607,8 @@ void Dresser::PlaceWallFixtures() {
             thermo_face, plate_body, 1.5f);
     for (float s : Spaced(len, static_cast<float>(d.fixtures.panel_spacing), false))
       place("electrical_panel", s + r.U(-2, 2), r.Below(2), {0.51f, 0.91f, 0.012f}, 1.98f - 0.455f, panel_face, grey_body, 2.5f);
+    for (float s : Spaced(len, static_cast<float>(d.fixtures.cabinet_spacing), false))
+      place("wall_cabinet", s + r.U(-2, 2), r.Below(2), {0.41f, 0.56f, 0.10f}, 1.19f, cabinet_face, cabinet_body, 3.0f);
     for (float s : Spaced(len, static_cast<float>(d.fixtures.access_panel_spacing), false)) {
       const int side = r.Below(2);
       int seg = 0;

@@ -59,6 +59,7 @@ cv::Mat PullStationTexture(int w, int h);
 cv::Mat StrobeTexture(int w, int h);
 cv::Mat ThermostatTexture(int w, int h);
 cv::Mat PanelDoorTexture(int w, int h);
+cv::Mat CabinetTexture(int w, int h);
 cv::Mat WallPlateTexture(bool outlet, int w, int h);
 cv::Mat CardReaderTexture(int w, int h);
 cv::Mat BrushedSteelTexture(uint64_t seed, int w, int h);

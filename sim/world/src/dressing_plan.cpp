@@ -92,6 +92,7 @@ void PlanDressing::Fixtures::Visit(common::OptionsVisitor& v) {
   v.Field("thermostat_height", &thermostat_height, "m, centre, [0.38, 1.22] (ADA 308.2)");
   v.Field("panel_spacing", &panel_spacing, "m, [1, 500]; flush electrical panelboards");
   v.Field("access_panel_spacing", &access_panel_spacing, "m, [1, 500]; 12 x 12 in wall access doors");
+  v.Field("cabinet_spacing", &cabinet_spacing, "m, [1, 500]; AED / first-aid wall cabinets");
   common::VisitEnum(v, "handrails", &handrails, HandrailsNames(), "walls with a handrail");
   v.Field("handrail_height", &handrail_height, "m, top of the rail, [0.865, 0.965] (ADA 505.4)");
 }
@@ -109,6 +110,7 @@ std::string PlanDressing::Fixtures::Validate() const {
                              common::CheckRange("thermostat_height", thermostat_height, 0.38, 1.22),
                              common::CheckRange("panel_spacing", panel_spacing, 1, 500),
                              common::CheckRange("access_panel_spacing", access_panel_spacing, 1, 500),
+                             common::CheckRange("cabinet_spacing", cabinet_spacing, 1, 500),
                              common::CheckRange("handrail_height", handrail_height, 0.865, 0.965)});
 }
 

@@ -489,6 +489,21 @@ cv::Mat PanelDoorTexture(int w, int h) {
   return img;
 }
 
+// An AED / first-aid wall cabinet: a white steel frame round a dark glass door (the
+// defibrillator's yellow-green case behind it), a green "AED" sign band and a side handle.
+cv::Mat CabinetTexture(int w, int h) {
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(236, 238, 238));
+  cv::rectangle(img, cv::Rect(0, 0, w, h), cv::Scalar(190, 194, 194), std::max(1, w / 40));
+  const cv::Rect glass(w / 10, h * 22 / 100, w * 8 / 10, h * 70 / 100);
+  cv::rectangle(img, glass, cv::Scalar(70, 72, 68), -1);
+  cv::rectangle(img, cv::Rect(w * 3 / 10, h * 40 / 100, w * 4 / 10, h * 40 / 100), cv::Scalar(40, 150, 120), -1);
+  cv::rectangle(img, glass, cv::Scalar(160, 165, 165), 1);
+  cv::rectangle(img, cv::Rect(w / 10, h / 30, w * 8 / 10, h * 15 / 100), cv::Scalar(70, 150, 30), -1);
+  Text(img, "AED", h / 10, {w / 2, h / 10}, cv::Scalar(245, 245, 245));
+  cv::rectangle(img, cv::Rect(w * 84 / 100, h * 45 / 100, w / 20, h / 8), cv::Scalar(90, 90, 90), -1);
+  return img;
+}
+
 // A single-gang wall plate: ivory, with a toggle (switch) or a duplex receptacle.
 cv::Mat WallPlateTexture(bool outlet, int w, int h) {
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(222, 236, 242));

@@ -148,6 +148,8 @@ TEST_CASE("dressing: every fixture kind appears where the plan says", "[world][d
   CHECK(paint["thermostat"] == 2);
   CHECK(all["electrical_panel"] == 2);  // spacing 8 m
   CHECK(all["wall_access_panel"] == 3); // spacing 6 m: 2 + 1
+  CHECK(block["wall_cabinet"] == 1);    // spacing 9 m: one per corridor
+  CHECK(paint["wall_cabinet"] == 1);
   CHECK(block["outlet"] >= 4);
   CHECK(paint["outlet"] >= 3);
   CHECK(block["handrail"] == 0);        // only `paint` asks for them, on both walls
@@ -166,6 +168,7 @@ TEST_CASE("dressing: every fixture kind appears where the plan says", "[world][d
     INFO(f.kind << " at " << f.p_W.x << ", " << f.p_W.y << ", " << f.p_W.z);
     if (f.kind == "pull_station") CHECK(f.p_W.z == Approx(1.17));
     if (f.kind == "light_switch") CHECK(f.p_W.z + f.size.y / 2 <= 1.22 + 1e-4);  // ADA 308.2: 48 in
+    if (f.kind == "wall_cabinet") CHECK(f.size.z <= 0.1016 + 1e-4);                // ADA 307.2: 4 in
     if (f.kind == "strobe") CHECK((f.p_W.z >= 2.03 && f.p_W.z <= 2.44));           // NFPA 72: 80-96 in
     if (f.kind == "handrail") CHECK(f.p_W.z + f.size.y / 2 == Approx(0.91));     // ADA 505.4
     if (f.kind == "sprinkler" || f.kind == "smoke_detector") CHECK(f.p_W.z > 2.6);

@@ -102,6 +102,10 @@ struct PlanDressing {
                                              // handles at most 6 ft 7 in)
     double access_panel_spacing = 15.0;      // m, [1, 500]: 12 x 12 in flush wall access doors for
                                              // valves (our estimate)
+    double cabinet_spacing = 30.0;           // m, [1, 500]: surface-mounted AED / first-aid
+                                             // cabinets, 16 x 22 in, 4 in deep (the most ADA 2010
+                                             // 307.2 lets an object 27-80 in up protrude), handle
+                                             // at the centre, 47 in up (308.2); spacing our estimate
     Handrails handrails = Handrails::kNone;  // none, left, right, both (hospitals, care homes)
     double handrail_height = 0.91;           // m, top of the rail, [0.865, 0.965]: ADA 505.4 34-38 in;
                                              // 1.5 in rail (505.7), 1.5 in from the wall (505.5)
