@@ -65,20 +65,24 @@ void main() {
 
 // Albedo (texture or colour) times the interpolated light (which carries the vertex tint);
 // emissive materials add their own. Also writes the prop label and the surface class.
-const char* kColorFragment = R"(#version 450 core
-in vec3 v_light;
-in vec2 v_uv;
-layout(location = 0) out vec4 o_color;
-layout(location = 1) out uint o_label;
-layout(location = 2) out uint o_surface;
-uniform sampler2D u_tex;
-uniform int u_has_tex;
-uniform vec3 u_color;
+// The colour and specular fragment shaders' shared inputs, outputs and uniforms.
+#define SPLINTR_LIT_FRAGMENT_PRELUDE \
+  "#version 450 core\n" \
+  "in vec3 v_light;\n" \
+  "in vec2 v_uv;\n" \
+  "layout(location = 0) out vec4 o_color;\n" \
+  "layout(location = 1) out uint o_label;\n" \
+  "layout(location = 2) out uint o_surface;\n" \
+  "uniform sampler2D u_tex;\n" \
+  "uniform int u_has_tex;\n" \
+  "uniform vec3 u_color;\n" \
+  "uniform float u_level;\n" \
+  "uniform float u_scale;\n" \
+  "uniform uint u_label;\n" \
+  "uniform uint u_surface;\n"
+
+const char* kColorFragment = SPLINTR_LIT_FRAGMENT_PRELUDE R"(
 uniform float u_emissive;
-uniform float u_level;
-uniform float u_scale;
-uniform uint u_label;
-uniform uint u_surface;
 void main() {
   vec3 albedo = u_has_tex != 0 ? texture(u_tex, v_uv).rgb : u_color;
   vec3 c = albedo * (v_light * (1.0 - u_emissive) + vec3(u_emissive * u_level));
@@ -118,21 +122,9 @@ void main() {
 }
 )";
 
-const char* kSpecularFragment = R"(#version 450 core
-in vec3 v_light;
-in vec2 v_uv;
+const char* kSpecularFragment = SPLINTR_LIT_FRAGMENT_PRELUDE R"(
 in vec3 v_pW;
 in vec3 v_nW;
-layout(location = 0) out vec4 o_color;
-layout(location = 1) out uint o_label;
-layout(location = 2) out uint o_surface;
-uniform sampler2D u_tex;
-uniform int u_has_tex;
-uniform vec3 u_color;
-uniform float u_level;
-uniform float u_scale;
-uniform uint u_label;
-uniform uint u_surface;
 uniform vec3 u_cam;
 uniform float u_ks;
 uniform float u_shininess;

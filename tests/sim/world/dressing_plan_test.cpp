@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "../../support/dressed_plan.h"
+#include "../../support/plan_text.h"
 #include "common/errors.h"
 #include "sim/world/build.h"
 
@@ -30,10 +31,7 @@ dressing:
 )";
 
 std::string With(const std::string& from, const std::string& to) {
-  std::string s = kPlan;
-  const size_t at = s.find(from);
-  REQUIRE(at != std::string::npos);
-  return s.replace(at, from.size(), to);
+  return splintr::testing::ReplaceOnce(kPlan, from, to);
 }
 
 struct Error {

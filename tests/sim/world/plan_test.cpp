@@ -3,6 +3,7 @@
 // colours.
 #include <catch2/catch.hpp>
 
+#include "../../support/plan_text.h"
 #include "common/errors.h"
 #include "sim/world/build.h"
 #include "sim/world/load.h"
@@ -33,10 +34,7 @@ props:
 
 // kPlan with `from` replaced by `to` (which must occur once).
 std::string With(const std::string& from, const std::string& to) {
-  std::string s = kPlan;
-  const size_t at = s.find(from);
-  REQUIRE(at != std::string::npos);
-  return s.replace(at, from.size(), to);
+  return splintr::testing::ReplaceOnce(kPlan, from, to);
 }
 
 struct Error {
