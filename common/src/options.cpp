@@ -163,12 +163,7 @@ class YamlApplier : public OptionsVisitor {
   // A relative path read from a YAML file names a file beside it: it becomes absolute,
   // relative to the file's folder (as a scenario's `route`), so the expanded YAML loads from
   // anywhere. Text that is not a file ("<arguments>", "inline") leaves paths as given.
-  std::string Resolved(const std::string& path) const {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (path.empty() || fs::path(path).is_absolute() || !fs::is_regular_file(file_, ec)) return path;
-    return fs::absolute(fs::path(file_).parent_path() / path, ec).lexically_normal().string();
-  }
+  std::string Resolved(const std::string& path) const { return ResolveBeside(file_, path); }
   template <typename T>
   T Convert(const YAML::Node& n, const char* key, const char* expected) const {
     try {
@@ -379,6 +374,13 @@ std::string CheckMin(const std::string& key, double value, double lo) {
   std::ostringstream s;
   s << key << " = " << value << ": must be >= " << lo;
   return s.str();
+}
+
+std::string ResolveBeside(const std::string& file, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (path.empty() || fs::path(path).is_absolute() || !fs::is_regular_file(file, ec)) return path;
+  return fs::absolute(fs::path(file).parent_path() / path, ec).lexically_normal().string();
 }
 
 std::string FirstError(std::initializer_list<std::string> messages) {

@@ -96,6 +96,11 @@ YAML::Node ReadYamlFile(const std::string& path);
 // Parses YAML text; `source` names it in errors.
 YAML::Node ParseYaml(const std::string& text, const std::string& source);
 
+// A path read from YAML file `file`: a relative path names a file beside it and becomes
+// absolute (so an expanded dump loads from anywhere); absolute paths, empty paths and paths
+// from text that is not a file ("<arguments>") stay as given. NamedPaths fields resolve so.
+std::string ResolveBeside(const std::string& file, const std::string& path);
+
 // "file:line" of a YAML node, or just `file` when the node has no position (for messages).
 std::string YamlWhere(const std::string& file, const YAML::Node& node);
 
