@@ -4,6 +4,8 @@ add_library(splintr_core
   src/bytes.cpp
   src/kdtree.cpp
   src/ridge.cpp
+  src/view_layout.cpp
+  src/compare_context.cpp
   src/describe.cpp
   src/keypoint_ridge.cpp
   src/object_ridge.cpp
@@ -13,12 +15,13 @@ add_library(splintr_core
   src/registry.cpp
   src/fingerprint.cpp
   src/compare.cpp
+  src/learned_weights.cpp
   src/config.cpp
 )
 target_include_directories(splintr_core PUBLIC include PRIVATE src)
 target_link_libraries(splintr_core
   PUBLIC splintr_common ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::FLANN Threads::Threads)
+  PRIVATE PkgConfig::FLANN Threads::Threads Eigen3::Eigen)
 add_subdirectory(synthetic)
 
 # The text recognition pipeline (thesis 3.4) adds its sources and Tesseract here.

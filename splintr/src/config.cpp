@@ -9,6 +9,7 @@
 
 #include "registry.h"
 #include "common/errors.h"
+#include "splintr/learned_weights.h"
 #include "splintr/scene.h"
 
 namespace splintr {
@@ -30,11 +31,21 @@ void CompareOptions::Visit(common::OptionsVisitor& v) {
   v.Field("warnings", &warnings, "apply the warning rules of thesis 4.2");
   v.Field("warnings_veto", &warnings_veto,
           "ours, off in the thesis: a match with a 4.2 warning (e.g. similar texture, dissimilar text) is no match");
+  common::VisitEnum(v, "view_arrangements", &view_arrangements, {"stored", "swapped_too", "all_rotations"},
+                    "ours (thesis: stored): also compare the input with its views swapped (swapped_too: the half "
+                    "turn, left <-> right for two views) or every rotation of them (all_rotations); the best counts");
+  common::VisitEnum(v, "conflicts", &conflicts, {"ignore", "veto", "penalty"},
+                    "ours (thesis: ignore): what a ridge's conflict (two different room numbers read) does to a "
+                    "match: veto it, or subtract conflict_penalty from the total");
+  v.Field("conflict_penalty", &conflict_penalty, "conflicts: penalty: subtracted from the total, [0, 1]");
+  v.Field("weights_file", &weights_file,
+          "ours (thesis: \"\", equal weights): learned ridge weights from `splintr fit-weights`, relative to this file");
 }
 
 std::string CompareOptions::Validate() const {
   if (!(threshold > 0 && threshold < 1)) return common::CheckRange("threshold", threshold, 1e-9, 1 - 1e-9);
-  return common::CheckRange("max_keypoint_weight_factor", max_keypoint_weight_factor, 1, 10);
+  return common::FirstError({common::CheckRange("max_keypoint_weight_factor", max_keypoint_weight_factor, 1, 10),
+                             common::CheckRange("conflict_penalty", conflict_penalty, 0, 1)});
 }
 
 Config Config::Defaults() { return FromYaml(YAML::Node(), "<defaults>"); }
@@ -48,8 +59,14 @@ Config Config::FromYaml(const YAML::Node& root, const std::string& file,
   Config c;
   // compare: …
   const YAML::Node compare = root && root.IsMap() ? root["compare"] : YAML::Node();
-  common::ApplyYaml(compare, file, "compare", [&c](common::OptionsVisitor& v) { c.compare.Visit(v); });
-  common::ThrowIfInvalid(c.compare.Validate(), file, "compare");
+  common::YamlLines lines;
+  common::ApplyYaml(compare, file, "compare", [&c](common::OptionsVisitor& v) { c.compare.Visit(v); }, {}, &lines);
+  common::ThrowIfInvalid(c.compare.Validate(), file, "compare", &lines);
+  // The learned weights, beside the file naming them (as the object database's images).
+  if (!c.compare.weights_file.empty()) {
+    c.compare.weights_file = common::ResolveBeside(file, c.compare.weights_file);
+    c.compare.learned = std::make_shared<const LearnedWeights>(LearnedWeights::FromFile(c.compare.weights_file));
+  }
   // ridges: one section per registered ridge.
   const YAML::Node ridges = root && root.IsMap() ? root["ridges"] : YAML::Node();
   std::set<std::string> names;
@@ -116,6 +133,7 @@ Fingerprint Config::Extract(const Scene& scene, std::vector<std::pair<std::strin
   }
   for (std::future<void>& f : tasks) f.get();  // rethrows a ridge's exception
   Fingerprint fp;
+  for (const cv::Rect& v : fused.views) fp.views.widths.push_back(v.width);
   for (size_t i = 0; i < active.size(); ++i) {
     fp.ridges.emplace_back(active[i]->name, data[i]);
     if (timings_ms) timings_ms->emplace_back(active[i]->name, ms[i]);

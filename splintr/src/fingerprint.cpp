@@ -43,6 +43,8 @@ std::string EncodeFingerprint(const Fingerprint& fp) {
   ByteWriter w;
   w.Raw(std::string_view(kMagic, kMagicSize));
   w.U32(kFingerprintVersion);
+  w.U32(static_cast<uint32_t>(fp.views.widths.size()));
+  for (int width : fp.views.widths) w.I32(width);
   w.U32(static_cast<uint32_t>(fp.ridges.size()));
   for (const auto& [name, data] : fp.ridges) {
     ByteWriter payload;
@@ -73,6 +75,18 @@ Fingerprint DecodeFingerprint(const Config& config, const std::string& bytes, co
   Fingerprint fp;
   ByteReader r(body.substr(kMagicSize + 4));
   try {
+    // The views (version 2 on); version 1 is the fused 640 px pair.
+    if (version >= 2) {
+      const uint32_t views = r.U32();
+      if (views > 64) throw FormatError("view count out of range");
+      for (uint32_t v = 0; v < views; ++v) {
+        const int32_t width = r.I32();
+        if (width <= 0 || width > 1 << 20) throw FormatError("view width out of range");
+        fp.views.widths.push_back(width);
+      }
+    } else {
+      fp.views = kVersion1Views;
+    }
     const uint32_t count = r.U32();
     if (count > 64) throw FormatError("ridge count out of range");
     for (uint32_t i = 0; i < count; ++i) {
@@ -99,6 +113,7 @@ Fingerprint DecodeFingerprint(const Config& config, const std::string& bytes, co
   }
   // Keep the configuration's ridge order.
   Fingerprint ordered;
+  ordered.views = fp.views;
   for (const RidgeSlot& s : config.ridges) {
     for (auto& p : fp.ridges) {
       if (p.first == s.name) ordered.ridges.push_back(p);

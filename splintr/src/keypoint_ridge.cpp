@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 
 #include "describe.h"
@@ -33,15 +34,36 @@ std::string SiftOptions::Validate() const {
   return "";
 }
 
+void KeypointVerificationOptions::Visit(common::OptionsVisitor& v) {
+  v.Field("min_matches", &min_matches, "mutual matches a view pair needs before RANSAC runs, [4, 10000]");
+  v.Field("ransac_threshold_px", &ransac_threshold_px, "homography inlier reprojection error, px, > 0 (as the object ridge)");
+  v.Field("max_iterations", &max_iterations, "RANSAC iterations, [1, 100000] (cv::findHomography default 2000)");
+  v.Field("confidence", &confidence, "RANSAC confidence, (0, 1) (cv::findHomography default 0.995)");
+  v.Field("seed", &seed, "USAC random generator state, the same for every comparison (deterministic)");
+  v.Field("inlier_saturation", &inlier_saturation,
+          "inliers scoring 1 when both sides have more keypoints, [1, 100000] (ORB-SLAM2 accepts a loop at 40)");
+}
+
+std::string KeypointVerificationOptions::Validate() const {
+  return common::FirstError({common::CheckRange("min_matches", min_matches, 4, 10000),
+                             common::CheckPositive("ransac_threshold_px", ransac_threshold_px),
+                             common::CheckRange("max_iterations", max_iterations, 1, 100000),
+                             common::CheckRange("confidence", confidence, 1e-9, 1 - 1e-9),
+                             common::CheckRange("inlier_saturation", inlier_saturation, 1, 100000)});
+}
+
 void KeypointRidgeOptions::Visit(common::OptionsVisitor& v) {
   v.Section("sift", "SIFT detector (thesis 3.2.2)", [this](common::OptionsVisitor& s) { sift.Visit(s); });
   v.Field("ratio", &ratio, "nearest/second-nearest distance ratio, (0, 1] (thesis 4.1.1 via Hess: 0.7)");
   v.Field("orientation_tolerance_deg", &orientation_tolerance_deg,
           "a match is good when keypoint orientations differ by at most this, degrees [0, 180]");
-  common::VisitEnum(v, "similarity", &similarity, {"good_ratio", "match_count"},
+  common::VisitEnum(v, "similarity", &similarity, {"good_ratio", "match_count", "verified"},
                     "good_ratio: good / ratio-test matches (thesis eq. 4.1); match_count: "
-                    "min(1, ratio-test matches / match_count_scale) (thesis Fig. 4.8)");
+                    "min(1, ratio-test matches / match_count_scale) (thesis Fig. 4.8); verified (ours): "
+                    "min(1, homography inliers of mutual matches / min(keypoints, inlier_saturation))");
   v.Field("match_count_scale", &match_count_scale, "match_count: matches that score 1, (0, 100000]");
+  v.Section("verification", "similarity: verified: RANSAC homography per view pair (ours, issue 13)",
+            [this](common::OptionsVisitor& s) { verification.Visit(s); });
   v.Section("kdtree", "FLANN k-d tree of the descriptors", [this](common::OptionsVisitor& s) { kdtree.Visit(s); });
 }
 
@@ -50,6 +72,7 @@ std::string KeypointRidgeOptions::Validate() const {
                                common::CheckRange("ratio", ratio, 1e-9, 1.0),
                                common::CheckRange("orientation_tolerance_deg", orientation_tolerance_deg, 0, 180),
                                common::CheckRange("match_count_scale", match_count_scale, 1e-9, 100000),
+                               common::Prefixed("verification", verification.Validate()),
                                kdtree.Validate().empty() ? "" : "kdtree." + kdtree.Validate()}) {
     if (!m.empty()) return m;
   }
@@ -152,10 +175,93 @@ KeypointMatchCounts KeypointRidge::Match(const KeypointRidgeData& input, const K
   return c;
 }
 
+std::vector<KeypointMatch> KeypointRidge::MutualMatches(const KeypointRidgeData& input, const KeypointRidgeData& map) const {
+  // Forward: each input keypoint's nearest map neighbour, ratio-tested (§4.1.1).
+  const std::vector<Neighbours2> forward = map.Index().Knn2(input.descriptors());
+  std::vector<int> candidates;  // map keypoints some input keypoint chose, in first-chosen order
+  std::vector<int> slot(map.keypoints().size(), -1);
+  for (size_t i = 0; i < forward.size(); ++i) {
+    if (!PassesRatioTest(forward[i], options_.ratio)) continue;
+    const int j = forward[i].first;
+    if (slot[j] < 0) {
+      slot[j] = static_cast<int>(candidates.size());
+      candidates.push_back(j);
+    }
+  }
+  if (candidates.empty()) return {};
+  // Backward: the chosen map keypoints' nearest neighbours among the input's (each queried once).
+  cv::Mat queries(static_cast<int>(candidates.size()), map.descriptors().cols, CV_32F);
+  for (size_t k = 0; k < candidates.size(); ++k) map.descriptors().row(candidates[k]).copyTo(queries.row(static_cast<int>(k)));
+  const std::vector<Neighbours2> backward = input.Index().Knn2(queries);
+  std::vector<KeypointMatch> out;
+  for (size_t i = 0; i < forward.size(); ++i) {
+    if (!PassesRatioTest(forward[i], options_.ratio)) continue;
+    const int j = forward[i].first;
+    if (backward[slot[j]].first == static_cast<int>(i)) out.push_back({static_cast<int>(i), j});
+  }
+  return out;
+}
+
+int KeypointRidge::VerifiedInliers(const KeypointRidgeData& input, const KeypointRidgeData& map,
+                                   const std::vector<KeypointMatch>& matches, const ViewLayout& input_views,
+                                   const ViewLayout& map_views, const ViewOrder& order) const {
+  // Views of different counts cannot be paired: each side is then one view.
+  const bool paired = input_views.count() == map_views.count() && static_cast<int>(order.size()) == map_views.count();
+  const ViewLayout one;
+  const ViewLayout& iv = paired ? input_views : one;
+  const ViewLayout& mv = paired ? map_views : one;
+  const int views = paired ? map_views.count() : 1;
+  // The matches of each view pair (map view p, input view order[p]), in view coordinates.
+  std::vector<std::vector<cv::Point2f>> src(views), dst(views);
+  for (const KeypointMatch& m : matches) {
+    const cv::Point2f a = input.keypoints()[m.input].pt, b = map.keypoints()[m.map].pt;
+    const int vi = iv.ViewAt(a.x), p = mv.ViewAt(b.x);
+    if (paired && order[p] != vi) continue;
+    src[p].emplace_back(a.x - static_cast<float>(iv.Offset(vi)), a.y);
+    dst[p].emplace_back(b.x - static_cast<float>(mv.Offset(p)), b.y);
+  }
+  // A homography per pair with enough matches: USAC (MSAC score, inner local optimisation) with
+  // its generator state set from the options on every call, serial.
+  const KeypointVerificationOptions& o = options_.verification;
+  cv::UsacParams params;
+  params.confidence = o.confidence;
+  params.maxIterations = o.max_iterations;
+  params.threshold = o.ransac_threshold_px;
+  params.randomGeneratorState = o.seed;
+  params.isParallel = false;
+  params.sampler = cv::SAMPLING_UNIFORM;
+  params.score = cv::SCORE_METHOD_MSAC;
+  params.loMethod = cv::LOCAL_OPTIM_INNER_LO;
+  int inliers = 0;
+  for (int p = 0; p < views; ++p) {
+    if (static_cast<int>(src[p].size()) < o.min_matches) continue;
+    cv::Mat mask;
+    try {
+      const cv::Mat h = cv::findHomography(src[p], dst[p], mask, params);
+      if (!h.empty() && !mask.empty()) inliers += cv::countNonZero(mask);
+    } catch (const cv::Exception&) {
+      // Degenerate points (e.g. all on one line): no homography, no inliers.
+    }
+  }
+  return inliers;
+}
+
+double KeypointRidge::VerifiedSimilarity(int inliers, int input_keypoints, int map_keypoints) const {
+  const double scale = std::min({static_cast<double>(input_keypoints), static_cast<double>(map_keypoints),
+                                 options_.verification.inlier_saturation});
+  return scale > 0 ? std::min(1.0, inliers / scale) : 0.0;
+}
+
 RidgeSimilarity KeypointRidge::Compare(const RidgeData& input, const RidgeData& map) const {
-  const KeypointMatchCounts c =
-      Match(static_cast<const KeypointRidgeData&>(input), static_cast<const KeypointRidgeData&>(map));
+  const auto& in = static_cast<const KeypointRidgeData&>(input);
+  const auto& mp = static_cast<const KeypointRidgeData&>(map);
   RidgeSimilarity s;
+  if (options_.similarity == KeypointSimilarity::kVerified) {
+    const int inliers = VerifiedInliers(in, mp, MutualMatches(in, mp), ViewLayout{}, ViewLayout{}, IdentityOrder(1));
+    s.value = VerifiedSimilarity(inliers, in.FeatureCount(), mp.FeatureCount());
+    return s;
+  }
+  const KeypointMatchCounts c = Match(in, mp);
   if (options_.similarity == KeypointSimilarity::kMatchCount) {
     s.value = std::min(1.0, c.total / options_.match_count_scale);
   } else {
@@ -163,6 +269,33 @@ RidgeSimilarity KeypointRidge::Compare(const RidgeData& input, const RidgeData& 
     s.value = c.total > 0 ? static_cast<double>(c.good) / c.total : 0.0;
   }
   return s;
+}
+
+std::shared_ptr<const RidgeData> KeypointRidge::Rearranged(const std::shared_ptr<const RidgeData>& data,
+                                                           const ViewLayout& layout, const ViewOrder& order) const {
+  if (!layout.known() || IsIdentity(order)) return data;
+  const auto& d = static_cast<const KeypointRidgeData&>(*data);
+  std::vector<cv::KeyPoint> moved = d.keypoints();
+  for (cv::KeyPoint& k : moved) k.pt.x = static_cast<float>(RearrangedX(layout, order, k.pt.x));
+  return std::make_shared<KeypointRidgeData>(std::move(moved), d.descriptors(), options_.kdtree);
+}
+
+std::vector<RidgeSimilarity> KeypointRidge::CompareArranged(const std::shared_ptr<const RidgeData>& input,
+                                                            const RidgeData& map, const RidgeComparison& how) const {
+  if (options_.similarity != KeypointSimilarity::kVerified) {
+    return std::vector<RidgeSimilarity>(how.orders.size(), Compare(*input, map));
+  }
+  const auto& in = static_cast<const KeypointRidgeData&>(*input);
+  const auto& mp = static_cast<const KeypointRidgeData&>(map);
+  const std::vector<KeypointMatch> matches = MutualMatches(in, mp);
+  std::vector<RidgeSimilarity> out;
+  for (const ViewOrder& order : how.orders) {
+    RidgeSimilarity s;
+    s.value = VerifiedSimilarity(VerifiedInliers(in, mp, matches, how.input_views, how.map_views, order),
+                                 in.FeatureCount(), mp.FeatureCount());
+    out.push_back(std::move(s));
+  }
+  return out;
 }
 
 std::shared_ptr<const RidgeData> KeypointRidge::Deserialize(ByteReader& in) const {

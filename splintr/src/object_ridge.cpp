@@ -362,6 +362,17 @@ RidgeSimilarity ObjectRidge::Compare(const RidgeData& input, const RidgeData& ma
   return s;
 }
 
+std::shared_ptr<const RidgeData> ObjectRidge::Rearranged(const std::shared_ptr<const RidgeData>& data,
+                                                         const ViewLayout& layout, const ViewOrder& order) const {
+  if (!layout.known() || IsIdentity(order)) return data;
+  std::vector<ObjectDetection> moved = static_cast<const ObjectRidgeData&>(*data).objects();
+  for (ObjectDetection& o : moved) {
+    const double centre = o.box.x + o.box.width / 2;
+    o.box.x += static_cast<float>(RearrangedX(layout, order, centre) - centre);
+  }
+  return std::make_shared<ObjectRidgeData>(std::move(moved));  // sorted left to right again
+}
+
 std::shared_ptr<const RidgeData> ObjectRidge::Deserialize(ByteReader& in) const {
   const uint32_t n = in.U32();
   if (n > in.remaining() / 29) throw FormatError("object count out of range");

@@ -1,8 +1,10 @@
 #include "splintr/text_ridge.h"
 
 #include <algorithm>
+#include <cctype>
 #include <limits>
 #include <numeric>
+#include <set>
 
 #include <sys/stat.h>
 
@@ -29,6 +31,11 @@ void TextRidgeOptions::Visit(common::OptionsVisitor& v) {
   v.Section("ocr", "Tesseract 5 LSTM recognition (thesis 3.4.3)", [this](common::OptionsVisitor& s) { ocr.Visit(s); });
   v.Section("validation", "garbage detector, dictionary and word rules (thesis 3.4.3)",
             [this](common::OptionsVisitor& s) { validation.Visit(s); });
+  v.Field("identifiers_exact", &identifiers_exact,
+          "ours (thesis: off): a sentence pair whose identifiers (room numbers) differ counts as entirely different");
+  v.Field("identifier_min_digits", &identifier_min_digits,
+          "an identifier is a word of digits, letters and '-' with at least this many digits, [1, 20]");
+  v.Field("idf", &idf, "ours (thesis: off): weigh sentences by the mean inverse document frequency of their words over the map");
 }
 
 std::string TextRidgeOptions::Validate() const {
@@ -39,7 +46,7 @@ std::string TextRidgeOptions::Validate() const {
   if (std::string m = focus.Validate(); !m.empty()) return "focus." + m;
   if (std::string m = ocr.Validate(); !m.empty()) return "ocr." + m;
   if (std::string m = validation.Validate(); !m.empty()) return "validation." + m;
-  return "";
+  return common::CheckRange("identifier_min_digits", identifier_min_digits, 1, 20);
 }
 
 TextRidgeData::TextRidgeData(std::vector<std::string> sentences) : sentences_(std::move(sentences)) {}
@@ -50,6 +57,21 @@ void TextRidgeData::Serialize(ByteWriter& out) const {
 }
 
 void TextRidgeData::ToJson(nlohmann::json* out) const { (*out)["text"] = sentences_; }
+
+namespace {
+std::string Upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+}  // namespace
+
+std::vector<std::string> TextRidgeData::Terms() const {
+  std::set<std::string> words;
+  for (const std::string& s : sentences_) {
+    for (const std::string& w : text::SplitWords(s)) words.insert(Upper(w));
+  }
+  return {words.begin(), words.end()};
+}
 
 void TextRidgeData::Describe(nlohmann::json* out) const {
   if (sentences_.empty()) {
@@ -98,7 +120,48 @@ int Levenshtein(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
+std::vector<std::string> Identifiers(const std::string& sentence, int min_digits) {
+  std::vector<std::string> out;
+  for (const std::string& w : text::SplitWords(sentence)) {
+    int digits = 0;
+    bool plain = true;
+    for (char c : w) {
+      const unsigned char u = static_cast<unsigned char>(c);
+      digits += std::isdigit(u) ? 1 : 0;
+      plain = plain && (std::isalnum(u) || c == '-');
+    }
+    if (plain && digits >= min_digits) out.push_back(w);
+  }
+  return out;
+}
+
+std::string IdentifierConflict(const std::vector<std::string>& a, const std::vector<std::string>& b, int min_digits) {
+  auto all = [min_digits](const std::vector<std::string>& v) {
+    std::set<std::string> ids;
+    for (const std::string& s : v) {
+      for (const std::string& id : Identifiers(s, min_digits)) ids.insert(id);
+    }
+    return ids;
+  };
+  const std::set<std::string> ia = all(a), ib = all(b);
+  if (ia.empty() || ib.empty()) return "";
+  for (const std::string& id : ia) {
+    if (ib.count(id)) return "";
+  }
+  auto joined = [](const std::set<std::string>& ids) {
+    std::string s;
+    for (const std::string& id : ids) s += (s.empty() ? "" : " ") + id;
+    return s;
+  };
+  return "identifiers " + joined(ia) + " / " + joined(ib);
+}
+
 double TextSimilarity(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  return TextSimilarity(a, b, TextSimilarityOptions{});
+}
+
+double TextSimilarity(const std::vector<std::string>& a, const std::vector<std::string>& b,
+                      const TextSimilarityOptions& o) {
   auto chars = [](const std::vector<std::string>& v) {
     size_t n = 0;
     for (const auto& s : v) n += s.size();
@@ -108,28 +171,67 @@ double TextSimilarity(const std::vector<std::string>& a, const std::vector<std::
   const bool a_larger = chars(a) >= chars(b);
   const std::vector<std::string>& larger = a_larger ? a : b;
   const std::vector<std::string>& smaller = a_larger ? b : a;
+  // Identifiers of the smaller ridge's sentences, once (identifiers_exact).
+  std::vector<std::vector<std::string>> smaller_ids;
+  if (o.identifiers_exact) {
+    for (const std::string& t : smaller) smaller_ids.push_back(Identifiers(t, o.identifier_min_digits));
+  }
   double min_sum = 0, max_sum = 0;
   for (const std::string& s : larger) {
+    std::vector<std::string> ids;
+    if (o.identifiers_exact) ids = Identifiers(s, o.identifier_min_digits);
     // Best match = minimum distance (first on ties); no sentence at all = the empty string.
     int best = smaller.empty() ? static_cast<int>(s.size()) : std::numeric_limits<int>::max();
     size_t best_len = s.size();
-    for (const std::string& t : smaller) {
-      const int d = Levenshtein(s, t);
+    for (size_t k = 0; k < smaller.size(); ++k) {
+      const std::string& t = smaller[k];
+      int d = -1;
+      if (o.identifiers_exact && !ids.empty() && !smaller_ids[k].empty()) {
+        bool shared = false;
+        for (const std::string& id : ids) {
+          shared = shared || std::find(smaller_ids[k].begin(), smaller_ids[k].end(), id) != smaller_ids[k].end();
+        }
+        if (!shared) d = static_cast<int>(std::max(s.size(), t.size()));  // different identifiers: nothing in common
+      }
+      if (d < 0) d = Levenshtein(s, t);
       if (d < best) {
         best = d;
         best_len = std::max(s.size(), t.size());
       }
     }
-    min_sum += best;
-    max_sum += static_cast<double>(best_len);
+    // The sentence's weight: 1, or the mean idf of its words.
+    double w = 1.0;
+    if (o.frequencies) {
+      const std::vector<std::string> words = text::SplitWords(s);
+      if (!words.empty()) {
+        double sum = 0;
+        for (const std::string& word : words) sum += o.frequencies->Idf(Upper(word));
+        w = sum / static_cast<double>(words.size());
+      }
+    }
+    min_sum += w * best;
+    max_sum += w * static_cast<double>(best_len);
   }
   return max_sum > 0 ? 1.0 - min_sum / max_sum : 1.0;
 }
 
 RidgeSimilarity TextRidge::Compare(const RidgeData& input, const RidgeData& map) const {
+  return Similarity(input, map, nullptr);
+}
+
+std::vector<RidgeSimilarity> TextRidge::CompareArranged(const std::shared_ptr<const RidgeData>& input, const RidgeData& map,
+                                                        const RidgeComparison& how) const {
+  const DocumentFrequencies* frequencies = options_.idf ? how.context.word_frequencies : nullptr;
+  return std::vector<RidgeSimilarity>(how.orders.size(), Similarity(*input, map, frequencies));
+}
+
+RidgeSimilarity TextRidge::Similarity(const RidgeData& input, const RidgeData& map,
+                                      const DocumentFrequencies* frequencies) const {
+  const auto& a = static_cast<const TextRidgeData&>(input).sentences();
+  const auto& b = static_cast<const TextRidgeData&>(map).sentences();
   RidgeSimilarity s;
-  s.value = TextSimilarity(static_cast<const TextRidgeData&>(input).sentences(),
-                           static_cast<const TextRidgeData&>(map).sentences());
+  s.value = TextSimilarity(a, b, {options_.identifiers_exact, options_.identifier_min_digits, frequencies});
+  s.conflict = IdentifierConflict(a, b, options_.identifier_min_digits);
   return s;
 }
 

@@ -1,6 +1,8 @@
 // Comparing two fingerprints (thesis §4.1.6, §4.1.7, §4.2): per-ridge similarities, the
 // fallback procedure, the dynamic keypoint weight, the weighted total (eq. 4.5) and the
-// warning rules, all in one report (the thesis's fngReport).
+// warning rules, all in one report (the thesis's fngReport). Options beyond the thesis, off
+// by default: the input under re-arranged views (the best arrangement counts), ridge
+// conflicts (veto or penalty) and learned weights (a logistic model instead of eq. 4.5).
 #pragma once
 
 #include <optional>
@@ -10,6 +12,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "splintr/compare_context.h"
 #include "splintr/config.h"
 #include "splintr/fingerprint.h"
 
@@ -25,11 +28,7 @@ struct RidgeOutcome {
   std::vector<std::pair<std::string, double>> parts;  // sub-similarities (lines: ori, color)
   bool dynamic_weight = false;  // the keypoint ridge
   int input_count = 0, map_count = 0;
-};
-
-// Running statistics the caller keeps (the SLAM engine keeps the running average).
-struct CompareContext {
-  std::optional<double> average_keypoint_count;  // mean keypoints per scene seen so far
+  std::string conflict;         // the ridge's evidence against a match ("" = none)
 };
 
 struct RidgeReport {
@@ -50,12 +49,24 @@ struct CompareReport {
   std::optional<double> average_keypoints;
   double keypoint_weight_factor = 1.0;  // applied input / average factor (after the cap)
   std::vector<Warning> warnings;
+  // The arrangement of the input's views this report is for (the best total of those
+  // compared; ties keep the earlier, so the stored one wins them), and how many were compared.
+  ViewOrder view_order = {0};
+  int arrangements = 1;
+  // Ridges' conflicts ("text: room numbers 1101 / 1103"), recorded unless compare.conflicts
+  // is ignore; `total` is after the penalty, `match` after the veto.
+  std::vector<std::string> conflicts;
+  // Learned weights (compare.weights_file): total = 1 / (1 + exp(-z)), z = bias + the weighted
+  // similarities + the excluded ridges' terms; threshold = the file's. nullopt: eq. 4.5.
+  std::optional<double> bias;
 
   const RidgeReport* Find(const std::string& name) const;
-  // The thesis's format: "wt_key: [0.062449]" … then "sim_key: [0.833333]" … "sim_TOTAL: […]".
+  // The thesis's format: "wt_key: [0.062449]" … then "sim_key: [0.833333]" … "sim_TOTAL: […]";
+  // then, only when in use, the view arrangement, the learned bias and the conflicts.
   std::string ToText() const;
-  // {"total", "match", "threshold", "warnings", "ridges": {name: {"similarity" (null when
-  //  excluded), "weight", "parts", "input_count", "map_count"}}}
+  // {"total", "match", "threshold", "warnings", "view_order", "view_rotation" (-1: not a
+  //  rotation), "arrangements", "conflicts", "bias" (null: eq. 4.5), "ridges": {name:
+  //  {"similarity" (null when excluded), "weight", "parts", "input_count", "map_count"}}}
   void ToJson(nlohmann::json* out) const;
 };
 
@@ -63,7 +74,12 @@ struct CompareReport {
 CompareReport Combine(const CompareOptions& options, std::vector<RidgeOutcome> outcomes, int input_keypoints,
                       const CompareContext& context);
 
-// Compares the input fingerprint with a map fingerprint over the configured ridges.
+// The arrangements of the input's views `options` asks for, identity first: only the identity
+// unless both sides have the same known view count.
+std::vector<ViewOrder> ViewArrangementsFor(const CompareOptions& options, const ViewLayout& input, const ViewLayout& map);
+
+// Compares the input fingerprint with a map fingerprint over the configured ridges, under each
+// arrangement of the input's views that compare.view_arrangements asks for; the best counts.
 CompareReport Compare(const Config& config, const Fingerprint& input, const Fingerprint& map,
                       const CompareContext& context = {});
 

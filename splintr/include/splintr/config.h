@@ -21,6 +21,22 @@ namespace YAML { class Node; }
 namespace splintr {
 
 struct Scene;
+struct LearnedWeights;
+
+// Which arrangements of the input's views a comparison tries (the best total counts).
+enum class ViewArrangements {
+  kStored,        // as stored (the thesis)
+  kSwappedToo,    // also the half turn: views rotated by n/2 for an even count n (two views:
+                  // left <-> right, the robot driving the other way)
+  kAllRotations,  // every rotation of the n views (four views around the robot: each turn)
+};
+
+// What a ridge's conflict (RidgeSimilarity::conflict, e.g. two different room numbers) does.
+enum class ConflictRule {
+  kIgnore,   // nothing (the thesis has no conflicts)
+  kVeto,     // no match, whatever the total (the total is kept)
+  kPenalty,  // the total loses conflict_penalty (not below 0)
+};
 
 struct CompareOptions {
   double threshold = 0.7;                   // §4.2: a match when the total exceeds this, (0, 1)
@@ -30,6 +46,16 @@ struct CompareOptions {
   bool warnings = true;                     // §4.2 warning rules in the report
   bool warnings_veto = false;               // ours (off = the thesis, which only reports them):
                                             // a match with a §4.2 warning is not a match
+  // The verified profile's techniques (issue 13), each off by default (= the thesis):
+  ViewArrangements view_arrangements = ViewArrangements::kStored;  // travel-direction invariance
+  ConflictRule conflicts = ConflictRule::kIgnore;  // what a ridge's conflict does
+  double conflict_penalty = 0.2;            // kPenalty: subtracted from the total, [0, 1]; ours:
+                                            // at threshold 0.7 a conflicted pair needs > 0.9
+  std::string weights_file;                 // learned ridge weights (splintr fit-weights); "" =
+                                            // the thesis's equal weights (§4.1.6). Relative paths
+                                            // resolve beside the YAML naming it.
+  // Loaded from weights_file by Config::FromYaml (not an option itself); null = thesis weights.
+  std::shared_ptr<const LearnedWeights> learned;
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };

@@ -19,6 +19,9 @@ class Config;
 struct Fingerprint {
   // Ridge name -> data, in the configuration's ridge order. A missing ridge counts as empty.
   std::vector<std::pair<std::string, std::shared_ptr<const RidgeData>>> ridges;
+  // The fused scene's views (count and widths), so a comparison can re-arrange them
+  // (compare.view_arrangements). Empty for hand-made fingerprints.
+  ViewLayout views;
 
   const RidgeData* Find(const std::string& name) const;
   // FeatureCount() of a ridge, 0 when absent.
@@ -27,9 +30,15 @@ struct Fingerprint {
   void ToJson(nlohmann::json* out) const;
 };
 
-// Current fingerprint file version. Version 1: magic "SPLINTRF", u32 version, u32 ridge
-// count, per ridge (name, payload) as length-prefixed strings, then CRC-32 of all before it.
-constexpr uint32_t kFingerprintVersion = 1;
+// Current fingerprint file version.
+// Version 2: magic "SPLINTRF", u32 version, u32 view count, i32 width of each view (px in
+//   the fused low-resolution image, left to right; no views = unknown), u32 ridge count, per
+//   ridge (name, payload) as length-prefixed strings, then CRC-32 of all before it.
+// Version 1 (read, never written): the same without the views. Every version-1 file came
+//   from the robot's or the simulator's fused left|right pair of 640x480 views, so it reads
+//   as two views of 640 px (kVersion1Views).
+constexpr uint32_t kFingerprintVersion = 2;
+inline const ViewLayout kVersion1Views{{640, 640}};
 
 std::string EncodeFingerprint(const Fingerprint& fp);
 // Decodes with the configured ridges (ridges not configured are skipped). `source` names the

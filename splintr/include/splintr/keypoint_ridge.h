@@ -1,7 +1,9 @@
 // Keypoint ridge (thesis §3.2, similarity §4.1.1): SIFT keypoints of the fused scene in a
 // FLANN k-d tree. Similarity = good matches / total matches (4.1), where a match passes
 // the nearest/second-nearest ratio test and is good when the two keypoints' orientations
-// agree within a tolerance. An option swaps in the raw match count (thesis Fig. 4.8).
+// agree within a tolerance. Options swap in the raw match count (thesis Fig. 4.8) or
+// geometrically verified matches (ours, issue 13): ratio-tested mutual matches, a RANSAC
+// homography per view pair, and a count-aware similarity from the inliers.
 #pragma once
 
 #include <mutex>
@@ -30,6 +32,36 @@ enum class KeypointSimilarity {
   kGoodRatio,   // eq. 4.1: good matches / ratio-test matches (the thesis's ridge)
   kMatchCount,  // min(1, ratio-test matches / match_count_scale): the raw number of matches
                 // the thesis compares against in Fig. 4.8 (the keypoint_count baseline)
+  kVerified,    // ours: min(1, I / min(n_input, n_map, inlier_saturation)), I = RANSAC
+                // homography inliers among the ratio-tested mutual matches, over the view pairs
+};
+
+// Geometric verification (similarity: verified). Each view looks at a mostly planar wall
+// (cameras tilted 45° up at the corridor's sides), so a view of a place and a view of the
+// same place on another visit are related by a homography, whatever the robot's offset
+// between the visits: the exact two-view relation of a plane. A fundamental matrix would be
+// the wrong model twice over: it is degenerate for a planar scene (points on one plane do
+// not determine F, so RANSAC finds some F with many inliers from wrong matches too), and it
+// only constrains a match to a line (a wrong match anywhere along the epipolar line
+// passes), where a homography predicts the point. Nor is there one F across the fused
+// image: the fused image is two cameras side by side, not one pinhole image. So: one
+// homography per pair of views (input view at position p with map view p).
+struct KeypointVerificationOptions {
+  int min_matches = 8;              // mutual matches a view pair needs before RANSAC runs,
+                                    // [4, 10000]; ours: 4 always fit exactly, 2x that is the
+                                    // least that says anything (and fewer pairs cost nothing)
+  double ransac_threshold_px = 5.0; // inlier reprojection error, px, > 0 (as the object
+                                    // ridge's RANSAC, §3.3.1)
+  int max_iterations = 2000;        // RANSAC iterations, [1, 100000] (cv::findHomography's default)
+  double confidence = 0.995;        // RANSAC confidence, (0, 1) (cv::findHomography's default)
+  int seed = 0;                     // USAC's random generator state, set for every comparison, so
+                                    // a result depends on nothing global (threads, call order)
+  double inlier_saturation = 40.0;  // inliers that score 1 when both sides have more keypoints,
+                                    // [1, 100000]: ORB-SLAM2 accepts a loop with 40 matches
+                                    // consistent with its similarity transform (Mur-Artal &
+                                    // Tardós 2017, LoopClosing::ComputeSim3)
+  void Visit(common::OptionsVisitor& v);
+  std::string Validate() const;
 };
 
 struct KeypointRidgeOptions {
@@ -41,6 +73,7 @@ struct KeypointRidgeOptions {
   KeypointSimilarity similarity = KeypointSimilarity::kGoodRatio;  // eq. 4.1 by default
   double match_count_scale = 100.0; // match_count: this many matches score 1, (0, 100000];
                                     // ours: 70 matches reach the 0.7 threshold
+  KeypointVerificationOptions verification{};  // similarity: verified
   KdTreeOptions kdtree{};
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
@@ -74,6 +107,12 @@ struct KeypointMatchCounts {
   int good = 0;   // of those, orientation within tolerance
 };
 
+// A match of input keypoint `input` with map keypoint `map` (indices into their keypoints).
+struct KeypointMatch {
+  int input = -1, map = -1;
+  bool operator==(const KeypointMatch& o) const = default;
+};
+
 class KeypointRidge : public Ridge {
  public:
   explicit KeypointRidge(const KeypointRidgeOptions& options = {});
@@ -81,7 +120,15 @@ class KeypointRidge : public Ridge {
   const char* ReportName() const override { return "key"; }
   bool DynamicWeight() const override { return true; }
   std::shared_ptr<const RidgeData> Extract(const FusedScene& scene) const override;
+  // similarity: verified without view layouts: the fused images as one view each.
   RidgeSimilarity Compare(const RidgeData& input, const RidgeData& map) const override;
+  // Keypoints move with their views (descriptors are shared, not copied).
+  std::shared_ptr<const RidgeData> Rearranged(const std::shared_ptr<const RidgeData>& data, const ViewLayout& layout,
+                                              const ViewOrder& order) const override;
+  // Descriptors are matched once; with similarity: verified each arrangement pairs the views
+  // its own way for the homographies. The other similarities do not depend on positions.
+  std::vector<RidgeSimilarity> CompareArranged(const std::shared_ptr<const RidgeData>& input, const RidgeData& map,
+                                               const RidgeComparison& how) const override;
   std::shared_ptr<const RidgeData> Deserialize(ByteReader& in) const override;
   void DescribeOptions(common::OptionsVisitor& v) const override;
 
@@ -96,6 +143,17 @@ class KeypointRidge : public Ridge {
   static void DetectSift(const cv::Mat& gray, const SiftOptions& options,
                          std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors);
   KeypointMatchCounts Match(const KeypointRidgeData& input, const KeypointRidgeData& map) const;
+  // Ratio-tested mutual matches: the input keypoint's nearest map neighbour passes the ratio
+  // test and has the input keypoint as its own nearest neighbour among the input's. In input
+  // order; each map keypoint at most once.
+  std::vector<KeypointMatch> MutualMatches(const KeypointRidgeData& input, const KeypointRidgeData& map) const;
+  // RANSAC homography inliers among `matches`, summed over the view pairs: map view p with
+  // input view order[p], in each view's own coordinates; a pair with fewer than min_matches
+  // matches contributes none. Layouts of different view counts count as one view each.
+  int VerifiedInliers(const KeypointRidgeData& input, const KeypointRidgeData& map, const std::vector<KeypointMatch>& matches,
+                      const ViewLayout& input_views, const ViewLayout& map_views, const ViewOrder& order) const;
+  // min(1, inliers / min(input keypoints, map keypoints, inlier_saturation)).
+  double VerifiedSimilarity(int inliers, int input_keypoints, int map_keypoints) const;
   const KeypointRidgeOptions& options() const { return options_; }
 
  private:

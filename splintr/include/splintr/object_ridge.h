@@ -93,6 +93,9 @@ class ObjectRidge : public Ridge {
   const char* ReportName() const override { return "obj"; }
   std::shared_ptr<const RidgeData> Extract(const FusedScene& scene) const override;
   RidgeSimilarity Compare(const RidgeData& input, const RidgeData& map) const override;
+  // Objects move with their views (by their box centre), so the acronym is re-ordered.
+  std::shared_ptr<const RidgeData> Rearranged(const std::shared_ptr<const RidgeData>& data, const ViewLayout& layout,
+                                              const ViewOrder& order) const override;
   std::shared_ptr<const RidgeData> Deserialize(ByteReader& in) const override;
   void DescribeOptions(common::OptionsVisitor& v) const override;
 

@@ -1,7 +1,8 @@
 // One interface for every ridge of the fingerprint (thesis ch. 3): extract(scene) ->
 // ridge data, compare(input, map) -> similarity in [0, 1], a feature count for the
-// fallback procedure (§3.7, §4.1.7), and serialisation. The metric belongs to the ridge.
-// Adding a ridge touches its own files and one line of registry.cpp.
+// fallback procedure (§3.7, §4.1.7), and serialisation. The metric belongs to the ridge,
+// and so does what re-arranging the views does to its data. Adding a ridge touches its own
+// files and one line of registry.cpp.
 #pragma once
 
 #include <memory>
@@ -12,6 +13,8 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "common/options.h"
+#include "splintr/compare_context.h"
+#include "splintr/view_layout.h"
 
 namespace splintr {
 
@@ -40,12 +43,28 @@ class RidgeData {
   //      {"kind": "list", "label": "", "items": ["..", ..], "quoted": false}]}
   // describe.h (splintr/src) builds these parts.
   virtual void Describe(nlohmann::json* out) const = 0;
+  // Terms for document frequencies over a map (CompareContext::word_frequencies): the text
+  // ridge's words, upper case, each once. Default: none.
+  virtual std::vector<std::string> Terms() const { return {}; }
 };
 
 // A ridge similarity in [0, 1] with its named sub-similarities (e.g. lines: "ori", "color").
 struct RidgeSimilarity {
   double value = 0.0;
   std::vector<std::pair<std::string, double>> parts;
+  // Non-empty: evidence that the two places differ whatever the similarity, e.g. "room
+  // numbers 1101 / 1103" from the text ridge; compare.conflicts decides what it does.
+  std::string conflict;
+};
+
+// How a ridge comparison is made beyond the two ridges' data: both fingerprints' views, the
+// arrangements of the input's views to compare under, and the caller's running statistics.
+// Every reference is not owned and outlives the call.
+struct RidgeComparison {
+  const ViewLayout& input_views;
+  const ViewLayout& map_views;
+  const std::vector<ViewOrder>& orders;  // orders[0] is the identity (the input as stored)
+  const CompareContext& context;
 };
 
 class Ridge {
@@ -64,6 +83,25 @@ class Ridge {
   // Similarity of the input fingerprint's ridge to a map fingerprint's ridge. Both have
   // FeatureCount() > 0 (the fallback procedure handles the empty cases).
   virtual RidgeSimilarity Compare(const RidgeData& input, const RidgeData& map) const = 0;
+
+  // The data with its views re-arranged: position p of the result shows stored view
+  // order[p] of `layout`. Default: `data` itself, for ridges whose comparison does not depend
+  // on where in the fused image a feature lies (colour and line histograms, the text's
+  // sentences). The object ridge re-orders its left-to-right acronym; the keypoint ridge
+  // moves its keypoints with their views.
+  virtual std::shared_ptr<const RidgeData> Rearranged(const std::shared_ptr<const RidgeData>& data,
+                                                      const ViewLayout& layout, const ViewOrder& order) const {
+    (void)layout;
+    (void)order;
+    return data;
+  }
+  // One similarity per arrangement in `how.orders`: the input with its views in that order
+  // against the map. Default: Compare() of Rearranged() input, computed once for the orders
+  // Rearranged() leaves the data as it is. The keypoint ridge overrides it to match
+  // descriptors once and verify geometry per arrangement, the text ridge to weigh words by
+  // the context's frequencies.
+  virtual std::vector<RidgeSimilarity> CompareArranged(const std::shared_ptr<const RidgeData>& input,
+                                                       const RidgeData& map, const RidgeComparison& how) const;
   virtual std::shared_ptr<const RidgeData> Deserialize(ByteReader& in) const = 0;
 
   // Describes a copy of the ridge's options (for config dumps).
