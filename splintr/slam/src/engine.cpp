@@ -20,12 +20,16 @@ void SlamOptions::Visit(common::OptionsVisitor& v) {
   v.Field("max_sll_steps", &max_sll_steps, "SLL steps before a forced false alarm, 0 = unlimited (thesis: none)");
   v.Field("top_k", &top_k, "similarities recorded per event besides the matches, [1, 100000]");
   v.Field("localize_only", &localize_only, "never add nodes or edges: localize in a fixed map");
+  v.Field("closure_consistency_steps", &closure_consistency_steps,
+          "ours (thesis: 0 = off): a single-candidate loop closure needs this many consecutive agreeing steps, "
+          "[0, 100] (ORB-SLAM: 3)");
 }
 
 std::string SlamOptions::Validate() const {
   for (const std::string& m : {common::CheckRange("max_set_size", max_set_size, 1, 1000),
                                common::CheckRange("max_sll_steps", max_sll_steps, 0, 100000),
-                               common::CheckRange("top_k", top_k, 1, 100000)}) {
+                               common::CheckRange("top_k", top_k, 1, 100000),
+                               common::CheckRange("closure_consistency_steps", closure_consistency_steps, 0, 100)}) {
     if (!m.empty()) return m;
   }
   return "";
@@ -58,12 +62,13 @@ const char* DecisionName(Decision d) {
     case Decision::kSllEliminated: return "sll_eliminated";
     case Decision::kSllTimedOut: return "sll_timed_out";
     case Decision::kUnknownPlace: return "unknown_place";
+    case Decision::kClosurePending: return "closure_pending";
   }
   return "?";
 }
 
 std::optional<Decision> DecisionFromName(const std::string& name) {
-  for (int d = static_cast<int>(Decision::kFirstNode); d <= static_cast<int>(Decision::kUnknownPlace); ++d) {
+  for (int d = static_cast<int>(Decision::kFirstNode); d <= static_cast<int>(Decision::kClosurePending); ++d) {
     if (name == DecisionName(static_cast<Decision>(d))) return static_cast<Decision>(d);
   }
   return std::nullopt;
@@ -86,7 +91,7 @@ bool Belief::operator==(const Belief& o) const {
   return step == o.step && behaviour == o.behaviour && current == o.current && previous == o.previous &&
          look_ahead == o.look_ahead && most_likely == o.most_likely && candidates == o.candidates &&
          sll_anchor == o.sll_anchor && sll_from_kidnap == o.sll_from_kidnap && keypoint_sum == o.keypoint_sum &&
-         inputs == o.inputs;
+         inputs == o.inputs && pending_closure == o.pending_closure && closures_rejected == o.closures_rejected;
 }
 
 // ---- JSON --------------------------------------------------------------------------------
@@ -103,11 +108,14 @@ void Event::ToJson(nlohmann::json* out) const {
   for (const MapEdge& e : edges) j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"kind", EdgeKindName(e.kind)}});
   j["compared"] = compared;
   j["warnings"] = warnings;
+  if (!rejected_closure.empty()) j["rejected_closure"] = rejected_closure;
   j["scores"] = nlohmann::json::array();
   for (const NodeScore& s : scores) {
     nlohmann::json r = nlohmann::json::object();
     for (const auto& [name, v] : s.ridges) r[name] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-    j["scores"].push_back({{"node", s.node}, {"total", s.total}, {"match", s.match}, {"ridges", r}, {"warnings", s.warnings}});
+    nlohmann::json score = {{"node", s.node}, {"total", s.total}, {"match", s.match}, {"ridges", r}, {"warnings", s.warnings}};
+    if (s.view_rotation != 0) score["view_rotation"] = s.view_rotation;
+    j["scores"].push_back(std::move(score));
   }
 }
 
@@ -130,6 +138,8 @@ void BeliefToJson(const Belief& b, nlohmann::json* out) {
   std::vector<int> pending;
   for (const PendingInput& p : b.accumulated) pending.push_back(p.step);
   j["accumulated_steps"] = pending;
+  j["pending_closure"] = {{"chain", b.pending_closure.chain}, {"trail", b.pending_closure.trail}};
+  j["closures_rejected"] = b.closures_rejected;
 }
 
 Belief BeliefFromJson(const nlohmann::json& j, const std::string& source) {
@@ -158,6 +168,12 @@ Belief BeliefFromJson(const nlohmann::json& j, const std::string& source) {
       b.candidates.push_back({c.at("candidate").get<int>(), c.at("similarity").get<double>(),
                               c.at("heads").get<std::vector<int>>(), c.at("line").get<std::vector<std::vector<int>>>()});
     }
+    // Keys a state saved before temporal consistency lacks: nothing pending, none rejected.
+    if (j.contains("pending_closure")) {
+      b.pending_closure.chain = j["pending_closure"].at("chain").get<std::vector<int>>();
+      b.pending_closure.trail = j["pending_closure"].at("trail").get<std::vector<int>>();
+    }
+    if (j.contains("closures_rejected")) b.closures_rejected = j["closures_rejected"].get<int>();
   } catch (const nlohmann::json::exception& e) {
     throw common::InputError(source, "state", "", std::string("corrupt SLAM state: ") + e.what());
   }
@@ -201,6 +217,7 @@ std::vector<NodeScore> FingerprintSimilarity::Score(const SlamMap& map, const st
         s.ridges.emplace_back(rr.outcome.name, rr.outcome.included ? std::optional<double>(rr.outcome.similarity) : std::nullopt);
       }
       for (Warning w : best->warnings) s.warnings.push_back(WarningKey(w));
+      s.view_rotation = RotationOf(best->view_order);
     }
   });
   return out;
@@ -352,11 +369,73 @@ void StartSll(StepContext& c, const std::vector<NodeScore>& matches, const Finge
   c.event->candidates = NodesOf(matches);
 }
 
+// Temporal consistency (SlamOptions::closure_consistency_steps): a single loop-closure
+// candidate starts a pending closure. The input is mapped as if nothing had matched: a new
+// node linked to currentActiveLocation (the trail). Each later loop-detection step takes its
+// best match among the look-ahead set of the chain's last candidate, the trail aside (those
+// nodes are the pending inputs themselves): one extends the chain and is mapped as a new node
+// again, until the chain holds k candidates; then the loop closes at the last one (a loop
+// edge from currentActiveLocation, the last trail node, and path following there) and the
+// trail stays as mapped. No agreeing match rejects the closure (counted), and the step is
+// decided as the thesis would, from every match.
+bool ConsistencyOn(const SlamOptions& o) { return o.closure_consistency_steps > 1; }
+
+void PendStep(StepContext& c, int candidate, const Fingerprint& input, const std::string& thumb) {
+  Belief& b = c.state->belief;
+  NewNodeFrom(c, b.current, input, thumb, Decision::kClosurePending);
+  c.event->decision = Decision::kClosurePending;
+  b.pending_closure.chain.push_back(candidate);
+  if (c.event->node >= 0 && !c.options.localize_only) b.pending_closure.trail.push_back(c.event->node);
+  c.event->candidates = b.pending_closure.chain;
+}
+
+// True when the step continued (or confirmed) the pending closure; false when it rejected it.
+bool ContinuePendingClosure(StepContext& c, const std::vector<NodeScore>& matches, const Fingerprint& input,
+                            const std::string& thumb) {
+  Belief& b = c.state->belief;
+  Event& e = *c.event;
+  PendingClosure& p = b.pending_closure;
+  const std::vector<int> near = c.state->map.LookAhead(p.chain.back());
+  const NodeScore* agreeing = nullptr;  // matches are best first
+  for (const NodeScore& m : matches) {
+    const bool in_trail = std::find(p.trail.begin(), p.trail.end(), m.node) != p.trail.end();
+    if (!in_trail && std::binary_search(near.begin(), near.end(), m.node)) {
+      agreeing = &m;
+      break;
+    }
+  }
+  if (!agreeing) {
+    b.closures_rejected += 1;
+    e.rejected_closure = p.chain;
+    p = PendingClosure{};
+    return false;
+  }
+  if (static_cast<int>(p.chain.size()) + 1 < c.options.closure_consistency_steps) {
+    PendStep(c, agreeing->node, input, thumb);
+    return true;
+  }
+  // Confirmed: close the loop at the last candidate and follow the path from there.
+  const int m = agreeing->node;
+  e.candidates = p.chain;
+  e.candidates.push_back(m);
+  p = PendingClosure{};
+  c.EdgeOnce(b.current, m, EdgeKind::kLoopClosure);
+  c.Absorb(m, b.step, input);
+  c.MoveTo(m);
+  e.decision = Decision::kLoopClosed;
+  e.node = m;
+  b.behaviour = Behaviour::kPathFollowing;
+  return true;
+}
+
 // Loop detection check (§5.2.2): compare against every node.
 void LoopDetection(StepContext& c, const Fingerprint& input, const std::string& thumb) {
   Belief& b = c.state->belief;
   Event& e = *c.event;
   const std::vector<NodeScore> matches = c.Matches(c.AllNodes());
+  if (ConsistencyOn(c.options) && !b.pending_closure.chain.empty() && ContinuePendingClosure(c, matches, input, thumb)) {
+    return;
+  }
   if (matches.empty()) {
     NewNodeFrom(c, b.current, input, thumb, Decision::kNewNode);
   } else if (matches.front().node == b.current) {
@@ -367,6 +446,9 @@ void LoopDetection(StepContext& c, const Fingerprint& input, const std::string& 
     e.node = b.current;
     e.candidates = NodesOf(matches);
     b.behaviour = Behaviour::kPathFollowing;
+  } else if (matches.size() == 1 && ConsistencyOn(c.options)) {
+    // One match, to be confirmed by the next steps.
+    PendStep(c, matches.front().node, input, thumb);
   } else if (matches.size() == 1) {
     // One match: close the loop there and follow the path.
     const int m = matches.front().node;
@@ -529,6 +611,13 @@ void Sequence(StepContext& c, const Fingerprint& input, const std::string& thumb
 
 }  // namespace
 
+CompareContext CompareContextOf(const SlamState& state) {
+  CompareContext cc;
+  if (state.belief.inputs > 0) cc.average_keypoint_count = state.belief.keypoint_sum / state.belief.inputs;
+  cc.word_frequencies = &state.map.word_frequencies();
+  return cc;
+}
+
 Event Step(const SlamOptions& options, const NodeSimilarity& similarity, SlamState* state, Fingerprint input,
            std::string thumbnail) {
   Belief& b = state->belief;
@@ -537,9 +626,8 @@ Event Step(const SlamOptions& options, const NodeSimilarity& similarity, SlamSta
   e.step = b.step;
   e.before = b.behaviour;
 
-  // Running average keypoint count of the inputs before this one (§4.1.1).
-  CompareContext cc;
-  if (b.inputs > 0) cc.average_keypoint_count = b.keypoint_sum / b.inputs;
+  // Running average keypoint count of the inputs before this one (§4.1.1), the map's words.
+  const CompareContext cc = CompareContextOf(*state);
 
   StepContext c(options, similarity, state, input, cc, &e);
   if (state->map.empty()) {

@@ -1,6 +1,7 @@
 #include "splintr/slam/map.h"
 
 #include <algorithm>
+#include <set>
 
 #include <boost/graph/adjacency_list.hpp>
 
@@ -24,12 +25,15 @@ struct SlamMap::Graph {
 
 SlamMap::SlamMap() : graph_(std::make_unique<Graph>()) {}
 SlamMap::~SlamMap() = default;
-SlamMap::SlamMap(const SlamMap& o) : nodes_(o.nodes_), edges_(o.edges_), graph_(std::make_unique<Graph>(*o.graph_)) {}
+SlamMap::SlamMap(const SlamMap& o)
+    : nodes_(o.nodes_), edges_(o.edges_), graph_(std::make_unique<Graph>(*o.graph_)), node_words_(o.node_words_), words_(o.words_) {}
 SlamMap& SlamMap::operator=(const SlamMap& o) {
   if (this != &o) {
     nodes_ = o.nodes_;
     edges_ = o.edges_;
     graph_ = std::make_unique<Graph>(*o.graph_);
+    node_words_ = o.node_words_;
+    words_ = o.words_;
   }
   return *this;
 }
@@ -45,7 +49,22 @@ int SlamMap::AddNode(Fingerprint fp, int step, std::string thumbnail) {
   n.thumbnail = std::move(thumbnail);
   nodes_.push_back(std::move(n));
   boost::add_vertex(graph_->g);
+  UpdateWords(nodes_.back().id);
   return nodes_.back().id;
+}
+
+void SlamMap::UpdateWords(int node) {
+  std::set<std::string> now;
+  for (const Fingerprint& fp : nodes_.at(node).fingerprints) {
+    for (const auto& [name, data] : fp.ridges) {
+      for (std::string& t : data->Terms()) now.insert(std::move(t));
+    }
+  }
+  node_words_.resize(nodes_.size());
+  for (const std::string& t : node_words_[node]) words_.Remove(t);
+  node_words_[node].assign(now.begin(), now.end());
+  for (const std::string& t : node_words_[node]) words_.Add(t);
+  words_.documents = static_cast<int>(nodes_.size());
 }
 
 void SlamMap::AddEdge(int from, int to, EdgeKind kind, int step) {
@@ -62,6 +81,7 @@ void SlamMap::AddToSet(int node, Fingerprint fp, int step, int max_size) {
     n.fingerprints.erase(n.fingerprints.begin() + 1);
     n.fingerprint_steps.erase(n.fingerprint_steps.begin() + 1);
   }
+  UpdateWords(node);
 }
 
 void SlamMap::MarkAbsorbed(int node, int step) { nodes_.at(node).absorbed_steps.push_back(step); }

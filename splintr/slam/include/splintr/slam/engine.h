@@ -30,6 +30,13 @@ struct SlamOptions {
                                  // decision SLL ends as a false alarm; 0 = unlimited
   int top_k = 10;                // similarities recorded per event (all matches are kept too), >= 1
   bool localize_only = false;    // a read-only map: never add nodes or edges, only localize
+  // Temporal consistency (ours, issue 13): loop detection closes a loop on a single candidate
+  // only when this many consecutive steps agree on it, each step's best match (the nodes
+  // created meanwhile aside) in the look-ahead set of the previous step's; until then the
+  // inputs are mapped as new nodes. 0 = off = the thesis (1 is the same: one step agrees).
+  // ORB-SLAM accepts a loop candidate once three consecutive keyframes agree on it
+  // (Mur-Artal, Montiel & Tardós 2015, §VI-A); [0, 100].
+  int closure_consistency_steps = 0;
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -58,6 +65,8 @@ enum class Decision {
   kSllEliminated,   // SLL: none left, false alarm; the accumulated inputs chained onto the anchor
   kSllTimedOut,     // SLL: max_sll_steps without a decision, handled as a false alarm
   kUnknownPlace,    // localize_only: the input matches nothing (no node is added)
+  kClosurePending,  // closure_consistency_steps: a loop-closure candidate awaits confirmation by
+                    // later steps; the input became a new node linked to currentActiveLocation
 };
 const char* DecisionName(Decision d);
 std::optional<Decision> DecisionFromName(const std::string& name);  // nullopt: unknown
@@ -72,6 +81,8 @@ struct NodeScore {
   bool match = false;   // total above the match threshold
   std::vector<std::pair<std::string, std::optional<double>>> ridges;  // per ridge; nullopt = excluded
   std::vector<std::string> warnings;                                   // §4.2 rules
+  int view_rotation = 0;  // the input's views rotated by this many positions scored best
+                          // (compare.view_arrangements; 0 = as stored, -1 = no rotation)
 };
 
 // One loop-closure candidate of sequence landmark localization (§5.2.4).
@@ -81,6 +92,13 @@ struct SllCandidate {
   std::vector<int> heads;          // nodes of its line matched at the latest step, best first
   std::vector<std::vector<int>> line;  // heads at every SLL step: its ancestor line
   bool operator==(const SllCandidate& o) const = default;
+};
+
+// A loop closure awaiting temporal confirmation (SlamOptions::closure_consistency_steps).
+struct PendingClosure {
+  std::vector<int> chain;  // the candidate each pending step matched, oldest first; empty = none
+  std::vector<int> trail;  // the nodes those steps' inputs became (not candidates themselves)
+  bool operator==(const PendingClosure& o) const = default;
 };
 
 struct PendingInput {
@@ -103,6 +121,8 @@ struct Belief {
   std::vector<PendingInput> accumulated;  // inputs accumulated during SLL
   double keypoint_sum = 0.0;       // keypoints of every input so far (running average, §4.1.1)
   int inputs = 0;                  // inputs so far
+  PendingClosure pending_closure;  // closure_consistency_steps: the closure awaiting confirmation
+  int closures_rejected = 0;       // pending closures later steps did not confirm, so far
   bool operator==(const Belief& o) const;
 };
 
@@ -131,6 +151,9 @@ struct Event {
   std::vector<NodeScore> scores;   // best first: every match and at least top_k of the compared
   int compared = 0;                // nodes compared this step
   std::vector<std::string> warnings;  // §4.2 warnings of the matches
+  std::vector<int> rejected_closure;  // the candidate chain of a pending closure this step did
+                                      // not confirm (rejected; counted in the belief); empty: none
+  // JSON keys as the members; "rejected_closure" only when not empty.
   void ToJson(nlohmann::json* out) const;
 };
 
@@ -155,6 +178,10 @@ class FingerprintSimilarity : public NodeSimilarity {
  private:
   const Config& config_;
 };
+
+// The comparison context of the next step: the running keypoint average of the inputs so far
+// (§4.1.1) and the map's word frequencies (points into state->map; valid while it is unchanged).
+CompareContext CompareContextOf(const SlamState& state);
 
 // One SLAM step for input step `state->belief.step + 1`.
 Event Step(const SlamOptions& options, const NodeSimilarity& similarity, SlamState* state, Fingerprint input,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "splintr/compare_context.h"
 #include "splintr/fingerprint.h"
 
 namespace splintr::slam {
@@ -57,6 +58,9 @@ class SlamMap {
   // The look-ahead set of §5.2.3: the neighbours and the node itself, sorted.
   std::vector<int> LookAhead(int id) const;
   bool HasEdge(int from, int to) const;
+  // Document frequencies of the words read at the nodes (a node is a document; its words are
+  // the RidgeData::Terms of all its fingerprints), kept up to date as nodes and sets change.
+  const DocumentFrequencies& word_frequencies() const { return words_; }
 
   // Structural equality plus byte-equal fingerprints.
   bool operator==(const SlamMap& other) const;
@@ -66,6 +70,11 @@ class SlamMap {
   std::vector<MapNode> nodes_;
   std::vector<MapEdge> edges_;
   std::unique_ptr<Graph> graph_;  // Boost.Graph adjacency (bidirectional), mirrors edges_
+  // Derived from the nodes' fingerprints (so not part of equality): each node's terms, sorted,
+  // and their document frequencies.
+  void UpdateWords(int node);
+  std::vector<std::vector<std::string>> node_words_;
+  DocumentFrequencies words_;
 };
 
 }  // namespace splintr::slam
