@@ -16,7 +16,9 @@
 #include "common/file.h"
 #include "splintr/compare.h"
 #include "splintr/config.h"
+#include "common/format.h"
 #include "splintr/fingerprint.h"
+#include "splintr/learned_weights.h"
 #include "splintr/scene.h"
 #include "splintr/slam/slam_config.h"
 
@@ -135,6 +137,15 @@ int Run(int argc, char** argv) {
   // splintr train-cascade, splintr eval-cascade
   splintr::cli::CascadeCommands cascade_cmds(&app);
 
+  // splintr fit-weights
+  CLI::App* fit = app.add_subcommand("fit-weights", "fit learned ridge weights (L2 logistic regression) on labelled pairs");
+  std::string pairs_path, weights_out;
+  splintr::FitOptions fit_options;
+  fit->add_option("PAIRS", pairs_path, "CSV: header label,<ridge>,...; one pair per line: 1/0 and each similarity, empty = excluded")
+      ->required();
+  fit->add_option("--out", weights_out, "the weights YAML to write (for compare.weights_file)")->required();
+  fit->add_option("--lambda", fit_options.lambda, "L2 penalty on every coefficient but the bias (default 0.1)");
+
   // splintr config
   CLI::App* cfg = app.add_subcommand("config", "show the configuration");
   bool dump = false;
@@ -179,6 +190,22 @@ int Run(int argc, char** argv) {
     } else {
       std::cout << rep.ToText() << (rep.match ? "MATCH" : "NO MATCH") << " (threshold " << rep.threshold << ")\n";
     }
+    return 0;
+  }
+  if (fit->parsed()) {
+    const splintr::FitResult r = splintr::FitLogistic(splintr::ReadPairs(pairs_path), fit_options, pairs_path);
+    common::WriteFileAtomic(weights_out, r.weights.ToYaml());
+    std::cout << "pairs: " << r.weights.pairs << " (" << r.weights.same_pairs << " same place), lambda "
+              << common::FormatShortest(fit_options.lambda) << ", " << r.weights.iterations << " Newton steps"
+              << (r.weights.converged ? "" : " (NOT converged)") << "\n"
+              << "coefficient            value  std. error\n";
+    for (size_t i = 0; i < r.names.size(); ++i) {
+      char line[128];
+      std::snprintf(line, sizeof(line), "%-18s %10.4f %11.4f\n", r.names[i].c_str(), r.coefficients[i], r.standard_errors[i]);
+      std::cout << line;
+    }
+    std::cout << "log loss " << common::FormatFixed(r.log_loss, 4) << ", accuracy " << common::FormatFixed(r.accuracy, 4)
+              << " on the fitted pairs\nwrote " << weights_out << "\n";
     return 0;
   }
   if (cfg->parsed()) {
