@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "splintr/color_ridge.h"
 #include "splintr/compare.h"
@@ -7,6 +8,9 @@
 #include "splintr/line_ridge.h"
 #include "splintr/object_ridge.h"
 #include "splintr/text_ridge.h"
+#include "splintr/config.h"
+#include "splintr/scene.h"
+#include "splintr/synthetic.h"
 
 namespace splintr {
 namespace {
@@ -170,6 +174,73 @@ TEST_CASE("Fallback: the colour ridge always takes part") {
   CHECK(included == 1);
   CHECK(r.Find("color")->weight == 1.0);
   CHECK(r.total == Approx(1.0));
+}
+
+TEST_CASE("compare.conflicts: a ridge's conflict vetoes a match or costs the total (ignored by default)") {
+  RidgeOutcome text = Text(0.75);
+  text.conflict = "identifiers 1101 / 1103";
+  const std::vector<RidgeOutcome> doors = {Key(0.9), Obj(), Lines(0.9, 0.9, 0.9), Color(0.9), text};
+  const CompareReport thesis = Combine(CompareOptions{}, doors, 0, CompareContext{});
+  CHECK(thesis.total == Approx(0.8625));
+  CHECK(thesis.match);
+  CHECK(thesis.conflicts.empty());
+  CompareOptions veto;
+  veto.conflicts = ConflictRule::kVeto;
+  const CompareReport v = Combine(veto, doors, 0, CompareContext{});
+  CHECK(v.total == Approx(0.8625));  // kept
+  CHECK_FALSE(v.match);
+  CHECK(v.conflicts == std::vector<std::string>{"text: identifiers 1101 / 1103"});
+  CHECK(v.ToText().find("CONFLICT: text: identifiers 1101 / 1103") != std::string::npos);
+  CompareOptions penalty;
+  penalty.conflicts = ConflictRule::kPenalty;
+  const CompareReport p = Combine(penalty, doors, 0, CompareContext{});
+  CHECK(p.total == Approx(0.6625));
+  CHECK_FALSE(p.match);
+  // No conflict, no change.
+  CHECK(Combine(veto, {Key(0.9), Obj(), Lines(0.9, 0.9, 0.9), Color(0.9), Text(0.75)}, 0, CompareContext{}).match);
+  CompareOptions bad;
+  bad.conflict_penalty = 2;
+  CHECK(bad.Validate().find("conflict_penalty") != std::string::npos);
+}
+
+TEST_CASE("Travel-direction invariance: the swapped views win and the report says so") {
+  // Only the keypoint ridge, verified: the scene's total is its similarity.
+  auto only_keypoints = [](const std::string& arrangements) {
+    return Config::FromYaml(
+        YAML::Load("compare: {view_arrangements: " + arrangements + "}\n"
+                   "ridges: {keypoint: {similarity: verified}, object: {enabled: false}, lines: {enabled: false},\n"
+                   "         color: {enabled: false}, text: {enabled: false}}"),
+        "x");
+  };
+  const Config config = only_keypoints("swapped_too");
+  const cv::Mat left = synthetic::Place({640, 480}, 31), right = synthetic::Place({640, 480}, 32);
+  Scene there, back;
+  there.views = {{left, cv::Mat()}, {right, cv::Mat()}};
+  // Walked back the other way: the left camera sees what the right one saw, and vice versa.
+  back.views = {{synthetic::Revisit(right, 8, -4, 2.0, 1.02, 2.0, 5), cv::Mat()},
+                {synthetic::Revisit(left, -6, 3, -2.0, 0.98, 2.0, 6), cv::Mat()}};
+  const Fingerprint map = config.Extract(there), input = config.Extract(back);
+  CHECK(map.views.widths == std::vector<int>{640, 640});
+  const CompareReport r = Compare(config, input, map);
+  CHECK(r.arrangements == 2);
+  CHECK(r.view_order == ViewOrder{1, 0});
+  CHECK(r.total > 0.9);
+  nlohmann::json j;
+  r.ToJson(&j);
+  CHECK(j["view_rotation"] == 1);
+  CHECK(j["arrangements"] == 2);
+  CHECK(r.ToText().find("view_order: [1 0] (best of 2 arrangements)") != std::string::npos);
+  // As stored, the homographies pair the wrong views: far lower.
+  const Config stored = only_keypoints("stored");
+  const CompareReport s = Compare(stored, input, map);
+  CHECK(s.arrangements == 1);
+  CHECK(s.view_order == ViewOrder{0, 1});
+  CHECK(s.total < 0.5 * r.total);
+  // The same direction: the stored arrangement wins (ties keep it).
+  Scene again;
+  again.views = {{synthetic::Revisit(left, 8, -4, 2.0, 1.02, 2.0, 7), cv::Mat()},
+                 {synthetic::Revisit(right, -6, 3, -2.0, 0.98, 2.0, 8), cv::Mat()}};
+  CHECK(Compare(config, config.Extract(again), map).view_order == ViewOrder{0, 1});
 }
 
 }  // namespace

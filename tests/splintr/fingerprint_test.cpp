@@ -92,5 +92,25 @@ TEST_CASE("The JSON summary holds the documented keys") {
   CHECK(j["keypoint_count"].get<int>() > 100);
 }
 
+TEST_CASE("Fingerprints carry their view layout (v2) and version-1 files still read, as the fused pair") {
+  const Config config = Config::Defaults();
+  const Fingerprint fp = Sample(config);
+  CHECK(fp.views.widths == std::vector<int>{640, 640});
+  const std::string v2 = EncodeFingerprint(fp);
+  CHECK(v2[8] == 2);
+  CHECK(DecodeFingerprint(config, v2, "mem").views == fp.views);
+  // The same fingerprint as version 1 wrote it: no view block after the version.
+  std::string v1 = v2.substr(0, 8) + std::string("\x01\0\0\0", 4) + v2.substr(12 + 4 + 4 * 2);
+  v1 = Reseal(v1);
+  const Fingerprint old = DecodeFingerprint(config, v1, "old.fng");
+  CHECK(old.views == kVersion1Views);
+  for (const auto& [name, data] : fp.ridges) CHECK(old.Count(name) == data->FeatureCount());
+  CHECK(Compare(config, old, fp).total == Compare(config, fp, fp).total);
+  // A view block out of range is corrupt, not a crash.
+  std::string bad = v2;
+  bad[12] = '\x7f';
+  CHECK_THROWS_WITH(DecodeFingerprint(config, Reseal(bad), "b.fng"), Catch::Contains("b.fng"));
+}
+
 }  // namespace
 }  // namespace splintr

@@ -127,5 +127,62 @@ TEST_CASE("Keypoint data describes its count and a 30-degree orientation histogr
   CHECK(none["parts"].empty());
 }
 
+TEST_CASE("Mutual matches: each map keypoint at most once, to the input keypoint that is its own nearest") {
+  auto map = Hand({Axis(0), Axis(1), Axis(2), Axis(3)}, {0, 0, 0, 0});
+  // Input 0 and 1 both choose map 0; map 0's nearest input is 0, so only (0, 0) and (2, 1) stay.
+  auto input = Hand({Axis(0), Axis(0, 1.1f), Axis(1)}, {0, 0, 0});
+  KeypointRidge ridge;
+  CHECK(ridge.MutualMatches(*input, *map) == std::vector<KeypointMatch>{{0, 0}, {2, 1}});
+  // The ratio test still applies: equidistant from axes 2 and 3, no match.
+  cv::Mat mid = (Axis(2) + Axis(3)) / std::sqrt(2.f);
+  CHECK(ridge.MutualMatches(*Hand({mid}, {0}), *map).empty());
+}
+
+TEST_CASE("The verified similarity: inliers over the smaller keypoint set, saturating at inlier_saturation") {
+  KeypointRidge ridge;  // saturation 40 (ORB-SLAM2's loop acceptance)
+  CHECK(ridge.VerifiedSimilarity(20, 1000, 1000) == Approx(0.5));
+  CHECK(ridge.VerifiedSimilarity(40, 1000, 500) == 1.0);
+  CHECK(ridge.VerifiedSimilarity(400, 1000, 500) == 1.0);  // never above 1
+  CHECK(ridge.VerifiedSimilarity(10, 20, 1000) == Approx(0.5));  // a sparse scene's own count
+  CHECK(ridge.VerifiedSimilarity(0, 0, 0) == 0.0);
+  CHECK(KeypointRidgeOptions{.verification = {.min_matches = 3}}.Validate().find("verification.min_matches") !=
+        std::string::npos);
+  CHECK(KeypointRidgeOptions{.verification = {.inlier_saturation = 0}}.Validate().find("inlier_saturation") !=
+        std::string::npos);
+}
+
+TEST_CASE("Verified keypoints: a revisit keeps its geometry, a different place and shuffled points do not") {
+  const cv::Mat place = synthetic::Place({640, 480}, 1);
+  const cv::Mat again = synthetic::Revisit(place, 12, -6, 3.0, 1.03, 3.0, 99);
+  const cv::Mat other = synthetic::Place({640, 480}, 2);
+  KeypointRidge ridge(KeypointRidgeOptions{.similarity = KeypointSimilarity::kVerified});
+  auto a = ridge.Extract(FusedOf(place));
+  auto b = ridge.Extract(FusedOf(again));
+  auto c = ridge.Extract(FusedOf(other));
+  const auto& ka = static_cast<const KeypointRidgeData&>(*a);
+  const auto& kb = static_cast<const KeypointRidgeData&>(*b);
+  const auto& kc = static_cast<const KeypointRidgeData&>(*c);
+  const std::vector<KeypointMatch> same = ridge.MutualMatches(kb, ka);
+  const int inliers = ridge.VerifiedInliers(kb, ka, same, {}, {}, IdentityOrder(1));
+  INFO("mutual matches " << same.size() << ", inliers " << inliers);
+  CHECK(inliers >= 40);
+  CHECK(inliers <= static_cast<int>(same.size()));
+  CHECK(ridge.Compare(*b, *a).value == 1.0);
+  // A different place: few chance matches, and they agree on no homography.
+  CHECK(ridge.Compare(*c, *a).value < 0.25);
+  CHECK(ridge.VerifiedInliers(kc, ka, ridge.MutualMatches(kc, ka), {}, {}, IdentityOrder(1)) < 10);
+  // The same descriptors at shuffled positions: matched, but not one geometry.
+  std::vector<cv::KeyPoint> shuffled = kb.keypoints();
+  cv::RNG rng(5);
+  for (cv::KeyPoint& k : shuffled) k.pt = {rng.uniform(0.f, 640.f), rng.uniform(0.f, 480.f)};
+  const KeypointRidgeData scrambled(shuffled, kb.descriptors(), KdTreeOptions{});
+  CHECK(ridge.MutualMatches(scrambled, ka).size() == same.size());
+  CHECK(ridge.Compare(scrambled, ka).value < 0.25);
+  // Deterministic.
+  CHECK(ridge.VerifiedInliers(kb, ka, same, {}, {}, IdentityOrder(1)) == inliers);
+  // The thesis's eq. 4.1 is unchanged by the option's existence.
+  CHECK(KeypointRidge().Compare(*b, *a).value > 0.7);
+}
+
 }  // namespace
 }  // namespace splintr

@@ -289,5 +289,79 @@ TEST_CASE("Events record every match and the top scores, best first") {
   CHECK(j["scores"][0]["node"] == 4);
 }
 
+TEST_CASE("Temporal consistency: an isolated single-candidate closure is rejected and counted") {
+  Scripted s;
+  s.Set(21, 3, 0.9);  // one step looks like node 3, the next looks like nothing
+  SlamOptions o;
+  o.closure_consistency_steps = 3;
+  SlamState st;
+  RunTo(20, o, s, &st);
+  const Event pend = Step(o, s, &st, Fingerprint{});
+  CHECK(pend.decision == Decision::kClosurePending);
+  CHECK(pend.node == 21);  // mapped as a new node meanwhile
+  CHECK(Has(st.map, 20, 21, EdgeKind::kTravel));
+  CHECK(st.belief.pending_closure.chain == std::vector<int>{3});
+  CHECK(st.belief.behaviour == Behaviour::kLoopDetection);
+  const Event next = Step(o, s, &st, Fingerprint{});
+  CHECK(next.rejected_closure == std::vector<int>{3});
+  CHECK(next.decision == Decision::kNewNode);
+  CHECK(st.belief.closures_rejected == 1);
+  CHECK(st.belief.pending_closure.chain.empty());
+  for (const MapEdge& e : st.map.edges()) CHECK(e.kind != EdgeKind::kLoopClosure);
+  nlohmann::json j;
+  next.ToJson(&j);
+  CHECK(j["rejected_closure"] == std::vector<int>{3});
+  nlohmann::json b;
+  BeliefToJson(st.belief, &b);
+  CHECK(b["closures_rejected"] == 1);
+  CHECK(BeliefFromJson(b, "state.json") == st.belief);
+  // The thesis (off) closes the same loop at once.
+  SlamState thesis;
+  RunTo(20, SlamOptions{}, s, &thesis);
+  CHECK(Step(SlamOptions{}, s, &thesis, Fingerprint{}).decision == Decision::kLoopClosed);
+}
+
+TEST_CASE("Temporal consistency: k consecutive steps along a chain of neighbours close the loop") {
+  Scripted s;
+  s.Set(21, 3, 0.9);
+  s.Set(22, 4, 0.85);  // a neighbour of 3
+  s.Set(23, 5, 0.8);   // a neighbour of 4: the third agreeing step
+  s.Set(24, 6, 0.9);   // path following from 5
+  SlamOptions o;
+  o.closure_consistency_steps = 3;
+  SlamState st;
+  RunTo(20, o, s, &st);
+  CHECK(Step(o, s, &st, Fingerprint{}).decision == Decision::kClosurePending);
+  const Event second = Step(o, s, &st, Fingerprint{});
+  CHECK(second.decision == Decision::kClosurePending);
+  CHECK(st.belief.pending_closure.chain == std::vector<int>{3, 4});
+  CHECK(st.belief.pending_closure.trail == std::vector<int>{21, 22});
+  const Event closed = Step(o, s, &st, Fingerprint{});
+  CHECK(closed.decision == Decision::kLoopClosed);
+  CHECK(closed.node == 5);
+  CHECK(closed.candidates == std::vector<int>{3, 4, 5});
+  CHECK(Has(st.map, 22, 5, EdgeKind::kLoopClosure));
+  CHECK(st.belief.current == 5);
+  CHECK(st.belief.behaviour == Behaviour::kPathFollowing);
+  CHECK(st.belief.closures_rejected == 0);
+  CHECK(Step(o, s, &st, Fingerprint{}).decision == Decision::kPathFollowed);
+}
+
+TEST_CASE("Temporal consistency: a jump to a node off the chain rejects it and starts anew") {
+  Scripted s;
+  s.Set(21, 3, 0.9);
+  s.Set(22, 12, 0.9);  // not a neighbour of 3
+  SlamOptions o;
+  o.closure_consistency_steps = 3;
+  SlamState st;
+  RunTo(21, o, s, &st);
+  const Event e = Step(o, s, &st, Fingerprint{});
+  CHECK(e.rejected_closure == std::vector<int>{3});
+  CHECK(e.decision == Decision::kClosurePending);
+  CHECK(st.belief.pending_closure.chain == std::vector<int>{12});
+  CHECK(st.belief.closures_rejected == 1);
+  CHECK(SlamOptions{.closure_consistency_steps = 101}.Validate().find("closure_consistency_steps") != std::string::npos);
+}
+
 }  // namespace
 }  // namespace splintr::slam
