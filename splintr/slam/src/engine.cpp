@@ -389,6 +389,18 @@ void PendStep(StepContext& c, int candidate, const Fingerprint& input, const std
   c.event->candidates = b.pending_closure.chain;
 }
 
+// A loop closure at node m (§5.2.2, one match): a loop edge from currentActiveLocation, the
+// input absorbed by m, and path following from there.
+void CloseLoopAt(StepContext& c, int m, const Fingerprint& input) {
+  Belief& b = c.state->belief;
+  c.EdgeOnce(b.current, m, EdgeKind::kLoopClosure);
+  c.Absorb(m, b.step, input);
+  c.MoveTo(m);
+  c.event->decision = Decision::kLoopClosed;
+  c.event->node = m;
+  b.behaviour = Behaviour::kPathFollowing;
+}
+
 // True when the step continued (or confirmed) the pending closure; false when it rejected it.
 bool ContinuePendingClosure(StepContext& c, const std::vector<NodeScore>& matches, const Fingerprint& input,
                             const std::string& thumb) {
@@ -415,16 +427,10 @@ bool ContinuePendingClosure(StepContext& c, const std::vector<NodeScore>& matche
     return true;
   }
   // Confirmed: close the loop at the last candidate and follow the path from there.
-  const int m = agreeing->node;
   e.candidates = p.chain;
-  e.candidates.push_back(m);
+  e.candidates.push_back(agreeing->node);
   p = PendingClosure{};
-  c.EdgeOnce(b.current, m, EdgeKind::kLoopClosure);
-  c.Absorb(m, b.step, input);
-  c.MoveTo(m);
-  e.decision = Decision::kLoopClosed;
-  e.node = m;
-  b.behaviour = Behaviour::kPathFollowing;
+  CloseLoopAt(c, agreeing->node, input);
   return true;
 }
 
@@ -451,13 +457,7 @@ void LoopDetection(StepContext& c, const Fingerprint& input, const std::string& 
     PendStep(c, matches.front().node, input, thumb);
   } else if (matches.size() == 1) {
     // One match: close the loop there and follow the path.
-    const int m = matches.front().node;
-    c.EdgeOnce(b.current, m, EdgeKind::kLoopClosure);
-    c.Absorb(m, b.step, input);
-    c.MoveTo(m);
-    e.decision = Decision::kLoopClosed;
-    e.node = m;
-    b.behaviour = Behaviour::kPathFollowing;
+    CloseLoopAt(c, matches.front().node, input);
   } else {
     StartSll(c, matches, input, thumb, false);
   }
