@@ -1,5 +1,6 @@
 // Per-ridge extraction and comparison times at 640x480 and on a fused 1280x480 pair
 // (median of N runs), and the whole fingerprint as a ratio to SIFT detect+compute alone.
+// The verified profile's whole comparison beside the thesis's (issue 13: extra cost < 2x).
 // Prints a markdown table. Usage: bench_fingerprint [RUNS]  (default 11, at least 10)
 #include <algorithm>
 #include <chrono>
@@ -49,6 +50,16 @@ int main(int argc, char** argv) {
     root["ridges"]["object"]["objects"]["logo " + std::to_string(i)] = path;
   }
   const splintr::Config config = splintr::Config::FromYaml(root, "<bench>");
+  // The verified profile (assets/profiles/verified.yaml): its compare and ridges keys over the
+  // same configuration (its slam keys do not change a comparison).
+  const std::string profile = std::string(SPLINTR_SOURCE_DIR) + "/assets/profiles/verified.yaml";
+  const YAML::Node overlay = YAML::LoadFile(profile);
+  YAML::Node verified_root = YAML::Clone(root);
+  for (const auto& kv : overlay["compare"]) verified_root["compare"][kv.first.as<std::string>()] = kv.second;
+  for (const auto& ridge : overlay["ridges"]) {
+    for (const auto& kv : ridge.second) verified_root["ridges"][ridge.first.as<std::string>()][kv.first.as<std::string>()] = kv.second;
+  }
+  const splintr::Config verified = splintr::Config::FromYaml(verified_root, profile);
 
   std::printf("| image | ridge | features | extract ms | compare ms |\n|---|---|---:|---:|---:|\n");
   for (int views : {1, 2}) {
@@ -86,6 +97,21 @@ int main(int argc, char** argv) {
     });
     std::printf("| %s | **whole fingerprint** | | %.1f (%.2fx SIFT alone: %.1f ms) | %.2f |\n", label.c_str(), whole,
                 whole / sift_ms, sift_ms, whole_cmp);
+    // The verified profile compares the same fingerprints (its verified keypoints: mutual
+    // matches and a homography per view pair and arrangement); a map's word frequencies as the
+    // SLAM engine keeps them (here: the one node).
+    splintr::DocumentFrequencies words;
+    words.documents = 1;
+    if (const splintr::RidgeData* t = fa.Find("text")) {
+      for (const std::string& w : t->Terms()) words.Add(w);
+    }
+    splintr::CompareContext cc;
+    cc.word_frequencies = &words;
+    const splintr::CompareReport vr = splintr::Compare(verified, fb, fa, cc);
+    const double verified_cmp = MedianMs(runs, [&] { splintr::Compare(verified, fb, fa, cc); });
+    std::printf("| %s | **verified profile compare** (%d arrangement(s), total %.3f vs thesis %.3f) | | | %.2f (%.2fx thesis) |\n",
+                label.c_str(), vr.arrangements, vr.total, splintr::Compare(config, fb, fa).total, verified_cmp,
+                verified_cmp / whole_cmp);
   }
   std::printf("\nmedian of %d runs; %d hardware threads; OpenCV %s\n", runs, cv::getNumberOfCPUs(), CV_VERSION);
   std::filesystem::remove_all(dir);
