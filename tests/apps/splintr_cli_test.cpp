@@ -238,12 +238,43 @@ TEST_CASE("slam: bad steps files and maps give one line and exit 2") {
 
 TEST_CASE("Every subcommand has --help") {
   splintr::testing::TempDir dir;
-  for (const char* sub : {"", "fingerprint ", "compare ", "config ", "slam "}) {
+  for (const char* sub : {"", "fingerprint ", "compare ", "config ", "slam ", "fit-weights "}) {
     INFO(sub);
     const Result r = Splintr(std::string(sub) + "--help", dir);
     CHECK(r.code == 0);
     CHECK(r.out.find("--help") != std::string::npos);
   }
+}
+
+TEST_CASE("fit-weights fits a PAIRS file into a weights YAML that compare.weights_file loads") {
+  splintr::testing::TempDir dir;
+  // Same places score high in the keypoint ridge, different ones low, with some overlap.
+  std::string pairs = "label,keypoint,object,lines,color,text\n";
+  for (int i = 0; i < 40; ++i) {
+    const double key = (i % 20) / 20.0;
+    pairs += std::string(i < 20 ? (key > 0.2 ? "1" : "0") : (key > 0.8 ? "1" : "0")) + "," + std::to_string(key) +
+             ",,0.5,0.5," + (i % 3 ? "0.7" : "") + "\n";
+  }
+  const std::string csv = dir.Write("pairs.csv", pairs);
+  const Result r = Splintr("fit-weights " + csv + " --out " + dir / "weights.yaml", dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("pairs: 40") != std::string::npos);
+  CHECK(r.out.find("keypoint") != std::string::npos);
+  const YAML::Node w = YAML::LoadFile(dir / "weights.yaml");
+  CHECK(w["weights"]["keypoint"].as<double>() > 0);
+  CHECK(w["fit"]["pairs"].as<int>() == 40);
+  // The profile's comparison uses it.
+  const std::string config = dir.Write("config.yaml", "compare: {weights_file: weights.yaml}\n");
+  WriteScenes(dir);
+  const Result c = Splintr("compare " + dir / "a.png" + " " + dir / "a2.png" + " --json --config " + config, dir);
+  REQUIRE(c.code == 0);
+  CHECK_FALSE(nlohmann::json::parse(c.out)["bias"].is_null());
+  // A bad PAIRS line: one line naming the file and line, exit 2.
+  const Result bad = Splintr("fit-weights " + dir.Write("bad.csv", "label,keypoint\n1,2.5\n") + " --out " + dir / "w.yaml", dir);
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("bad.csv:2") != std::string::npos);
+  CHECK(Lines(bad.err) == 1);
 }
 
 }  // namespace
