@@ -152,7 +152,7 @@ void AddDriveCommand(CLI::App& app) {
     auto take_view = [&](sim::View view, const sim::CreateSim& r) {
       const uint64_t view_seed = static_cast<uint64_t>(run.seed) * 1000003ULL +
                                  static_cast<uint64_t>(current.stop) * 4 + static_cast<uint64_t>(view);
-      const sim::Views v = renderer.CaptureAt(r.X_WR(), state, view_seed);
+      const sim::Views v = renderer.CaptureAt(r.X_WR(), state, view_seed, r.CameraMotion());
       const std::string base = sim::ToString(view);
       if (!v.rgb_hi.empty()) sim::WritePng((stop_dir / (base + "_hi.png")).string(), v.rgb_hi);
       sim::WritePng((stop_dir / (base + ".png")).string(), v.rgb);

@@ -1,7 +1,10 @@
 // Renderer throughput on the default world: frames per second for the 640x480 set
 // (RGB + depth + labels, rendered directly at 640x480), the full 1600x1200 capture
-// (downsampled, plus depth and labels) and depth only. Prints a markdown table.
-// Usage: bench_render [frames_per_row=60] [world=boyd_floor1] [rows=6]
+// (downsampled, plus depth and labels) and depth only, with the ideal pinhole; then the
+// 1600x1200 capture through the C910 webcam model (sim/render/webcam_model.h): its defaults,
+// and every stage on while turning. Prints a markdown table; the "downsample / webcam model"
+// column is the model's whole cost per frame when it is on.
+// Usage: bench_render [frames_per_row=60] [world=boyd_floor1] [rows=9]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +32,7 @@ double Fps(int frames, const std::function<void(int)>& f) {
 int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
   const std::string name = argc > 2 ? argv[2] : "boyd_floor1";
-  int rows_left = argc > 3 ? std::atoi(argv[3]) : 6;
+  int rows_left = argc > 3 ? std::atoi(argv[3]) : 9;
   float light_sample = sim::RendererOptions{}.light_sample_m;
   const sim::World world = sim::LoadWorld(name);
   // Poses: every place, looking left and right of the corridor direction.
@@ -44,22 +47,32 @@ int main(int argc, char** argv) {
   std::string load;
   std::getline(std::ifstream("/proc/loadavg"), load);
   std::printf("load average at start: %s\n\n", load.c_str());
-  std::printf("| capture | noise | fps | ms/frame | colour draw | colour read | downsample+noise | depth draw | depth read | Kinect model |\n"
+  std::printf("| capture | noise | fps | ms/frame | colour draw | colour read | downsample+noise / webcam model | depth draw | depth read | Kinect model |\n"
               "|---|---|---|---|---|---|---|---|---|---|\n");
-  auto row = [&](const char* what, bool hi, bool noise, bool depth_only) {
+  // The webcam: the ideal pinhole, the C910 model's defaults, or every stage of it on.
+  enum class Model { kIdeal, kC910, kEverything };
+  auto row = [&](const char* what, bool hi, bool noise, bool depth_only, Model model = Model::kIdeal) {
     if (rows_left-- <= 0) return;
     sim::RendererOptions o;
     o.light_sample_m = light_sample;
-    sim::CameraConfig webcam = sim::CameraConfig::Webcam(), depth = sim::CameraConfig::Kinect();
+    sim::CameraConfig webcam = model == Model::kIdeal ? sim::CameraConfig::IdealWebcam() : sim::CameraConfig::Webcam();
+    sim::CameraConfig depth = sim::CameraConfig::Kinect();
     webcam.color.high_res = hi;
     depth.depth.noise = noise;
-    webcam.color.noise_sigma = noise ? 2.0 : 0.0;
+    if (model == Model::kIdeal) webcam.color.noise_sigma = noise ? 2.0 : 0.0;
+    sim::CaptureMotion motion;  // at rest: no blur
+    if (model == Model::kEverything) {
+      webcam.color.sensor_model.auto_exposure.enabled = true;
+      webcam.color.sensor_model.distortion = {.enabled = true, .k1 = -0.05, .k2 = 0.0, .undistort = true};
+      motion.turn_rate_radps = 0.5;  // 4.6 px of blur at 640x480
+    }
     sim::Renderer r(world, webcam, depth, o);
     sim::RenderTimings sum;
     const double fps = Fps(frames, [&](int i) {
       const glm::mat4& X_WR = bases[static_cast<size_t>(i) % bases.size()];
       if (depth_only) r.RenderDepthAt(X_WR, {}, static_cast<uint64_t>(i));
-      else r.CaptureAt(X_WR, {}, static_cast<uint64_t>(i));
+      else r.CaptureAt(X_WR, {}, static_cast<uint64_t>(i), motion);
+      motion.time_s += 3.0;  // (auto exposure: a capture stop's spacing)
       const auto& t = r.last_timings();
       sum.color_draw_ms += t.color_draw_ms, sum.color_read_ms += t.color_read_ms, sum.downsample_ms += t.downsample_ms;
       sum.depth_draw_ms += t.depth_draw_ms, sum.depth_read_ms += t.depth_read_ms, sum.kinect_ms += t.kinect_ms;
@@ -77,6 +90,9 @@ int main(int argc, char** argv) {
   row("1600x1200 RGB (+640x480 RGB, depth, labels)", true, true, false);
   row("640x480 depth only", false, false, true);
   row("640x480 depth only", false, true, true);
+  row("1600x1200 RGB, C910 model (defaults)", true, true, false, Model::kC910);
+  row("1600x1200 RGB, C910 model, AE + lens + undistort + blur", true, true, false, Model::kEverything);
+  row("1600x1200 RGB, ideal pinhole (same run, for the ratio)", true, true, false, Model::kIdeal);
   // Light-baking subdivision trade-off, interleaved so machine load affects both alike.
   for (int rep = 0; rep < 2; ++rep)
     for (float edge : {0.5f, 1.0f, 2.0f, 100.0f}) {

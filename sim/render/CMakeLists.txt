@@ -4,6 +4,7 @@ add_library(sim_render STATIC
   src/renderer.cpp
   src/options.cpp
   src/props_in_view.cpp
+  src/webcam_model.cpp
 )
 target_include_directories(sim_render PUBLIC include PRIVATE src)
 target_link_libraries(sim_render PUBLIC splintr_common sim_camera sim_world ${OpenCV_LIBS} PRIVATE PkgConfig::OSMESA)

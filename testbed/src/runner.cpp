@@ -256,7 +256,7 @@ class ScenarioRun {
         const uint64_t seed = static_cast<uint64_t>(s_.seed) * 1000003ull + static_cast<uint64_t>(stop.stop) * 4 +
                               static_cast<uint64_t>(view);
         const auto t = Clock::now();
-        views[k] = renderer_->CaptureAt(r.X_WR(), world_state_, seed);
+        views[k] = renderer_->CaptureAt(r.X_WR(), world_state_, seed, r.CameraMotion());
         clock_.Add("render", MsSince(t));
       }
     };

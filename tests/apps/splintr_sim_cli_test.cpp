@@ -99,6 +99,35 @@ TEST_CASE("render --pose of the ground-truth pose of a run's step gives that ste
   CHECK(frame == Slurp(dir / "render/rgb.png"));
 }
 
+TEST_CASE("with auto exposure on, a run's first frame and render --pose of its pose are byte-identical too") {
+  TempDir dir;
+  // The run's camera settles its auto exposure on its first view, as a fresh render does.
+  const std::string route = dir.Write("route.yaml", "start: {x: 2.6, y: -0.3, yaw: 0.4}\nwaypoints: []\n");
+  const std::string ae = "webcam: {color: {sensor_model: {auto_exposure: {enabled: true}}}}";
+  const std::string scenario = dir.Write("s.yaml", "world: aliasing_corridor\nroute: " + route +
+                                                       "\nviews: [front]\nmax_stops: 1\nbaselines: []\n"
+                                                       "splintr: {ridges: {text: {enabled: false}}}\nsim: {" + ae + "}\n");
+  auto r = RunTool(kSim + " run " + scenario + " --quiet --out " + (dir / "run"), dir);
+  REQUIRE(r.code == 0);
+  const nlohmann::json truth = nlohmann::json::parse(Slurp(dir / "run/truth.jsonl"));
+  const std::string config = dir.Write("ae.yaml", ae + "\n");
+  r = RunTool(kSim + " render --world aliasing_corridor --seed 1000003 --config " + config + " --pose " +
+                  PoseArg(truth["x"].get<double>(), truth["y"].get<double>(), truth["yaw"].get<double>()) +
+                  " --out " + (dir / "render"),
+              dir);
+  REQUIRE(r.code == 0);
+  const std::string frame = Slurp(dir / "run/frames/step_000_front.png");
+  REQUIRE(frame.size() > 1000);
+  CHECK(frame == Slurp(dir / "render/rgb.png"));
+  // Without the config the frame differs: the exposure is another.
+  r = RunTool(kSim + " render --world aliasing_corridor --seed 1000003 --pose " +
+                  PoseArg(truth["x"].get<double>(), truth["y"].get<double>(), truth["yaw"].get<double>()) +
+                  " --out " + (dir / "manual"),
+              dir);
+  REQUIRE(r.code == 0);
+  CHECK(frame != Slurp(dir / "manual/rgb.png"));
+}
+
 TEST_CASE("config --dump prints every section, and its output reloads to the same configuration") {
   TempDir dir;
   auto r = RunTool(kSim + " config --dump", dir);

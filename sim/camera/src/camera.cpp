@@ -1,8 +1,11 @@
 #include "sim/camera/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "common/format.h"
 
 namespace sim {
 namespace {
@@ -51,10 +54,12 @@ void ColorSensor::Visit(common::OptionsVisitor& v) {
           "1600x1200 -> 640x480); false: render the output size, no rgb_hi");
   v.Field("render_width", &render_width, "supersampled render width, px, [width, 4096]");
   v.Field("render_height", &render_height, "supersampled render height, px, [height, 4096]");
-  v.Field("exposure", &exposure, "fixed exposure multiplier on radiance, [0.05, 10]");
-  v.Field("gain", &gain, "fixed gain multiplier after exposure, [0.05, 10]");
-  v.Field("noise_sigma", &noise_sigma, "seeded Gaussian sensor noise, 8-bit levels, [0, 50]; 0 = off");
-  v.Section("sensor_model", "reserved for a richer webcam model (auto exposure, vignetting, JPEG); empty today",
+  v.Field("exposure", &exposure,
+          "fixed exposure multiplier, [0.05, 10]; ideal: on the rendered value, sensor model: on the exposure time");
+  v.Field("gain", &gain, "fixed gain multiplier after exposure, [0.05, 10]; sensor model: analogue gain");
+  v.Field("noise_sigma", &noise_sigma,
+          "the ideal camera's seeded Gaussian noise, 8-bit levels, [0, 50]; 0 = off (sensor model: see its noise)");
+  v.Section("sensor_model", "the webcam beyond the pinhole: Logitech C910 (ideal: true = perfect pinhole)",
             [this](common::OptionsVisitor& s) { sensor_model.Visit(s); });
 }
 
@@ -63,7 +68,13 @@ std::string ColorSensor::Validate(int width, int height) const {
                              common::CheckRange("render_height", render_height, height, 4096),
                              common::CheckRange("exposure", exposure, 0.05, 10),
                              common::CheckRange("gain", gain, 0.05, 10),
-                             common::CheckRange("noise_sigma", noise_sigma, 0, 50)});
+                             common::CheckRange("noise_sigma", noise_sigma, 0, 50),
+                             noise_sigma > 0 && !sensor_model.ideal
+                                 ? "noise_sigma = " + common::FormatShortest(noise_sigma) +
+                                       ": the ideal camera's noise; set sensor_model.ideal: true (the sensor model "
+                                       "has its own, sensor_model.noise)"
+                                 : "",
+                             common::Prefixed("sensor_model", sensor_model.Validate())});
 }
 
 void DepthSensor::Visit(common::OptionsVisitor& v) {
@@ -100,6 +111,12 @@ std::string DepthSensor::Validate() const {
 // The camera
 
 CameraConfig CameraConfig::Webcam() { return CameraConfig{}; }
+
+CameraConfig CameraConfig::IdealWebcam() {
+  CameraConfig c = Webcam();
+  c.color.sensor_model.ideal = true;
+  return c;
+}
 
 CameraConfig CameraConfig::Kinect() {
   CameraConfig c;
@@ -158,8 +175,16 @@ std::string CameraConfig::Validate() const {
        common::CheckRange("near_m", near_m, 1e-3, far_m), common::CheckRange("far_m", far_m, near_m, 1000),
        common::Prefixed("mount", mount.Validate())});
   if (!e.empty()) return e;
-  return kind == Kind::kColor ? common::Prefixed("color", color.Validate(width, height))
-                              : common::Prefixed("depth", depth.Validate());
+  if (kind == Kind::kDepth) return common::Prefixed("depth", depth.Validate());
+  if (const std::string c = color.Validate(width, height); !c.empty()) return common::Prefixed("color", c);
+  // The lens must not fold the image over out to its corners.
+  const LensDistortionOptions& d = color.sensor_model.distortion;
+  const Intrinsics k = OutputIntrinsics();
+  const double corner = std::hypot(std::max(k.cx, width - k.cx) / k.fx, std::max(k.cy, height - k.cy) / k.fy);
+  if (d.enabled && DistortionFolds(d.k1, d.k2, corner))
+    return "color.sensor_model.distortion.k1 = " + common::FormatShortest(d.k1) + ": with k2 = " +
+           common::FormatShortest(d.k2) + " the lens folds the image over inside its field of view";
+  return "";
 }
 
 }  // namespace sim

@@ -18,8 +18,9 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "common/rng.h"
+#include "normal_stream.h"
 #include "sim/render/renderer.h"
+#include "sim/render/webcam_model.h"
 #include "sim/world/load.h"
 
 namespace sim {
@@ -157,46 +158,6 @@ glm::mat4 ViewFromLink(const glm::mat4& X_WC) {
   return R_glC * glm::inverse(X_WC);
 }
 
-// Fast seeded standard-normal draws: common::SplitMix64 gives four 16-bit indices per step
-// into a table of the normal quantiles Φ⁻¹((i + ½) / 65536). Deterministic for a given
-// seed, and ~1 ns per draw.
-class NormalStream {
- public:
-  explicit NormalStream(uint64_t seed) : rng_(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull) {}
-  float Next() {
-    if (left_ == 0) {
-      bits_ = rng_.Next();
-      left_ = 4;
-    }
-    const uint16_t i = static_cast<uint16_t>(bits_);
-    bits_ >>= 16;
-    --left_;
-    return Table()[i];
-  }
-
- private:
-  static const float* Table() {
-    static const std::vector<float> table = [] {
-      std::vector<float> t(65536);
-      for (int i = 0; i < 65536; ++i) {
-        // Bisection on Φ(x) = erfc(-x / √2) / 2.
-        const double p = (i + 0.5) / 65536.0;
-        double lo = -6.0, hi = 6.0;
-        for (int k = 0; k < 60; ++k) {
-          const double mid = 0.5 * (lo + hi);
-          (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
-        }
-        t[i] = static_cast<float>(0.5 * (lo + hi));
-      }
-      return t;
-    }();
-    return table.data();
-  }
-  common::SplitMix64 rng_;
-  uint64_t bits_ = 0;
-  int left_ = 0;
-};
-
 // Splits triangles (longest edge first) until no edge exceeds max_edge metres, so
 // per-vertex lighting is smooth over large walls. Attributes are interpolated linearly.
 struct Vertex { glm::vec3 p, n; glm::vec2 uv; glm::vec3 light{0.0f}; };
@@ -271,6 +232,7 @@ bool SphereVisible(const std::array<glm::vec4, 6>& planes, glm::vec3 c, float r)
 struct Target {
   GLuint fbo = 0, color = 0, label = 0, depth = 0;
   int w = 0, h = 0;
+  bool hdr = false;  // RGBA32F colour (the webcam model's headroom) instead of RGBA8
 };
 
 }  // namespace
@@ -294,6 +256,7 @@ struct Renderer::Impl {
   std::vector<internal::GpuMesh> meshes;
   std::vector<GLuint> textures;  // per material, 0 = none
   internal::Target hi, lo, depth;
+  std::unique_ptr<WebcamModel> model;  // the webcam beyond the pinhole; null when ideal
   // Prop poses, by label, for moved props.
   std::vector<glm::mat4> prop_pose;
   // Uniform locations.
@@ -308,16 +271,18 @@ struct Renderer::Impl {
       throw std::runtime_error("sim::Renderer: OSMesaMakeCurrent failed");
   }
 
-  // An FBO with an RGBA8 (or RG32F for depth) colour, optional R16UI label, depth buffer.
-  internal::Target MakeTarget(int w, int h, bool depth_camera) {
+  // An FBO with an RGBA8 (RGBA32F when hdr, RG32F for depth) colour, optional R16UI label,
+  // depth buffer.
+  internal::Target MakeTarget(int w, int h, bool depth_camera, bool hdr = false) {
     internal::Target t;
     t.w = w;
     t.h = h;
+    t.hdr = hdr;
     glGenFramebuffers(1, &t.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
     glGenRenderbuffers(1, &t.color);
     glBindRenderbuffer(GL_RENDERBUFFER, t.color);
-    glRenderbufferStorage(GL_RENDERBUFFER, depth_camera ? GL_RG32F : GL_RGBA8, w, h);
+    glRenderbufferStorage(GL_RENDERBUFFER, depth_camera ? GL_RG32F : hdr ? GL_RGBA32F : GL_RGBA8, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color);
     if (!depth_camera) {
       glGenRenderbuffers(1, &t.label);
@@ -428,8 +393,9 @@ struct Renderer::Impl {
     }
     glBindVertexArray(0);
     // Render targets, kept for the renderer's lifetime.
-    if (webcam.color.high_res) hi = MakeTarget(webcam.RenderWidth(), webcam.RenderHeight(), false);
-    lo = MakeTarget(webcam.width, webcam.height, false);
+    if (!webcam.color.sensor_model.ideal) model = std::make_unique<WebcamModel>(webcam);
+    if (webcam.color.high_res) hi = MakeTarget(webcam.RenderWidth(), webcam.RenderHeight(), false, model != nullptr);
+    lo = MakeTarget(webcam.width, webcam.height, false, model != nullptr);
     depth = MakeTarget(depth_camera.width, depth_camera.height, true);
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
@@ -469,8 +435,8 @@ struct Renderer::Impl {
   // Colour + label pass into target t from X_WC.
   void DrawColor(const internal::Target& t, const glm::mat4& X_WC, const WorldState& s) {
     draw_start = std::chrono::steady_clock::now();
-    const glm::mat4 VP = internal::Projection(webcam.IntrinsicsAt(t.w, t.h), webcam.near_m, webcam.far_m) *
-                         internal::ViewFromLink(X_WC);
+    const Intrinsics K = model ? model->PinholeIntrinsics(t.w, t.h) : webcam.IntrinsicsAt(t.w, t.h);
+    const glm::mat4 VP = internal::Projection(K, webcam.near_m, webcam.far_m) * internal::ViewFromLink(X_WC);
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
     const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glDrawBuffers(2, bufs);
@@ -483,7 +449,7 @@ struct Renderer::Impl {
     glUseProgram(color_prog);
     glUniformMatrix4fv(cu.VP, 1, GL_FALSE, glm::value_ptr(VP));
     glUniform1f(cu.level, s.light_level);
-    glUniform1f(cu.scale, webcam.color.exposure * webcam.color.gain);
+    glUniform1f(cu.scale, model ? 1.0f / WebcamModel::kHeadroom : webcam.color.exposure * webcam.color.gain);
     glUniform1i(cu.tex, 0);
     glActiveTexture(GL_TEXTURE0);
     const auto planes = internal::FrustumPlanes(VP);
@@ -512,9 +478,10 @@ struct Renderer::Impl {
     auto t0 = std::chrono::steady_clock::now();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo);
     if (bgr) {
-      bgr->create(t.h, t.w, CV_8UC3);
+      // 8-bit BGR, or the floating-point target as stored (RGBA: no conversion on read).
+      bgr->create(t.h, t.w, t.hdr ? CV_32FC4 : CV_8UC3);
       glReadBuffer(GL_COLOR_ATTACHMENT0);
-      glReadPixels(0, 0, t.w, t.h, GL_BGR, GL_UNSIGNED_BYTE, bgr->data);
+      glReadPixels(0, 0, t.w, t.h, t.hdr ? GL_RGBA : GL_BGR, t.hdr ? GL_FLOAT : GL_UNSIGNED_BYTE, bgr->data);
     }
     if (labels) {
       labels->create(t.h, t.w, CV_16UC1);
@@ -660,12 +627,24 @@ const RendererOptions& Renderer::options() const { return impl_->options; }
 const RenderTimings& Renderer::last_timings() const { return impl_->timings; }
 
 Views Renderer::Capture(const glm::mat4& X_WC, const glm::mat4& X_WD, const WorldState& state,
-                        uint64_t noise_seed) {
+                        uint64_t noise_seed, const CaptureMotion& motion) {
   impl_->CheckState(state);
   impl_->MakeCurrent();
   Views v;
   const CameraConfig& wc = impl_->webcam;
-  if (wc.color.high_res) {
+  if (impl_->model) {
+    // The webcam model: the pinhole render with headroom, developed as the C910 would.
+    const internal::Target& t = wc.color.high_res ? impl_->hi : impl_->lo;
+    impl_->DrawColor(t, X_WC, state);
+    cv::Mat render, labels;
+    impl_->ReadColor(t, &render, &labels);
+    const auto t0 = std::chrono::steady_clock::now();
+    WebcamFrame f = impl_->model->Capture(render, labels, motion, noise_seed);
+    v.rgb_hi = std::move(f.rgb_hi);
+    v.rgb = std::move(f.rgb);
+    v.labels = std::move(f.labels);
+    impl_->timings.downsample_ms = Ms(t0);
+  } else if (wc.color.high_res) {
     // High resolution, then INTER_AREA down; labels by nearest (centre-exact) sampling.
     impl_->DrawColor(impl_->hi, X_WC, state);
     cv::Mat labels_hi;
@@ -692,8 +671,19 @@ cv::Mat Renderer::RenderDepth(const glm::mat4& X_WD, const WorldState& state, ui
   return impl_->Depth(X_WD, state, noise_seed);
 }
 
-Views Renderer::CaptureAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed) {
-  return Capture(X_WR * impl_->webcam.X_RC(), X_WR * impl_->depth_camera.X_RC(), state, noise_seed);
+Views Renderer::CaptureAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed,
+                          const CaptureMotion& motion) {
+  return Capture(X_WR * impl_->webcam.X_RC(), X_WR * impl_->depth_camera.X_RC(), state, noise_seed, motion);
+}
+
+WebcamState Renderer::webcam_state() const { return impl_->model ? impl_->model->state() : WebcamState{}; }
+
+void Renderer::SetWebcamState(const WebcamState& s) {
+  if (impl_->model) impl_->model->set_state(s);
+}
+
+void Renderer::ResetWebcam() {
+  if (impl_->model) impl_->model->Reset();
 }
 
 cv::Mat Renderer::RenderDepthAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed) {

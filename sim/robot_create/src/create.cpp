@@ -477,6 +477,8 @@ double CreateSim::TrueSpeed() const {
 
 double CreateSim::TrueTurnRate() const { return impl_->robot->getAngularVelocity().z(); }
 
+CaptureMotion CreateSim::CameraMotion() const { return CaptureMotion{TrueSpeed(), TrueTurnRate(), Time()}; }
+
 void CreateSim::Teleport(const Pose2& pose_W) { impl_->Place(pose_W); }
 
 }  // namespace sim

@@ -557,7 +557,9 @@ DatagenReport GenerateCascadeData(const World& world, const DatagenOptions& o, c
   // Renderer and free space.
   std::unique_ptr<Renderer> own;
   if (!renderer) {
-    CameraConfig webcam = CameraConfig::Webcam();
+    // The ideal pinhole: the data's own light and noise draws are its augmentation, and the
+    // shipped cascades were trained on it (docs/cascades.md).
+    CameraConfig webcam = CameraConfig::IdealWebcam();
     webcam.color.high_res = o.high_res;
     own = std::make_unique<Renderer>(world, webcam, CameraConfig::Kinect());
     renderer = own.get();

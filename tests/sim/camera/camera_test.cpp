@@ -91,7 +91,7 @@ TEST_CASE("camera: the mount X_RC translates then pitches the view up", "[camera
 
 TEST_CASE("camera: only the kind's sensor section is a key; bad key, type and range name file, line and key",
           "[camera]") {
-  const sim::CameraConfig w = Load("width: 320\nheight: 240\ncolor: {high_res: false, noise_sigma: 2}\n",
+  const sim::CameraConfig w = Load("width: 320\nheight: 240\ncolor: {high_res: false, noise_sigma: 2, sensor_model: {ideal: true}}\n",
                                    sim::CameraConfig::Webcam());
   CHECK(w.width == 320);
   CHECK_FALSE(w.color.high_res);
@@ -138,7 +138,71 @@ TEST_CASE("camera: a dump reloads to the same configuration", "[camera]") {
   CHECK(back.mount.pitch_up_rad == -0.1);
   CHECK(back.near_m == 0.07f);
   sim::CameraConfig w = sim::CameraConfig::Webcam();
+  w.color.sensor_model.jpeg.quality = 70;
+  w.color.sensor_model.auto_exposure.metering = sim::AutoExposureOptions::Metering::kMean;
+  w.color.sensor_model.distortion.k1 = 0.1 + 0.02;
   const std::string wtext = common::DumpYaml([&w](common::OptionsVisitor& v) { w.Visit(v); });
-  CHECK(wtext.find("sensor_model: {}") != std::string::npos);  // the reserved section
-  CHECK(Load(wtext, sim::CameraConfig::Webcam()).color.render_width == 1600);
+  CHECK(wtext.find("sensor_model:") != std::string::npos);
+  CHECK(wtext.find("metering: mean") != std::string::npos);
+  const sim::CameraConfig wback = Load(wtext, sim::CameraConfig::IdealWebcam());
+  CHECK(wback.color.render_width == 1600);
+  CHECK_FALSE(wback.color.sensor_model.ideal);
+  CHECK(wback.color.sensor_model.jpeg.quality == 70);
+  CHECK(wback.color.sensor_model.auto_exposure.metering == sim::AutoExposureOptions::Metering::kMean);
+  CHECK(wback.color.sensor_model.distortion.k1 == w.color.sensor_model.distortion.k1);
+  CHECK(wback.color.sensor_model.exposure_time_s == w.color.sensor_model.exposure_time_s);
+}
+
+TEST_CASE("camera: the webcam's sensor model - defaults, keys, and bad key, type and range with file, line and key",
+          "[camera]") {
+  // The default is the thesis's C910: the model on, manual exposure (thesis 6), no lens model.
+  const sim::WebcamSensorModel m = sim::CameraConfig::Webcam().color.sensor_model;
+  CHECK_FALSE(m.ideal);
+  CHECK_FALSE(m.auto_exposure.enabled);
+  CHECK(m.vignetting.enabled);
+  CHECK(m.noise.enabled);
+  CHECK(m.motion_blur.enabled);
+  CHECK(m.jpeg.enabled);
+  CHECK_FALSE(m.distortion.enabled);
+  CHECK(m.frame_rate_hz == 30.0);
+  CHECK(sim::CameraConfig::IdealWebcam().color.sensor_model.ideal);
+  CHECK(sim::CameraConfig::IdealWebcam().Validate().empty());
+  // Keys load.
+  const sim::CameraConfig w = Load(
+      "color:\n  sensor_model:\n    auto_exposure: {enabled: true, rate: 0.3, metering: mean}\n"
+      "    jpeg: {quality: 60}\n    distortion: {enabled: true, k1: -0.1, undistort: true}\n",
+      sim::CameraConfig::Webcam());
+  CHECK(w.color.sensor_model.auto_exposure.enabled);
+  CHECK(w.color.sensor_model.auto_exposure.rate == 0.3);
+  CHECK(w.color.sensor_model.jpeg.quality == 60);
+  CHECK(w.color.sensor_model.distortion.undistort);
+  CHECK(Load("color: {sensor_model: {ideal: true}}\n", sim::CameraConfig::Webcam()).color.sensor_model.ideal);
+  // An unknown key, a wrong type, out of range: file, line, dotted key, value.
+  common::InputError e = ErrorOf("color:\n  sensor_model:\n    vignette: {strength: 1}\n", sim::CameraConfig::Webcam());
+  CHECK(e.file() == "cam.yaml:3");
+  CHECK(e.field() == "webcam.color.sensor_model.vignette");
+  e = ErrorOf("color:\n  sensor_model:\n    auto_exposure:\n      enabled: sometimes\n", sim::CameraConfig::Webcam());
+  CHECK(e.file() == "cam.yaml:4");
+  CHECK(e.field() == "webcam.color.sensor_model.auto_exposure.enabled");
+  CHECK(e.value() == "sometimes");
+  e = ErrorOf("color:\n  sensor_model:\n    auto_exposure: {metering: spot}\n", sim::CameraConfig::Webcam());
+  CHECK(e.field() == "webcam.color.sensor_model.auto_exposure.metering");
+  e = ErrorOf("color:\n  sensor_model:\n    jpeg:\n      quality: 101\n", sim::CameraConfig::Webcam());
+  CHECK(e.file() == "cam.yaml:4");
+  CHECK_THAT(e.what(), Catch::Contains("color.sensor_model.jpeg.quality = 101"));
+  e = ErrorOf("color:\n  sensor_model:\n    frame_rate_hz: 60\n", sim::CameraConfig::Webcam());
+  CHECK_THAT(e.what(), Catch::Contains("sensor_model.exposure_time_s"));  // longer than a frame at 60 fps
+  e = ErrorOf("color:\n  sensor_model:\n    noise: {read_noise_e: -1}\n", sim::CameraConfig::Webcam());
+  CHECK(e.file() == "cam.yaml:3");
+  CHECK_THAT(e.what(), Catch::Contains("noise.read_noise_e = -1"));
+  // The ideal camera's Gaussian noise is not the sensor model's.
+  e = ErrorOf("color:\n  noise_sigma: 2\n", sim::CameraConfig::Webcam());
+  CHECK(e.file() == "cam.yaml:2");
+  CHECK_THAT(e.what(), Catch::Contains("noise_sigma = 2") && Catch::Contains("ideal"));
+  // A lens that folds the image over inside its field of view.
+  e = ErrorOf("color:\n  sensor_model:\n    distortion: {enabled: true, k1: -0.9}\n", sim::CameraConfig::Webcam());
+  CHECK_THAT(e.what(), Catch::Contains("distortion.k1 = -0.9") && Catch::Contains("folds"));
+  CHECK(sim::DistortionFolds(-0.9, 0.0, 0.8));
+  CHECK_FALSE(sim::DistortionFolds(-0.05, 0.0, 0.8));
+  CHECK_FALSE(sim::DistortionFolds(0.3, 0.1, 0.8));
 }

@@ -73,7 +73,7 @@ TEST_CASE("robot config: a dump reloads to the same configuration", "[config]") 
 
 TEST_CASE("robot config: loads keys of every section over the defaults", "[config]") {
   const sim::RobotConfig c = sim::RobotConfigFromYaml(
-      YAML::Load("webcam: {color: {high_res: false, noise_sigma: 2}}\ndepth: {depth: {noise: false}}\n"
+      YAML::Load("webcam: {color: {high_res: false, noise_sigma: 2, sensor_model: {ideal: true}}}\ndepth: {depth: {noise: false}}\n"
                  "robot: {tyre_friction: 0.6}\n"),
       "robot.yaml");
   CHECK_FALSE(c.webcam.color.high_res);

@@ -1,2 +1,3 @@
 splintr_add_test(sim_render_options_tests unit SOURCES options_test.cpp LIBS sim_render sim_robot_create yaml-cpp)
 splintr_add_test(sim_renderer_tests integration SOURCES renderer_test.cpp LIBS sim_render sim_robot_create)
+splintr_add_test(sim_webcam_model_tests unit SOURCES webcam_model_test.cpp LIBS sim_render)

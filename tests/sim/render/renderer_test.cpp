@@ -30,9 +30,10 @@ const sim::World& TestWorld() {
 // Depth camera at (x, 0, 0.3) looking along +x at the end wall (x = 11).
 glm::mat4 DepthAt(float x) { return sim::ToMat4(sim::Pose2{x, 0, 0}) * glm::translate(glm::mat4(1.0f), {0, 0, 0.3f}); }
 
-// The robot's two cameras, as the tests vary them.
+// The robot's two cameras, as the tests vary them: the pinhole (the webcam model's own tests
+// are in webcam_model_test.cpp).
 struct Cameras {
-  sim::CameraConfig webcam = sim::CameraConfig::Webcam();
+  sim::CameraConfig webcam = sim::CameraConfig::IdealWebcam();
   sim::CameraConfig depth = sim::CameraConfig::Kinect();
 };
 
@@ -236,4 +237,175 @@ TEST_CASE("world state - light level and hidden and moved props and door states"
   sim::WorldState bad;
   bad.doors = {sim::DoorState::kOpen, sim::DoorState::kOpen};
   CHECK_THROWS_AS(r.RenderDepth(X_WD_door, bad, 0), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------
+// The webcam model through the renderer (its stages alone: webcam_model_test.cpp).
+
+namespace {
+
+// The C910 model with every stage off but those a test names.
+sim::CameraConfig BareC910() {
+  sim::CameraConfig c = sim::CameraConfig::Webcam();
+  sim::WebcamSensorModel& m = c.color.sensor_model;
+  m.vignetting.enabled = m.noise.enabled = m.motion_blur.enabled = m.jpeg.enabled = false;
+  m.auto_exposure.enabled = m.distortion.enabled = false;
+  return c;
+}
+
+// Mean absolute difference of two 8-bit images over a centred region (a fraction of each side).
+double MeanAbsDiff(const cv::Mat& a, const cv::Mat& b, double fraction = 1.0) {
+  const cv::Rect r(static_cast<int>(a.cols * (1 - fraction) / 2), static_cast<int>(a.rows * (1 - fraction) / 2),
+                   static_cast<int>(a.cols * fraction), static_cast<int>(a.rows * fraction));
+  cv::Mat d;
+  cv::absdiff(a(r), b(r), d);
+  return cv::mean(d.reshape(1))[0];
+}
+
+// Sharpness: mean |Laplacian| of the green channel.
+double Sharpness(const cv::Mat& bgr) {
+  cv::Mat g, lap;
+  cv::extractChannel(bgr, g, 1);
+  cv::Laplacian(g, lap, CV_32F);
+  return cv::mean(cv::abs(lap))[0];
+}
+
+}  // namespace
+
+TEST_CASE("webcam model: with every stage off it renders the ideal pinhole's frame; the C910 differs as it should",
+          "[render][webcam]") {
+  const sim::World& w = TestWorld();
+  const sim::Prop& plate = Plate(w);
+  const glm::mat4 X_WR = sim::ToMat4(sim::Pose2{plate.p_W.x - 0.6, 0.0, M_PI / 3});
+  const sim::CameraConfig kinect = sim::CameraConfig::Kinect();
+  sim::Renderer ideal(w, sim::CameraConfig::IdealWebcam(), kinect);
+  sim::Renderer bare(w, BareC910(), kinect);
+  sim::Renderer c910(w, sim::CameraConfig::Webcam(), kinect);
+  const sim::Views vi = ideal.CaptureAt(X_WR, {}, 3), vb = bare.CaptureAt(X_WR, {}, 3), vc = c910.CaptureAt(X_WR, {}, 3);
+  REQUIRE(vb.rgb_hi.size() == cv::Size(1600, 1200));
+  REQUIRE(vc.rgb.size() == cv::Size(640, 480));
+  // The floating-point render with headroom decodes to the very 8-bit values of the pinhole.
+  // llvmpipe's own float -> 8-bit conversion of the pinhole rounds a value within float
+  // precision of a level boundary now and then the other way: 36 of 5.76 M values here.
+  cv::Mat diff;
+  cv::absdiff(vb.rgb_hi, vi.rgb_hi, diff);
+  CHECK(cv::norm(diff, cv::NORM_INF) <= 1);
+  CHECK(cv::countNonZero(diff.reshape(1)) < 1e-5 * diff.total() * 3);
+  CHECK(cv::norm(vb.rgb, vi.rgb, cv::NORM_INF) <= 1);
+  CHECK(cv::norm(vb.labels, vi.labels, cv::NORM_INF) == 0);
+  CHECK(cv::norm(vb.depth_mm, vi.depth_mm, cv::NORM_INF) == 0);
+  // The C910 (manual exposure): the centre as bright as the pinhole's (noise is zero-mean,
+  // JPEG keeps means), the corners darker by the vignetting, geometry and depth untouched.
+  const cv::Rect centre(280, 200, 80, 80), corner(0, 0, 60, 45);
+  CHECK(cv::mean(vc.rgb(centre))[1] == Approx(cv::mean(vi.rgb(centre))[1]).margin(2.0));
+  const double ratio = sim::SrgbDecode(cv::mean(vc.rgb(corner))[1] / 255) / sim::SrgbDecode(cv::mean(vi.rgb(corner))[1] / 255);
+  CHECK(ratio < 0.85);
+  CHECK(ratio > 0.6);
+  CHECK(cv::norm(vc.labels, vi.labels, cv::NORM_INF) == 0);
+  CHECK(cv::norm(vc.depth_mm, vi.depth_mm, cv::NORM_INF) == 0);
+  CHECK(MeanAbsDiff(vc.rgb, vi.rgb, 0.3) > 0.3);  // noise and JPEG in the middle, too
+  // Deterministic: a second camera at the same pose and seed; another seed changes the noise only.
+  sim::Renderer again(w, sim::CameraConfig::Webcam(), kinect);
+  const sim::Views va = again.CaptureAt(X_WR, {}, 3);
+  CHECK(cv::norm(va.rgb_hi, vc.rgb_hi, cv::NORM_INF) == 0);
+  CHECK(cv::norm(va.rgb, vc.rgb, cv::NORM_INF) == 0);
+  const sim::Views v4 = again.CaptureAt(X_WR, {}, 4);
+  CHECK(cv::norm(v4.rgb, vc.rgb, cv::NORM_INF) > 0);
+  CHECK(MeanAbsDiff(v4.rgb, vc.rgb) < 3.0);
+}
+
+TEST_CASE("webcam model: a capture right after a turn is blurred, a settled one is not", "[render][webcam]") {
+  const sim::World& w = TestWorld();
+  sim::CameraConfig c = sim::CameraConfig::Webcam();
+  sim::Renderer r(w, c, sim::CameraConfig::Kinect());
+  sim::CreateSim robot(sim::StaticCollision(w, {}), sim::CreateOptions{}, sim::OdometryOptions{},
+                       sim::Pose2{4.0, 0.0, 0.3}, 1);
+  // Turning in place: captured without settling.
+  robot.Drive(0.0, 1.0);
+  robot.Run(1.0);
+  const sim::CaptureMotion turning = robot.CameraMotion();
+  REQUIRE(std::fabs(turning.turn_rate_radps) > 0.5);
+  const sim::Views blurred = r.CaptureAt(robot.X_WR(), {}, 9, turning);
+  const sim::Views sharp = r.CaptureAt(robot.X_WR(), {}, 9);
+  CHECK(Sharpness(blurred.rgb_hi) < 0.8 * Sharpness(sharp.rgb_hi));
+  CHECK(cv::norm(blurred.labels, sharp.labels, cv::NORM_INF) == 0);  // the mid-exposure view
+  CHECK(cv::mean(blurred.rgb)[1] == Approx(cv::mean(sharp.rgb)[1]).margin(2.0));  // light is kept
+  // Stopped and settled (the capture routine's 0.25 s and more): no blur, the very frame of
+  // a capture at rest.
+  robot.Drive(0.0, 0.0);
+  robot.Run(1.0);
+  const sim::CaptureMotion settled = robot.CameraMotion();
+  CHECK(std::fabs(settled.turn_rate_radps) < 1e-3);
+  const sim::Views at_rest = r.CaptureAt(robot.X_WR(), {}, 9, settled);
+  CHECK(cv::norm(at_rest.rgb_hi, r.CaptureAt(robot.X_WR(), {}, 9).rgb_hi, cv::NORM_INF) == 0);
+}
+
+TEST_CASE("webcam model: auto exposure carries from capture to capture: a dark view after a bright one is dark first",
+          "[render][webcam]") {
+  const sim::World& w = TestWorld();
+  sim::CameraConfig c = sim::CameraConfig::Webcam();
+  c.color.sensor_model.auto_exposure.enabled = true;
+  sim::Renderer r(w, c, sim::CameraConfig::Kinect());
+  const glm::mat4 X_WR = sim::ToMat4(sim::Pose2{3.0, 0.0, 0.0});
+  sim::WorldState bright, dim;
+  bright.light_level = 2.0f;
+  dim.light_level = 0.4f;
+  auto mean = [](const sim::Views& v) { return cv::mean(v.rgb)[1]; };
+  // The dim view as the camera shows it once settled on it (a fresh camera settles first).
+  const double settled = mean(r.CaptureAt(X_WR, dim, 1));
+  r.ResetWebcam();
+  const sim::Views first = r.CaptureAt(X_WR, bright, 1, {.time_s = 5.0});
+  const double e_bright = r.webcam_state().exposure;
+  // The lights dim between two frames: the next capture is exposed for the bright scene.
+  const sim::Views dark = r.CaptureAt(X_WR, dim, 1, {.time_s = 5.0 + 1.0 / 30});
+  CHECK(mean(dark) < settled - 30);
+  // Then, a capture every 0.2 s (6 frames), it brightens to the settled frame within 2 s.
+  std::vector<double> means{mean(dark)};
+  for (int k = 1; k <= 10; ++k) means.push_back(mean(r.CaptureAt(X_WR, dim, 1, {.time_s = 5.0 + 1.0 / 30 + 0.2 * k})));
+  for (size_t k = 1; k < means.size(); ++k) CHECK(means[k] >= means[k - 1] - 0.5);
+  CHECK(means[1] < settled - 10);                            // not in one step: it lags
+  CHECK(means.back() == Approx(settled).margin(3.0));       // within the stable band
+  CHECK(r.webcam_state().exposure > 2 * e_bright);
+  // A saved state repeats a capture of the sequence byte for byte.
+  r.ResetWebcam();
+  r.CaptureAt(X_WR, bright, 1, {.time_s = 5.0});
+  const sim::WebcamState after_bright = r.webcam_state();
+  const sim::Views d1 = r.CaptureAt(X_WR, dim, 1, {.time_s = 5.0 + 1.0 / 30});
+  CHECK(cv::norm(d1.rgb, dark.rgb, cv::NORM_INF) == 0);
+  r.SetWebcamState(after_bright);
+  CHECK(cv::norm(r.CaptureAt(X_WR, dim, 1, {.time_s = 5.0 + 1.0 / 30}).rgb, dark.rgb, cv::NORM_INF) == 0);
+}
+
+TEST_CASE("webcam model: lens distortion bends the frame and the labels alike, undistortion restores the pinhole",
+          "[render][webcam]") {
+  const sim::World& w = TestWorld();
+  const sim::Prop& plate = Plate(w);
+  // The plate off-centre (toward a corner), where the lens moves it most.
+  const glm::mat4 X_WR = sim::ToMat4(sim::Pose2{plate.p_W.x - 1.0, 0.0, M_PI / 2 - 0.45});
+  const sim::CameraConfig kinect = sim::CameraConfig::Kinect();
+  sim::CameraConfig lens = BareC910(), undistorted = BareC910();
+  lens.color.sensor_model.distortion = {.enabled = true, .k1 = -0.08, .k2 = 0.0, .undistort = false};
+  undistorted.color.sensor_model.distortion = {.enabled = true, .k1 = -0.08, .k2 = 0.0, .undistort = true};
+  sim::Renderer pinhole(w, BareC910(), kinect), distorted(w, lens, kinect), restored(w, undistorted, kinect);
+  const sim::Views vp = pinhole.CaptureAt(X_WR, {}, 0), vd = distorted.CaptureAt(X_WR, {}, 0),
+                   vu = restored.CaptureAt(X_WR, {}, 0);
+  // The plate's label centroid moves as Brown-Conrady moves its pinhole centroid (a region's
+  // centroid is not mapped exactly: the lens's stretch varies over the plate; 1.5 px).
+  const cv::Moments mp = cv::moments(vp.labels == plate.label, true), md = cv::moments(vd.labels == plate.label, true);
+  REQUIRE(mp.m00 > 300);
+  REQUIRE(md.m00 > 300);
+  const sim::Intrinsics K = lens.OutputIntrinsics();
+  const glm::dvec2 x_u((mp.m10 / mp.m00 + 0.5 - K.cx) / K.fx, (mp.m01 / mp.m00 + 0.5 - K.cy) / K.fy);
+  const glm::dvec2 x_d = sim::DistortNormalized(x_u, -0.08, 0.0);
+  const cv::Point2d predicted(K.cx + K.fx * x_d.x, K.cy + K.fy * x_d.y);
+  const cv::Point2d seen(md.m10 / md.m00 + 0.5, md.m01 / md.m00 + 0.5);
+  CHECK(std::hypot(predicted.x - (mp.m10 / mp.m00 + 0.5), predicted.y - (mp.m01 / mp.m00 + 0.5)) > 3.0);
+  CHECK(std::hypot(seen.x - predicted.x, seen.y - predicted.y) < 1.5);
+  // The distorted frame differs from the pinhole's; undistorted it is the pinhole frame again
+  // up to two bilinear resamplings at 1600x1200 (averaged by the 640x480 downsampling) in the
+  // middle 80% (undistorting a barrel lens's frame leaves no empty border there).
+  CHECK(MeanAbsDiff(vd.rgb, vp.rgb, 0.8) > 2.5);
+  CHECK(MeanAbsDiff(vu.rgb, vp.rgb, 0.8) < 1.5);
+  const cv::Moments mu = cv::moments(vu.labels == plate.label, true);
+  CHECK(std::hypot(mu.m10 / mu.m00 - mp.m10 / mp.m00, mu.m01 / mu.m00 - mp.m01 / mp.m00) < 0.5);
 }

@@ -38,7 +38,7 @@ const sim::World& Boyd() {
 // supersampling, and it keeps the test fast).
 sim::Renderer& SharedRenderer() {
   static std::unique_ptr<sim::Renderer> r = [] {
-    sim::CameraConfig webcam = sim::CameraConfig::Webcam();
+    sim::CameraConfig webcam = sim::CameraConfig::IdealWebcam();
     webcam.color.high_res = false;
     return std::make_unique<sim::Renderer>(Boyd(), webcam, sim::CameraConfig::Kinect());
   }();

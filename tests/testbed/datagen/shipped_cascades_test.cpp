@@ -43,7 +43,7 @@ fs::path Fresh(const std::string& name) {
 
 TEST_CASE("every shipped cascade loads and detects its object in held-out cascade_eval frames", "[datagen][cascade]") {
   const sim::World world = sim::LoadWorld((fs::path(SPLINTR_SOURCE_DIR) / "assets/hallways/cascade_eval").string());
-  sim::Renderer renderer(world, sim::CameraConfig::Webcam(), sim::CameraConfig::Kinect());  // 1600x1200 -> 640x480
+  sim::Renderer renderer(world, sim::CameraConfig::IdealWebcam(), sim::CameraConfig::Kinect());  // 1600x1200 -> 640x480
   for (const Shipped& s : kShipped) {
     const std::string xml = (fs::path(SPLINTR_SOURCE_DIR) / "assets/cascades" / s.xml).string();
     INFO("cascade " << xml);

@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 
 #include "common/options.h"
+#include "sim/camera/sensor_model.h"
 
 namespace sim {
 
@@ -48,23 +49,23 @@ struct CameraMount {
 };
 
 // The webcam's sensor (kind kColor). Source: the thesis (§4.2.1) captured 1600x1200 frames of
-// a Logitech C910 and downsampled them to 640x480; exposure and gain are fixed.
+// a Logitech C910 and downsampled them to 640x480. The sensor model (sensor_model.h) makes it
+// a webcam rather than a perfect pinhole; `sensor_model.ideal: true` gives the pinhole back.
 struct ColorSensor {
   bool high_res = true;           // render render_width x render_height, INTER_AREA down to
                                   // the output size (the thesis's 1600x1200 -> 640x480);
                                   // false: render the output size directly, no rgb_hi
   int render_width = 1600;        // supersampled render width, px, [width, 4096]
   int render_height = 1200;       // supersampled render height, px, [height, 4096]
-  float exposure = 1.0f;          // fixed exposure multiplier on radiance, [0.05, 10]
-  float gain = 1.0f;              // fixed gain multiplier after exposure, [0.05, 10]
-  double noise_sigma = 0.0;       // seeded Gaussian sensor noise on the rendered image, std-dev
-                                  // in 8-bit levels, [0, 50]; 0 = off (ours: the thesis's
-                                  // images carry no model of it)
-  // Reserved for the richer webcam sensor model a later issue adds (auto exposure,
-  // vignetting, JPEG compression, ...): the `sensor_model` section, empty today.
-  struct SensorModel {
-    void Visit(common::OptionsVisitor&) {}
-  } sensor_model;
+  float exposure = 1.0f;          // fixed (manual) exposure multiplier, [0.05, 10]: ideal, on the
+                                  // rendered value; sensor model, on the exposure time
+                                  // (sensor_model.exposure_time_s at 1)
+  float gain = 1.0f;              // fixed (manual) gain multiplier after exposure, [0.05, 10]:
+                                  // ideal, on the rendered value; sensor model, analogue gain
+  double noise_sigma = 0.0;       // the ideal camera's seeded Gaussian noise on the rendered
+                                  // image, std-dev in 8-bit levels, [0, 50]; 0 = off; the
+                                  // sensor model has its own (sensor_model.noise)
+  WebcamSensorModel sensor_model; // the webcam beyond the pinhole (sensor_model.h)
   void Visit(common::OptionsVisitor& v);
   std::string Validate(int width, int height) const;
 };
@@ -93,6 +94,18 @@ struct DepthSensor {
   std::string Validate() const;
 };
 
+// The camera's motion when a frame is taken: the robot base R's, at the moment of the capture
+// (sim::CreateSim's TrueSpeed, TrueTurnRate and Time). The webcam model blurs along it and
+// advances its auto exposure by the frames streamed since the previous capture. The default
+// is at rest, long enough for auto exposure to have settled on the view.
+struct CaptureMotion {
+  double speed_mps = 0.0;         // base speed along its x axis, m/s (its sign does not matter:
+                                  // the blur is symmetric about mid-exposure)
+  double turn_rate_radps = 0.0;   // base yaw rate about the world's z axis, rad/s
+  double time_s = -1.0;           // simulated time of the capture, s; < 0 = unknown, the camera
+                                  // has been looking at this view long enough to settle
+};
+
 struct CameraConfig {
   // What the camera senses. Not a YAML key: the instance decides (Webcam(), Kinect()), and
   // only that kind's sensor section is read and dumped.
@@ -116,8 +129,12 @@ struct CameraConfig {
   // The thesis's webcam (§4.2.1): a Logitech HD Pro Webcam C910, 78° diagonal FOV (Logitech's
   // spec sheet; at 4:3 a horizontal FOV of 2·atan(0.8·tan 39°) = 65.8°), 1600x1200
   // downsampled to 640x480, on a tripod raised 3 ft above the Create's top (0.078 m + 0.914 m
-  // = 0.992 m) and tilted up 45°.
+  // = 0.992 m) and tilted up 45°, with its sensor model (sensor_model.h: manual exposure,
+  // vignetting, sensor noise, sRGB tone curve, MJPEG).
   static CameraConfig Webcam();
+  // The same camera as the perfect pinhole of before the sensor model (sensor_model.ideal):
+  // for tests of the pinhole itself and for data whose own augmentation models the camera.
+  static CameraConfig IdealWebcam();
   // The thesis's Kinect v1 (§5.2.6: exploration toward depth): 640x480, 57° x 43°
   // (Microsoft's Kinect for Windows spec), low on the robot (0.30 m, 5 cm ahead of the
   // centre, ours) and level.

@@ -19,6 +19,7 @@
 
 #include "common/options.h"
 #include "sim/camera/camera.h"
+#include "sim/render/webcam_model.h"
 #include "sim/world/world.h"
 
 namespace sim {
@@ -83,7 +84,8 @@ void WritePng(const std::string& path, const cv::Mat& image);
 struct RenderTimings {
   double color_draw_ms = 0;   // webcam colour + label pass, until GL finished
   double color_read_ms = 0;   // glReadPixels of colour and labels
-  double downsample_ms = 0;   // INTER_AREA / nearest downsampling and sensor noise
+  double downsample_ms = 0;   // INTER_AREA / nearest downsampling and sensor noise, or the
+                              // whole webcam model (webcam_model.h) when it is on
   double depth_draw_ms = 0;   // depth pass, until GL finished
   double depth_read_ms = 0;   // glReadPixels of the depth pass
   double kinect_ms = 0;       // Kinect noise / quantisation / dropout model
@@ -101,12 +103,22 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Webcam at X_WC and depth camera at X_WD, both in W. Same poses + state + seed give
-  // byte-identical images.
+  // Webcam at X_WC and depth camera at X_WD, both in W; `motion` is the camera's at the
+  // capture (motion blur, and the auto exposure's frames since the previous capture; default
+  // at rest). Same poses + state + seed + webcam state (webcam_state()) + motion give
+  // byte-identical images; with the default motion, a fresh renderer's first capture and any
+  // capture after ResetWebcam() do.
   Views Capture(const glm::mat4& X_WC, const glm::mat4& X_WD, const WorldState& state,
-                uint64_t noise_seed);
+                uint64_t noise_seed, const CaptureMotion& motion = {});
   // Both cameras on their mounts from the robot base pose X_WR (X_WC = X_WR · X_RC).
-  Views CaptureAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed);
+  Views CaptureAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed,
+                  const CaptureMotion& motion = {});
+
+  // The webcam model's state carried between captures (auto exposure); the default state for
+  // the ideal camera. Set it to repeat a capture of a sequence; Reset to power-on.
+  WebcamState webcam_state() const;
+  void SetWebcamState(const WebcamState& s);
+  void ResetWebcam();
 
   // Depth camera only (for exploration), CV_16UC1 millimetres, 0 = invalid.
   cv::Mat RenderDepth(const glm::mat4& X_WD, const WorldState& state, uint64_t noise_seed);

@@ -25,6 +25,7 @@
 #include <glm/glm.hpp>
 
 #include "common/options.h"
+#include "sim/camera/camera.h"
 #include "sim/world/load.h"
 
 namespace sim {
@@ -149,6 +150,8 @@ class CreateSim {
   glm::mat4 X_WR() const;
   double TrueSpeed() const;                 // |planar velocity| of the base, m/s
   double TrueTurnRate() const;              // yaw rate, rad/s
+  // The cameras' motion at this instant (TrueSpeed, TrueTurnRate, Time), for a capture.
+  CaptureMotion CameraMotion() const;
 
   // Kidnap: teleports the robot (at rest) to `pose_W`. Odometry is not told.
   void Teleport(const Pose2& pose_W);
