@@ -26,6 +26,16 @@ std::string PoseArg(double x, double y, double yaw) {
 
 size_t Lines(const std::string& s) { return static_cast<size_t>(std::count(s.begin(), s.end(), '\n')); }
 
+// `render --world aliasing_corridor --seed 1000003` (a run's front view of stop 0, scenario
+// seed 1) at the pose of a run's truth.jsonl line, with `extra` arguments, into `out`.
+int RenderAtTruth(const TempDir& dir, const nlohmann::json& truth, const std::string& extra, const std::string& out) {
+  return RunTool(kSim + " render --world aliasing_corridor --seed 1000003 " + extra + " --pose " +
+                     PoseArg(truth["x"].get<double>(), truth["y"].get<double>(), truth["yaw"].get<double>()) +
+                     " --out " + out,
+                 dir)
+      .code;
+}
+
 }  // namespace
 
 TEST_CASE("render --place N and render --pose of that place's pose write byte-identical images") {
@@ -89,11 +99,7 @@ TEST_CASE("render --pose of the ground-truth pose of a run's step gives that ste
   const nlohmann::json truth = nlohmann::json::parse(Slurp(dir / "run/truth.jsonl"));
   REQUIRE(truth["step"] == 0);
   // The run's front view of stop 0 had noise seed 1 * 1000003 + 0 * 4 + 0 (scenario seed 1).
-  r = RunTool(kSim + " render --world aliasing_corridor --seed 1000003 --pose " +
-                  PoseArg(truth["x"].get<double>(), truth["y"].get<double>(), truth["yaw"].get<double>()) +
-                  " --out " + (dir / "render"),
-              dir);
-  REQUIRE(r.code == 0);
+  REQUIRE(RenderAtTruth(dir, truth, "", dir / "render") == 0);
   const std::string frame = Slurp(dir / "run/frames/step_000_front.png");
   REQUIRE(frame.size() > 1000);
   CHECK(frame == Slurp(dir / "render/rgb.png"));
@@ -111,20 +117,12 @@ TEST_CASE("with auto exposure on, a run's first frame and render --pose of its p
   REQUIRE(r.code == 0);
   const nlohmann::json truth = nlohmann::json::parse(Slurp(dir / "run/truth.jsonl"));
   const std::string config = dir.Write("ae.yaml", ae + "\n");
-  r = RunTool(kSim + " render --world aliasing_corridor --seed 1000003 --config " + config + " --pose " +
-                  PoseArg(truth["x"].get<double>(), truth["y"].get<double>(), truth["yaw"].get<double>()) +
-                  " --out " + (dir / "render"),
-              dir);
-  REQUIRE(r.code == 0);
+  REQUIRE(RenderAtTruth(dir, truth, "--config " + config, dir / "render") == 0);
   const std::string frame = Slurp(dir / "run/frames/step_000_front.png");
   REQUIRE(frame.size() > 1000);
   CHECK(frame == Slurp(dir / "render/rgb.png"));
   // Without the config the frame differs: the exposure is another.
-  r = RunTool(kSim + " render --world aliasing_corridor --seed 1000003 --pose " +
-                  PoseArg(truth["x"].get<double>(), truth["y"].get<double>(), truth["yaw"].get<double>()) +
-                  " --out " + (dir / "manual"),
-              dir);
-  REQUIRE(r.code == 0);
+  REQUIRE(RenderAtTruth(dir, truth, "", dir / "manual") == 0);
   CHECK(frame != Slurp(dir / "manual/rgb.png"));
 }
 
