@@ -227,34 +227,52 @@ glm::dvec2 UndistortNormalized(glm::dvec2 x_d, double k1, double k2) {
   return x_d * (r / rd);
 }
 
+namespace {
+
+// Distort's maps (cv::remap's): each distorted pixel's point in the pinhole image.
+void DistortMaps(const Intrinsics& K_pinhole, const Intrinsics& K, double k1, double k2, cv::Mat* map_x,
+                 cv::Mat* map_y) {
+  // Each distorted pixel samples the pinhole image at its undistorted point.
+  map_x->create(K.height, K.width, CV_32FC1);
+  map_y->create(K.height, K.width, CV_32FC1);
+  cv::parallel_for_(cv::Range(0, K.height), [&](const cv::Range& r) {
+    for (int j = r.start; j < r.end; ++j) {
+      float* mx = map_x->ptr<float>(j);
+      float* my = map_y->ptr<float>(j);
+      for (int i = 0; i < K.width; ++i) {
+        const glm::dvec2 x_u = UndistortNormalized(Normalized(K, i, j), k1, k2);
+        mx[i] = static_cast<float>(K_pinhole.cx + K_pinhole.fx * x_u.x - kHalfPixel);
+        my[i] = static_cast<float>(K_pinhole.cy + K_pinhole.fy * x_u.y - kHalfPixel);
+      }
+    }
+  });
+}
+
+// cv::undistort's maps of the camera (K, k1, k2), as floats.
+void UndistortMaps(const Intrinsics& K, double k1, double k2, cv::Mat* map_x, cv::Mat* map_y) {
+  const cv::Matx33d M = CvCameraMatrix(K);
+  cv::initUndistortRectifyMap(M, cv::Vec4d(k1, k2, 0, 0), cv::Matx33d::eye(), M, cv::Size(K.width, K.height),
+                              CV_32FC1, *map_x, *map_y);
+}
+
+}  // namespace
+
 cv::Mat Distort(const cv::Mat& pinhole, const Intrinsics& K_pinhole, const Intrinsics& K, double k1, double k2,
                 int interpolation) {
-  // Each distorted pixel samples the pinhole image at its undistorted point.
-  cv::Mat map_x(K.height, K.width, CV_32FC1), map_y(K.height, K.width, CV_32FC1);
-  for (int j = 0; j < K.height; ++j) {
-    float* mx = map_x.ptr<float>(j);
-    float* my = map_y.ptr<float>(j);
-    for (int i = 0; i < K.width; ++i) {
-      const glm::dvec2 x_u = UndistortNormalized(Normalized(K, i, j), k1, k2);
-      mx[i] = static_cast<float>(K_pinhole.cx + K_pinhole.fx * x_u.x - kHalfPixel);
-      my[i] = static_cast<float>(K_pinhole.cy + K_pinhole.fy * x_u.y - kHalfPixel);
-    }
-  }
-  cv::Mat out;
+  cv::Mat map_x, map_y, out;
+  DistortMaps(K_pinhole, K, k1, k2, &map_x, &map_y);
   cv::remap(pinhole, out, map_x, map_y, interpolation, cv::BORDER_REPLICATE);
   return out;
 }
 
 cv::Mat Undistort(const cv::Mat& distorted, const Intrinsics& K, double k1, double k2, int interpolation) {
-  const cv::Matx33d M = CvCameraMatrix(K);
-  const cv::Vec4d D(k1, k2, 0, 0);
   cv::Mat out;
   if (interpolation == cv::INTER_LINEAR) {
-    cv::undistort(distorted, out, M, D);
+    cv::undistort(distorted, out, CvCameraMatrix(K), cv::Vec4d(k1, k2, 0, 0));
     return out;
   }
   cv::Mat map_x, map_y;
-  cv::initUndistortRectifyMap(M, D, cv::Matx33d::eye(), M, distorted.size(), CV_32FC1, map_x, map_y);
+  UndistortMaps(K, k1, k2, &map_x, &map_y);
   cv::remap(distorted, out, map_x, map_y, interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
   return out;
 }
@@ -419,6 +437,17 @@ WebcamModel::WebcamModel(const CameraConfig& webcam) : camera_(webcam) {
   K_ = camera_.IntrinsicsAt(camera_.RenderWidth(), camera_.RenderHeight());
   K_pinhole_ = PinholeIntrinsics(K_.width, K_.height);
   if (m.vignetting.enabled) vignetting_ = VignettingMap(K_, m.vignetting, m.distortion);
+  if (m.distortion.enabled) {
+    DistortMaps(K_pinhole_, K_, m.distortion.k1, m.distortion.k2, &distort_x_, &distort_y_);
+    if (m.distortion.undistort) UndistortMaps(K_, m.distortion.k1, m.distortion.k2, &undistort_x_, &undistort_y_);
+  }
+}
+
+cv::Mat WebcamModel::Remap(const cv::Mat& in, bool distort, int interpolation) const {
+  cv::Mat out;
+  if (distort) cv::remap(in, out, distort_x_, distort_y_, interpolation, cv::BORDER_REPLICATE);
+  else cv::remap(in, out, undistort_x_, undistort_y_, interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  return out;
 }
 
 Intrinsics WebcamModel::PinholeIntrinsics(int w, int h) const {
@@ -489,7 +518,7 @@ WebcamFrame WebcamModel::Capture(const cv::Mat& render, const cv::Mat& labels, c
   // distorted by the lens, vignetted. Labels follow the geometric stages only.
   auto optics = [&](const cv::Mat& pinhole) {
     const cv::Mat img =
-        m.distortion.enabled ? Distort(pinhole, K_pinhole_, K_, m.distortion.k1, m.distortion.k2) : pinhole;
+        m.distortion.enabled ? Remap(pinhole, true, cv::INTER_LINEAR) : pinhole;
     if (vignetting_.empty()) return img;
     cv::Mat v3, vignetted;  // a new image: `img` may be `pinhole` itself
     cv::merge(std::vector<cv::Mat>{vignetting_, vignetting_, vignetting_}, v3);
@@ -511,8 +540,7 @@ WebcamFrame WebcamModel::Capture(const cv::Mat& render, const cv::Mat& labels, c
     optical = DecodeRender(render, vignetting_);
   }
   cv::Mat geometry =
-      m.distortion.enabled ? Distort(labels, K_pinhole_, K_, m.distortion.k1, m.distortion.k2, cv::INTER_NEAREST)
-                           : labels;
+      m.distortion.enabled ? Remap(labels, true, cv::INTER_NEAREST) : labels;
   // Exposure: manual, or the AE from the frames before this one (which meter the view
   // unblurred: a blur hardly changes a mean, and so the exposure does not depend on it).
   const cv::Mat meter = MeteringImage(optical);
@@ -531,8 +559,8 @@ WebcamFrame WebcamModel::Capture(const cv::Mat& render, const cv::Mat& labels, c
   if (m.jpeg.enabled) frame = JpegRoundTrip(frame, m.jpeg.quality);
   // The robot's side: undistortion, downsampling to the output size.
   if (m.distortion.enabled && m.distortion.undistort) {
-    frame = Undistort(frame, K_, m.distortion.k1, m.distortion.k2);
-    geometry = Undistort(geometry, K_, m.distortion.k1, m.distortion.k2, cv::INTER_NEAREST);
+    frame = Remap(frame, false, cv::INTER_LINEAR);
+    geometry = Remap(geometry, false, cv::INTER_NEAREST);
   }
   const cv::Size out(camera_.width, camera_.height);
   if (!camera_.color.high_res) {

@@ -139,11 +139,16 @@ class WebcamModel {
   // The capture's total exposure: manual, or the AE after the frames streamed since the
   // previous capture (its view cross-faded into this one's).
   double Exposure(const cv::Mat& meter, const CaptureMotion& motion);
+  // `in` through the lens's precomputed maps: distort (Distort's) or undistort (those of
+  // cv::undistort: initUndistortRectifyMap, constant border).
+  cv::Mat Remap(const cv::Mat& in, bool distort, int interpolation) const;
 
   CameraConfig camera_;
   Intrinsics K_;            // the camera's intrinsics at the render size
   Intrinsics K_pinhole_;    // the pinhole render's
   cv::Mat vignetting_;      // CV_32FC1 at the render size, empty when off
+  cv::Mat distort_x_, distort_y_;      // Distort's maps at the render size (lens on)
+  cv::Mat undistort_x_, undistort_y_;  // the undistortion's (lens and undistort on)
   WebcamState state_;
 };
 
