@@ -23,6 +23,14 @@ add_compile_definitions(SPLINTR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(SplintrDeps)
 
+# The fuzz build (issue 14; scripts/fuzz configures it with clang 14 into build-fuzz/): every
+# library instrumented for libFuzzer, AddressSanitizer and UBSan; the harnesses in fuzz/.
+option(SPLINTR_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
+if(SPLINTR_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 enable_testing()
 find_package(Catch2 REQUIRED)
 include(Catch)
@@ -36,3 +44,6 @@ foreach(module ${SPLINTR_MODULES})
 endforeach()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(SPLINTR_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,1 @@
+compare: {threshold: 0.7}

@@ -1,0 +1,1 @@
+slam: {kidnap_search: true}
