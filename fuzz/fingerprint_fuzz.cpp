@@ -8,6 +8,7 @@
 
 #include "common/errors.h"
 #include "splintr/bytes.h"
+#include "splintr/compare.h"
 #include "splintr/config.h"
 #include "splintr/fingerprint.h"
 

@@ -33,6 +33,9 @@ int Fail(const char* program, const char* kind, const std::string& message, int 
 
 int RunApp(const char* program, CLI::App& app, int argc, char** argv, const std::function<int()>& run) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  // OpenCV's own error printing off too (OPENCV_DUMP_ERRORS): its exceptions still arrive here
+  // and become our one line.
+  cv::redirectError([](int, const char*, const char*, const char*, int, void*) { return 0; });
   common::SetLogSink(common::StderrSink(program, common::LogLevel::kWarning));
   splintr::text::ConfigureTesseractProcess();
   try {

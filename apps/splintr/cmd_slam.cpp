@@ -25,31 +25,72 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One step of the steps file: its images (resolved), the words as written and the line.
+struct StepLine {
+  std::vector<std::string> images;
+  std::string written;  // the image words joined by one space, as in the file
+  int line = 0;
+};
+
 // The steps file: one line per step, image paths separated by spaces; '#' starts a comment;
 // relative paths are relative to the file. Every image is checked before mapping starts.
-std::vector<std::vector<std::string>> ReadSteps(const std::string& path) {
+std::vector<StepLine> ReadSteps(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw common::InputError(path, "", "", "cannot open steps file");
   const fs::path base = fs::path(path).parent_path();
-  std::vector<std::vector<std::string>> steps;
+  std::vector<StepLine> steps;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     const size_t hash = line.find('#');
     if (hash != std::string::npos) line.resize(hash);
     std::istringstream words(line);
-    std::vector<std::string> images;
+    StepLine step;
+    step.line = number;
     for (std::string w; words >> w;) {
       const fs::path p = fs::path(w).is_absolute() ? fs::path(w) : base / w;
       std::error_code ec;
       if (!fs::is_regular_file(p, ec)) {
         throw common::InputError(path + ":" + std::to_string(number), "image", w, "no such image file");
       }
-      images.push_back(p.string());
+      step.images.push_back(p.string());
+      step.written += (step.written.empty() ? "" : " ") + w;
     }
-    if (!images.empty()) steps.push_back(std::move(images));
+    if (!step.images.empty()) steps.push_back(std::move(step));
   }
   if (steps.empty()) throw common::InputError(path, "", "", "no steps (each line lists one step's images)");
   return steps;
+}
+
+// The attachment under which each committed step keeps its steps-file line (as written).
+constexpr const char* kStepLineKey = "steps_line";
+
+// --resume: the steps the map holds must be the first lines of the steps file. Each step's
+// line is attached to its commit; a map made before that is checked by its nodes' thumbnails
+// (the first image of the step that created each node).
+void CheckResumedSteps(slam::MapStore& store, const slam::SlamState& state, const std::vector<StepLine>& steps,
+                       const std::string& steps_path) {
+  const int held = state.belief.step + 1;
+  if (held > static_cast<int>(steps.size())) {
+    throw common::InputError(steps_path, "", std::to_string(steps.size()) + " steps",
+                             "the map " + store.path() + " already holds " + std::to_string(held) + " steps");
+  }
+  auto differs = [&](int step, const std::string& mapped) {
+    throw common::InputError(steps_path + ":" + std::to_string(steps[step].line), "step " + std::to_string(step),
+                             steps[step].written,
+                             "differs from the step the map " + store.path() + " holds ('" + mapped + "')");
+  };
+  const auto lines = store.Attached(kStepLineKey);
+  for (const auto& [step, written] : lines) {
+    if (step < 0 || step >= held) continue;  // the store checked steps against its belief
+    if (written != steps[step].written) differs(step, written);
+  }
+  if (!lines.empty()) return;
+  for (const slam::MapNode& n : state.map.nodes()) {
+    const int step = n.fingerprint_steps.empty() ? n.created_step : n.fingerprint_steps.front();
+    if (step >= 0 && step < held && !n.thumbnail.empty() && n.thumbnail != steps[step].images.front()) {
+      differs(step, n.thumbnail);
+    }
+  }
 }
 
 // Counts for the one-screen summary, from every stored event.
@@ -89,6 +130,7 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
   const auto mode = args.localize ? slam::MapStore::Mode::kReadOnly : slam::MapStore::Mode::kReadWrite;
   slam::MapStore store(map_path, mode, config.core);
   slam::SlamState state = store.Load();
+  if (args.resume) CheckResumedSteps(store, state, steps, args.steps_path);
   slam::SlamOptions options = config.slam;
   if (args.localize) {
     // Localizing: the map stays as it is; the robot starts lost and searches the whole map.
@@ -109,14 +151,14 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
   const bool progress = ::isatty(2);
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = first; i < steps.size(); ++i) {
-    const Fingerprint fp = config.core.Extract(LoadScene(steps[i]));
-    const slam::Event e = slam::Step(options, similarity, &state, fp, steps[i].front());
+    const Fingerprint fp = config.core.Extract(LoadScene(steps[i].images, {}, config.core.images));
+    const slam::Event e = slam::Step(options, similarity, &state, fp, steps[i].images.front());
     if (args.localize) {
       nlohmann::json j;
       e.ToJson(&j);
       localized.push_back(j.dump());
     } else {
-      store.Commit(state, e);
+      store.Commit(state, e, {{kStepLineKey, steps[i].written}});
     }
     if (progress) {
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

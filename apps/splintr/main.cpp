@@ -2,6 +2,7 @@
 // (apps/common/app_main.h).
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ struct ConfigArgs {
   std::string config_path;
   std::vector<std::string> objects;   // NAME=IMAGE
   std::vector<std::string> cascades;  // NAME=XML
-  double threshold = -1;              // < 0: from the config
+  std::optional<double> threshold;    // --threshold (compare): overrides compare.threshold
 
   void Add(CLI::App* cmd, bool with_objects) {
     cmd->add_option("--config", config_path, "YAML options file (see `splintr config --dump`)");
@@ -41,8 +42,7 @@ struct ConfigArgs {
 
   // The configuration file with the command-line overrides applied.
   YAML::Node Root() const {
-    YAML::Node root = config_path.empty() ? YAML::Node(YAML::NodeType::Map) : common::ReadYamlFile(config_path);
-    if (!root.IsMap()) root = YAML::Node(YAML::NodeType::Map);
+    YAML::Node root = config_path.empty() ? YAML::Node(YAML::NodeType::Map) : common::ReadYamlMapping(config_path);
     auto put = [&](const std::vector<std::string>& entries, const char* field, const char* flag) {
       for (const std::string& e : entries) {
         const size_t eq = e.find('=');
@@ -54,7 +54,13 @@ struct ConfigArgs {
     };
     put(objects, "objects", "--object");
     put(cascades, "cascades", "--cascade");
-    if (threshold >= 0) root["compare"]["threshold"] = threshold;
+    if (threshold) {
+      // Checked by the option's own Validate, naming the flag (not the file).
+      splintr::CompareOptions o;
+      o.threshold = *threshold;
+      common::ThrowIfInvalid(o.Validate(), "<arguments>", "--threshold");
+      root["compare"]["threshold"] = *threshold;
+    }
     return root;
   }
   std::string Source() const { return config_path.empty() ? "<arguments>" : config_path; }
@@ -79,7 +85,7 @@ std::vector<std::string> SplitComma(const std::string& s) {
 // A fingerprint from a saved file, or extracted from images ("a.png" or "left.png,right.png").
 splintr::Fingerprint FingerprintOf(const splintr::Config& config, const std::string& arg) {
   if (splintr::IsFingerprintFile(arg)) return splintr::LoadFingerprint(config, arg);
-  return config.Extract(splintr::LoadScene(SplitComma(arg)));
+  return config.Extract(splintr::LoadScene(SplitComma(arg), {}, config.images));
 }
 
 void PrintSummary(const splintr::Fingerprint& fp) {
@@ -111,14 +117,17 @@ int Run(int argc, char** argv) {
   CLI::App* cmp = app.add_subcommand("compare", "compare two scenes (images or saved fingerprints)");
   std::string a_arg, b_arg;
   bool cmp_json = false;
-  double average = -1;
+  std::optional<double> average;
   ConfigArgs cmp_args;
   cmp->add_option("A", a_arg, "input: image, img1,img2 (fused) or fingerprint file")->required();
   cmp->add_option("B", b_arg, "map: image, img1,img2 (fused) or fingerprint file")->required();
   cmp->add_flag("--json", cmp_json, "print the report as JSON");
-  cmp->add_option("--threshold", cmp_args.threshold, "match threshold in (0, 1) (default 0.7, thesis 4.2)");
-  cmp->add_option("--average-keypoints", average,
-                  "running average keypoint count, enabling the dynamic keypoint weight (thesis 4.1.1)");
+  cmp->add_option_function<double>(
+      "--threshold", [&](const double& v) { cmp_args.threshold = v; },
+      "match threshold in (0, 1) (default 0.7, thesis 4.2)");
+  cmp->add_option_function<double>(
+      "--average-keypoints", [&](const double& v) { average = v; },
+      "running average keypoint count (> 0), enabling the dynamic keypoint weight (thesis 4.1.1)");
   cmp_args.Add(cmp, true);
 
   // splintr slam
@@ -154,7 +163,7 @@ int Run(int argc, char** argv) {
   return apps::RunApp("splintr", app, argc, argv, [&]() -> int {
   if (fpc->parsed()) {
     const splintr::Config config = fp_args.Build();
-    const splintr::Fingerprint fp = config.Extract(splintr::LoadScene(images, hi_images));
+    const splintr::Fingerprint fp = config.Extract(splintr::LoadScene(images, hi_images, config.images));
     if (!out_path.empty()) splintr::SaveFingerprint(fp, out_path);
     if (fp_json) {
       nlohmann::json j;
@@ -170,7 +179,8 @@ int Run(int argc, char** argv) {
     const splintr::Fingerprint a = FingerprintOf(config, a_arg);
     const splintr::Fingerprint b = FingerprintOf(config, b_arg);
     splintr::CompareContext ctx;
-    if (average > 0) ctx.average_keypoint_count = average;
+    ctx.average_keypoint_count = average;
+    common::ThrowIfInvalid(ctx.Validate(), "<arguments>", "--average-keypoints");
     const splintr::CompareReport rep = splintr::Compare(config, a, b, ctx);
     if (cmp_json) {
       nlohmann::json j;

@@ -279,9 +279,51 @@ std::string DumpYaml(const VisitFn& visit, int indent) {
   return dumper.str();
 }
 
+namespace {
+
+// Walks every mapping of a document (CheckYamlDocument).
+class DocumentChecker {
+ public:
+  explicit DocumentChecker(const std::string& source) : source_(source) {}
+  void Walk(const YAML::Node& node, const std::string& path) {
+    if (++nodes_ > kMaxYamlNodes) {
+      throw InputError(YamlWhere(source_, node), path, "",
+                       "more than " + std::to_string(kMaxYamlNodes) + " YAML nodes (aliases counted at each use)");
+    }
+    if (node.IsSequence()) {
+      size_t i = 0;
+      for (const YAML::Node& item : node) Walk(item, path + "[" + std::to_string(i++) + "]");
+    } else if (node.IsMap()) {
+      std::set<std::string> seen;
+      for (const auto& kv : node) {
+        if (!kv.first.IsScalar() && !kv.first.IsNull()) {
+          throw InputError(YamlWhere(source_, kv.first), path, internal::Scalar(kv.first),
+                           "a key must be a plain value, not a list or a mapping");
+        }
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("~");
+        const std::string dotted = internal::Joined(path, key);
+        if (!seen.insert(key).second) throw InputError(YamlWhere(source_, kv.first), dotted, "", "duplicate key");
+        Walk(kv.second, dotted);
+      }
+    }
+  }
+
+ private:
+  const std::string& source_;
+  size_t nodes_ = 0;
+};
+
+}  // namespace
+
+void CheckYamlDocument(const YAML::Node& root, const std::string& source) {
+  DocumentChecker(source).Walk(root, "");
+}
+
 YAML::Node ParseYaml(const std::string& text, const std::string& source) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    CheckYamlDocument(root, source);
+    return root;
   } catch (const YAML::Exception& e) {
     const std::string where = e.mark.line >= 0 ? source + ":" + std::to_string(e.mark.line + 1) : source;
     throw InputError(where, "", "", "malformed YAML: " + e.msg);
@@ -294,13 +336,24 @@ YAML::Node ReadYamlFile(const std::string& path) {
   std::ifstream probe(path);
   if (!probe) throw InputError(path, "", "", "cannot open YAML file");
   try {
-    return YAML::LoadFile(path);
+    YAML::Node root = YAML::LoadFile(path);
+    CheckYamlDocument(root, path);
+    return root;
   } catch (const YAML::BadFile&) {
     throw InputError(path, "", "", "cannot open YAML file");
   } catch (const YAML::Exception& e) {
     const std::string where = e.mark.line >= 0 ? path + ":" + std::to_string(e.mark.line + 1) : path;
     throw InputError(where, "", "", "malformed YAML: " + e.msg);
   }
+}
+
+YAML::Node ReadYamlMapping(const std::string& path) {
+  YAML::Node root = ReadYamlFile(path);
+  if (!root || root.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) {
+    throw InputError(YamlWhere(path, root), "", internal::Scalar(root), "expected a mapping, not a scalar or a list");
+  }
+  return root;
 }
 
 std::string YamlWhere(const std::string& file, const YAML::Node& node) {
@@ -378,6 +431,13 @@ std::string CheckMin(const std::string& key, double value, double lo) {
   if (value >= lo) return "";
   std::ostringstream s;
   s << key << " = " << value << ": must be >= " << lo;
+  return s.str();
+}
+
+std::string CheckFinite(const std::string& key, double value) {
+  if (std::isfinite(value)) return "";
+  std::ostringstream s;
+  s << key << " = " << value << ": must be a finite number";
   return s.str();
 }
 

@@ -1,6 +1,7 @@
 #include "splintr/bytes.h"
 
 #include <array>
+#include <cmath>
 #include <cstring>
 
 #include <opencv2/core.hpp>
@@ -83,6 +84,11 @@ std::string_view ByteReader::Raw(size_t n) {
   pos_ += n;
   return v;
 }
+float ByteReader::FiniteF32() {
+  const float v = F32();
+  if (!std::isfinite(v)) throw FormatError("non-finite number");
+  return v;
+}
 cv::Mat ByteReader::Mat() {
   const int rows = I32(), cols = I32(), type = I32();
   const uint64_t n = U64();
@@ -90,10 +96,27 @@ cv::Mat ByteReader::Mat() {
   if (CV_MAT_DEPTH(type) > CV_16F || type < 0 || type > CV_MAKETYPE(CV_16F, 4)) {
     throw FormatError("matrix type out of range");
   }
+  // The header's size against the payload before anything is allocated (rows and cols are at
+  // most 2^20 and an element at most 32 bytes: the product fits 64 bits).
+  const uint64_t expected = rows && cols ? static_cast<uint64_t>(rows) * static_cast<uint64_t>(cols) *
+                                               static_cast<uint64_t>(CV_ELEM_SIZE(type))
+                                         : 0;
+  if (n != expected) throw FormatError("matrix payload size mismatch");
+  if (n > remaining()) throw FormatError("truncated record");
   cv::Mat m;
   if (rows && cols) m.create(rows, cols, type);
-  if (n != m.total() * m.elemSize()) throw FormatError("matrix payload size mismatch");
   if (n) std::memcpy(m.data, Raw(static_cast<size_t>(n)).data(), n);
+  // Every matrix of a fingerprint is a histogram or a descriptor: a NaN or an infinity in one
+  // would compare as anything (a NaN histogram scored 1.0, a MATCH).
+  const int depth = CV_MAT_DEPTH(type);
+  if ((depth == CV_32F || depth == CV_64F) && !m.empty() && !cv::checkRange(m.reshape(1))) {
+    throw FormatError("matrix holds a non-finite value");
+  }
+  if (depth == CV_16F && !m.empty()) {
+    cv::Mat f;
+    m.convertTo(f, CV_32F);
+    if (!cv::checkRange(f.reshape(1))) throw FormatError("matrix holds a non-finite value");
+  }
   return m;
 }
 

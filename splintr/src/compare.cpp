@@ -6,7 +6,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/options.h"
+
 namespace splintr {
+
+std::string CompareContext::Validate() const {
+  if (!average_keypoint_count) return "";
+  return common::FirstError({common::CheckFinite("average_keypoint_count", *average_keypoint_count),
+                             common::CheckPositive("average_keypoint_count", *average_keypoint_count)});
+}
 
 const char* WarningText(Warning w) {
   switch (w) {

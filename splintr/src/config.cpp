@@ -42,7 +42,7 @@ Config Config::Defaults() { return FromYaml(YAML::Node(), "<defaults>"); }
 Config Config::FromYaml(const YAML::Node& root, const std::string& file,
                         const std::vector<std::string>& other_sections) {
   const auto& registry = internal::RidgeRegistry();
-  std::set<std::string> top = {"compare", "ridges"};
+  std::set<std::string> top = {"compare", "images", "ridges"};
   top.insert(other_sections.begin(), other_sections.end());
   CheckKeys(root, file, "", top);
   Config c;
@@ -50,6 +50,10 @@ Config Config::FromYaml(const YAML::Node& root, const std::string& file,
   const YAML::Node compare = root && root.IsMap() ? root["compare"] : YAML::Node();
   common::ApplyYaml(compare, file, "compare", [&c](common::OptionsVisitor& v) { c.compare.Visit(v); });
   common::ThrowIfInvalid(c.compare.Validate(), file, "compare");
+  // images: limits on image files and fused scenes.
+  const YAML::Node images = root && root.IsMap() ? root["images"] : YAML::Node();
+  common::LoadValidated(images, file, "images", [&c](common::OptionsVisitor& v) { c.images.Visit(v); },
+                        [&c] { return c.images.Validate(); });
   // ridges: one section per registered ridge.
   const YAML::Node ridges = root && root.IsMap() ? root["ridges"] : YAML::Node();
   std::set<std::string> names;
@@ -62,10 +66,14 @@ Config Config::FromYaml(const YAML::Node& root, const std::string& file,
     slot.ridge = r.make(section, file, std::string("ridges.") + r.name, &slot.enabled, &slot.expanded_yaml);
     c.ridges.push_back(std::move(slot));
   }
+  // A fingerprint of no ridge would compare as nothing (and is refused when read back).
+  bool any = false;
+  for (const RidgeSlot& s : c.ridges) any = any || s.ridge;
+  if (!any) throw common::InputError(file, "ridges", "", "at least one ridge must be enabled");
   return c;
 }
 
-Config Config::FromFile(const std::string& path) { return FromYaml(common::ReadYamlFile(path), path); }
+Config Config::FromFile(const std::string& path) { return FromYaml(common::ReadYamlMapping(path), path); }
 
 const Ridge* Config::FindRidge(const std::string& name) const {
   for (const RidgeSlot& s : ridges) {
@@ -78,7 +86,10 @@ std::string Config::ToYaml() const {
   std::ostringstream out;
   CompareOptions copy = compare;
   out << "compare:  # fingerprint comparison (thesis 4.1.6, 4.1.7, 4.2)\n"
-      << common::DumpYaml([&copy](common::OptionsVisitor& v) { copy.Visit(v); }, 2) << "ridges:\n";
+      << common::DumpYaml([&copy](common::OptionsVisitor& v) { copy.Visit(v); }, 2);
+  ImageLimits limits = images;
+  out << "images:  # limits on image files and fused scenes (beyond them: exit 2)\n"
+      << common::DumpYaml([&limits](common::OptionsVisitor& v) { limits.Visit(v); }, 2) << "ridges:\n";
   const auto& registry = internal::RidgeRegistry();
   for (size_t i = 0; i < ridges.size(); ++i) {
     out << "  " << ridges[i].name << ":  # " << registry[i].doc << "\n" << ridges[i].expanded_yaml;
@@ -90,7 +101,7 @@ Fingerprint Config::Extract(const Scene& scene, std::vector<std::pair<std::strin
   using Clock = std::chrono::steady_clock;
   auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   auto t = Clock::now();
-  const FusedScene fused = Fuse(scene);
+  const FusedScene fused = Fuse(scene, images);
   if (timings_ms) timings_ms->emplace_back("fuse", ms_since(t));
   // The ridges are independent: each runs in its own task and its result goes to its own
   // slot, so the fingerprint does not depend on scheduling. (Shared intermediate results,

@@ -1,6 +1,7 @@
 #include "splintr/fingerprint.h"
 
 #include <fstream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -75,9 +76,13 @@ Fingerprint DecodeFingerprint(const Config& config, const std::string& bytes, co
   try {
     const uint32_t count = r.U32();
     if (count > 64) throw FormatError("ridge count out of range");
+    // Extract always writes every enabled ridge; a fingerprint without one compares as nothing.
+    if (count == 0) throw common::InputError(source, "ridges", "0", "a fingerprint holds at least one ridge");
+    std::set<std::string> seen;
     for (uint32_t i = 0; i < count; ++i) {
       const std::string name = r.Str();
       const std::string payload = r.Str();
+      if (!seen.insert(name).second) throw common::InputError(source, "ridge", name, "ridge stored twice");
       bool known = false;
       for (const RidgeSlot& s : config.ridges) {
         if (s.name != name) continue;

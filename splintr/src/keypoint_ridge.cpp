@@ -170,11 +170,11 @@ std::shared_ptr<const RidgeData> KeypointRidge::Deserialize(ByteReader& in) cons
   if (n > in.remaining() / 28) throw FormatError("keypoint count out of range");
   std::vector<cv::KeyPoint> kps(n);
   for (cv::KeyPoint& k : kps) {
-    k.pt.x = in.F32();
-    k.pt.y = in.F32();
-    k.size = in.F32();
-    k.angle = in.F32();
-    k.response = in.F32();
+    k.pt.x = in.FiniteF32();
+    k.pt.y = in.FiniteF32();
+    k.size = in.FiniteF32();
+    k.angle = in.FiniteF32();
+    k.response = in.FiniteF32();
     k.octave = in.I32();
     k.class_id = in.I32();
   }

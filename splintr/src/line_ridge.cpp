@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/errors.h"
 #include "describe.h"
 #include "splintr/bytes.h"
 #include "splintr/color_ridge.h"
@@ -92,6 +93,14 @@ void LineRidge::DescribeOptions(common::OptionsVisitor& v) const {
 }
 
 std::vector<cv::Vec4i> LineRidge::DetectLines(const cv::Mat& gray) const {
+  // HoughLinesP walks each line in 16.16 fixed point (a coordinate << 16 in an int): from
+  // 32768 px on it overflows and reads outside the image (a 40000 px wide scene crashed). Fuse
+  // refuses such scenes (images.max_fused_width, images.max_side); this guards other callers.
+  constexpr int kHoughMaxSide = 32767;
+  if (gray.cols > kHoughMaxSide || gray.rows > kHoughMaxSide) {
+    throw common::InputError("<scene>", "images.max_fused_width", std::to_string(gray.cols) + "x" + std::to_string(gray.rows),
+                             "too large for the line ridge (HoughLinesP handles at most 32767 px a side)");
+  }
   // grey -> equalise -> smooth -> Canny -> probabilistic Hough (§3.6).
   // Never in place: `gray` belongs to the scene and the other ridges read it after us.
   cv::Mat g;

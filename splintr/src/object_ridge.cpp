@@ -368,10 +368,10 @@ std::shared_ptr<const RidgeData> ObjectRidge::Deserialize(ByteReader& in) const 
   std::vector<ObjectDetection> objects(n);
   for (ObjectDetection& o : objects) {
     o.name = in.Str();
-    o.box.x = in.F32();
-    o.box.y = in.F32();
-    o.box.width = in.F32();
-    o.box.height = in.F32();
+    o.box.x = in.FiniteF32();
+    o.box.y = in.FiniteF32();
+    o.box.width = in.FiniteF32();
+    o.box.height = in.FiniteF32();
     o.detected = in.U8() != 0;
     o.inliers = in.I32();
   }

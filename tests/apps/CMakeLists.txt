@@ -4,6 +4,12 @@ splintr_add_test(splintr_cli_tests integration
   LIBS splintr_synthetic nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(splintr_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(splintr_cli_tests splintr splintr-demo-images)
+# Hostile input (issue 14): bad values, files and maps, each one line and exit 2.
+splintr_add_test(splintr_hostile_cli_tests integration
+  SOURCES splintr_hostile_test.cpp
+  LIBS splintr_synthetic nlohmann_json::nlohmann_json SQLite::SQLite3 ${OpenCV_LIBS})
+target_compile_definitions(splintr_hostile_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(splintr_hostile_cli_tests splintr)
 splintr_add_test(splintr_sim_cli_tests integration
   SOURCES splintr_sim_cli_test.cpp
   LIBS sim_world nlohmann_json::nlohmann_json)

@@ -91,10 +91,21 @@ void ApplyYaml(const YAML::Node& node, const std::string& file, const std::strin
 std::string DumpYaml(const VisitFn& visit, int indent = 0);
 
 // Parses a YAML file; throws InputError naming the file and line on a syntax error and the
-// file when it cannot be read.
+// file when it cannot be read. Every document is also checked as a whole (CheckYamlDocument).
 YAML::Node ReadYamlFile(const std::string& path);
-// Parses YAML text; `source` names it in errors.
+// Parses YAML text; `source` names it in errors. Checked as ReadYamlFile's.
 YAML::Node ParseYaml(const std::string& text, const std::string& source);
+// ReadYamlFile for a file that must hold one mapping: an empty file is an empty mapping; a
+// scalar or a list is an InputError ("expected a mapping").
+YAML::Node ReadYamlMapping(const std::string& path);
+
+// The most nodes a YAML document may hold, aliases counted at every use: 10^6, ours (the
+// largest shipped file, a floor plan, has < 10^4; an alias bomb is refused, not expanded).
+constexpr size_t kMaxYamlNodes = 1000000;
+// Throws InputError naming `source`:line and the dotted key for what yaml-cpp accepts silently:
+// a key given twice in one mapping (yaml-cpp keeps the first), a key that is a list or a
+// mapping, or more than kMaxYamlNodes nodes. ParseYaml and ReadYamlFile call it.
+void CheckYamlDocument(const YAML::Node& root, const std::string& source);
 
 // "file:line" of a YAML node, or just `file` when the node has no position (for messages).
 std::string YamlWhere(const std::string& file, const YAML::Node& node);
@@ -126,6 +137,8 @@ void RequireKeys(const YamlLines& lines, const std::string& file, const std::str
 std::string CheckRange(const std::string& key, double value, double lo, double hi);
 std::string CheckPositive(const std::string& key, double value);
 std::string CheckMin(const std::string& key, double value, double lo);
+// "key = value: must be a finite number" for NaN and infinities.
+std::string CheckFinite(const std::string& key, double value);
 // The first non-empty message of `messages` ("" when all are empty).
 std::string FirstError(std::initializer_list<std::string> messages);
 // `message` with "section." put before its key ("" stays "").

@@ -43,8 +43,11 @@ class ByteReader {
   uint64_t U64();
   int32_t I32() { return static_cast<int32_t>(U32()); }
   float F32();
+  float FiniteF32();  // F32, throwing FormatError on NaN or an infinity
   double F64();
   std::string Str();
+  // A matrix; its header is checked against the payload before allocating, and a float
+  // matrix must hold finite values only.
   cv::Mat Mat();
   std::string_view Raw(size_t n);
   size_t remaining() const { return data_.size() - pos_; }

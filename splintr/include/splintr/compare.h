@@ -29,7 +29,9 @@ struct RidgeOutcome {
 
 // Running statistics the caller keeps (the SLAM engine keeps the running average).
 struct CompareContext {
-  std::optional<double> average_keypoint_count;  // mean keypoints per scene seen so far
+  std::optional<double> average_keypoint_count;  // mean keypoints per scene seen so far, > 0, finite
+  // "" or "average_keypoint_count = v: ..." (a caller's value, e.g. `compare --average-keypoints`).
+  std::string Validate() const;
 };
 
 struct RidgeReport {

@@ -2,6 +2,7 @@
 // loaded from YAML over the thesis's defaults and dumpable fully expanded.
 //
 //   compare: {threshold: 0.7, ...}
+//   images: {max_pixels: 16777216, max_side: 16384, max_fused_width: 16384}
 //   ridges:
 //     keypoint: {enabled: true, sift: {...}, ratio: 0.7, ...}
 //     object:   {enabled: true, objects: {"exit sign": exit.png}, cascades: {...}, ...}
@@ -15,6 +16,7 @@
 #include "splintr/fingerprint.h"
 #include "common/options.h"
 #include "splintr/ridge.h"
+#include "splintr/scene.h"
 
 namespace YAML { class Node; }
 
@@ -45,6 +47,7 @@ struct RidgeSlot {
 class Config {
  public:
   CompareOptions compare;
+  ImageLimits images;             // `images:` limits on image files and fused scenes
   std::vector<RidgeSlot> ridges;  // registry order: keypoint, object, lines, color, text
 
   // All defaults (thesis values).

@@ -13,7 +13,27 @@
 
 #include <opencv2/core.hpp>
 
+#include "common/options.h"
+
 namespace splintr {
+
+// Limits on what an image file or a fused scene may be (issue 14): beyond them a clean
+// common::InputError, never an allocation failure or a crash inside OpenCV. Configured as the
+// `images:` section of the configuration.
+struct ImageLimits {
+  // Pixels of one image, checked from the PNG/JPEG header before decoding. 16,777,216
+  // (4096 x 4096): 3.2x the Logitech C910's largest still (2592 x 1944 = 5.0 MP, Logitech
+  // datasheet); our views are 640 x 480 and 1600 x 1200. [1, 268435456]
+  int max_pixels = 4096 * 4096;
+  // Width or height of one image, px. 16384. [1, 32767]: OpenCV's HoughLinesP walks lines in
+  // 16.16 fixed point (x << 16 in an int), which overflows from 32768 px.
+  int max_side = 16384;
+  // Width of a fused scene (views side by side), low or high resolution, px. 16384 = 25 views
+  // of 640 px (the thesis fuses 2, the robot takes 4 per stop, §4.2.1). [1, 32767], as max_side.
+  int max_fused_width = 16384;
+  void Visit(common::OptionsVisitor& v);
+  std::string Validate() const;
+};
 
 struct View {
   cv::Mat image;     // CV_8UC3 BGR, low resolution
@@ -54,16 +74,20 @@ struct FusedScene {
 
 // Fuses the views. Views of different heights are scaled to the first view's height.
 // High-resolution images are used only when every view has one. Throws common::InputError on an
-// empty scene or an empty or unsupported image.
-FusedScene Fuse(const Scene& scene);
+// empty scene, an empty or unsupported image, or a fused width beyond `limits`.
+FusedScene Fuse(const Scene& scene, const ImageLimits& limits = {});
 
 // Reads an image file as 8-bit BGR (grey and BGRA are converted). Throws common::InputError naming
-// the path when it is missing, unreadable or empty.
-cv::Mat ReadImage(const std::string& path);
+// the path when it is missing, unreadable, empty, corrupt or truncated (a JPEG whose decoder
+// warned, e.g. "Premature end of JPEG file"), or beyond `limits` (PNG and JPEG sizes are read
+// from the header, before decoding). What the image libraries print while decoding is captured:
+// folded into the error, or logged (common::Log, debug) when the image decoded cleanly.
+cv::Mat ReadImage(const std::string& path, const ImageLimits& limits = {});
 
 // A scene from image paths, one view each, with optional high-resolution companions
 // (`hi_paths` empty, or one per view).
-Scene LoadScene(const std::vector<std::string>& paths, const std::vector<std::string>& hi_paths = {});
+Scene LoadScene(const std::vector<std::string>& paths, const std::vector<std::string>& hi_paths = {},
+                const ImageLimits& limits = {});
 
 // Converts any 1/3/4-channel 8/16-bit image to CV_8UC3 BGR. `what` names it in errors.
 cv::Mat ToBgr8(const cv::Mat& image, const std::string& what);

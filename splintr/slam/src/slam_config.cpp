@@ -12,7 +12,7 @@ SlamConfig SlamConfig::FromYaml(const YAML::Node& root, const std::string& file)
   return c;
 }
 
-SlamConfig SlamConfig::FromFile(const std::string& path) { return FromYaml(common::ReadYamlFile(path), path); }
+SlamConfig SlamConfig::FromFile(const std::string& path) { return FromYaml(common::ReadYamlMapping(path), path); }
 
 std::string SlamConfig::ToYaml() const {
   SlamOptions copy = slam;

@@ -2,6 +2,8 @@
 
 #include <sqlite3.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 
@@ -61,6 +63,9 @@ class Stmt {
   sqlite3* db_;
   sqlite3_stmt* s_ = nullptr;
 };
+
+// A stored step: an input index in [0, 2^31 - 1).
+bool ValidStep(int64_t step) { return step >= 0 && step < INT32_MAX; }
 
 }  // namespace
 
@@ -159,6 +164,19 @@ std::optional<std::string> MapStore::Meta(const std::string& key) {
 }
 
 SlamState MapStore::Load() {
+  // One read transaction: every table from the same snapshot, even while a writer commits.
+  Exec("BEGIN");
+  try {
+    SlamState state = LoadSnapshot();
+    Exec("COMMIT");
+    return state;
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+SlamState MapStore::LoadSnapshot() {
   SlamState state;
   // Nodes with their fingerprints (the first creates the node, the rest form its set).
   {
@@ -169,6 +187,7 @@ SlamState MapStore::Load() {
       f.Int(1, n.ColInt(0));
       bool first = true;
       while (f.Row(path_)) {
+        if (!ValidStep(f.ColInt(0))) Fail("corrupt map: node " + std::to_string(n.ColInt(0)) + " has a fingerprint of step " + std::to_string(f.ColInt(0)));
         Fingerprint fp = DecodeFingerprint(config_, f.ColBlob(1), path_ + " (node " + std::to_string(n.ColInt(0)) + ")");
         if (first) {
           state.map.AddNode(std::move(fp), static_cast<int>(f.ColInt(0)), n.ColText(2));
@@ -184,12 +203,14 @@ SlamState MapStore::Load() {
     Stmt a(db_, "SELECT node_id, step FROM absorbed ORDER BY rowid", path_);
     while (a.Row(path_)) {
       if (a.ColInt(0) < 0 || a.ColInt(0) >= state.map.size()) Fail("corrupt map: absorbed step of a missing node");
+      if (!ValidStep(a.ColInt(1))) Fail("corrupt map: absorbed step " + std::to_string(a.ColInt(1)));
       state.map.MarkAbsorbed(static_cast<int>(a.ColInt(0)), static_cast<int>(a.ColInt(1)));
     }
     Stmt e(db_, "SELECT src, dst, kind, step FROM edges ORDER BY id", path_);
     while (e.Row(path_)) {
       const int64_t src = e.ColInt(0), dst = e.ColInt(1), kind = e.ColInt(2);
-      if (src < 0 || dst < 0 || src >= state.map.size() || dst >= state.map.size() || kind < 0 || kind > 2) {
+      if (src < 0 || dst < 0 || src >= state.map.size() || dst >= state.map.size() || kind < 0 || kind > 2 ||
+          !ValidStep(e.ColInt(3))) {
         Fail("corrupt map: bad edge");
       }
       state.map.AddEdge(static_cast<int>(src), static_cast<int>(dst), static_cast<EdgeKind>(kind),
@@ -206,10 +227,12 @@ SlamState MapStore::Load() {
     }
     Stmt p(db_, "SELECT step, thumbnail, data FROM pending ORDER BY idx", path_);
     while (p.Row(path_)) {
+      if (!ValidStep(p.ColInt(0))) Fail("corrupt map: pending input of step " + std::to_string(p.ColInt(0)));
       state.belief.accumulated.push_back(
           {static_cast<int>(p.ColInt(0)), DecodeFingerprint(config_, p.ColBlob(2), path_ + " (pending input)"), p.ColText(1)});
     }
   }
+  CheckState(state);
   // Remember what is on disk.
   nodes_persisted_ = state.map.size();
   edges_persisted_ = static_cast<int>(state.map.edges().size());
@@ -220,6 +243,59 @@ SlamState MapStore::Load() {
     absorbed_persisted_.push_back(n.absorbed_steps.size());
   }
   return state;
+}
+
+void MapStore::CheckState(const SlamState& state) {
+  // Every node id the belief names must be in the map (the engine indexes the map with them).
+  const int n = state.map.size();
+  const Belief& b = state.belief;
+  auto node = [&](const char* field, int id, bool none_ok) {
+    if ((none_ok && id == -1) || (id >= 0 && id < n)) return;
+    throw common::InputError(path_, std::string("state.") + field, std::to_string(id),
+                             "names a node the map does not have (it has " + std::to_string(n) + ")");
+  };
+  node("current", b.current, true);
+  node("previous", b.previous, true);
+  node("most_likely", b.most_likely, true);
+  node("sll_anchor", b.sll_anchor, true);
+  for (int id : b.look_ahead) node("look_ahead", id, false);
+  for (const SllCandidate& c : b.candidates) {
+    node("candidates.candidate", c.candidate, false);
+    for (int id : c.heads) node("candidates.heads", id, false);
+    for (const std::vector<int>& heads : c.line) {
+      for (int id : heads) node("candidates.line", id, false);
+    }
+  }
+  if (b.inputs < 0) throw common::InputError(path_, "state.inputs", std::to_string(b.inputs), "must be >= 0");
+  if (!std::isfinite(b.keypoint_sum) || b.keypoint_sum < 0) {
+    throw common::InputError(path_, "state.keypoint_sum", std::to_string(b.keypoint_sum), "must be finite and >= 0");
+  }
+  // Steps: the belief's is the last committed event's; nothing stored is of a later step.
+  Stmt ev(db_, "SELECT count(*), min(step), max(step) FROM events", path_);
+  ev.Row(path_);
+  const int64_t events = ev.ColInt(0);
+  const int64_t last = events ? ev.ColInt(2) : -1;
+  if (events && (ev.ColInt(1) < 0 || !ValidStep(last))) {
+    Fail("corrupt map: an event of step " + std::to_string(ev.ColInt(1) < 0 ? ev.ColInt(1) : last));
+  }
+  if (b.step < -1 || b.step != last) {
+    throw common::InputError(path_, "state.step", std::to_string(b.step),
+                             "is not the last stored step (" + std::to_string(last) + ")");
+  }
+  auto step = [&](const std::string& what, int s) {
+    if (s < 0 || s > b.step) {
+      throw common::InputError(path_, what, std::to_string(s),
+                               "step out of range (the map holds steps 0.." + std::to_string(b.step) + ")");
+    }
+  };
+  for (const MapNode& m : state.map.nodes()) {
+    const std::string id = "node " + std::to_string(m.id);
+    step(id + " created_step", m.created_step);
+    for (int s : m.fingerprint_steps) step(id + " fingerprint step", s);
+    for (int s : m.absorbed_steps) step(id + " absorbed step", s);
+  }
+  for (const MapEdge& e : state.map.edges()) step("edge step", e.step);
+  for (const PendingInput& p : b.accumulated) step("pending input step", p.step);
 }
 
 void MapStore::Commit(const SlamState& state, const Event& event, const Attachments& attachments) {

@@ -1,6 +1,6 @@
 # The SLAM engine (scripted similarity), the map store and the Graphviz output.
 splintr_add_test(splintr_slam_tests unit
-  SOURCES engine_test.cpp store_test.cpp graphviz_test.cpp
+  SOURCES engine_test.cpp store_test.cpp store_hostile_test.cpp graphviz_test.cpp
   LIBS splintr_slam splintr_synthetic SQLite::SQLite3 nlohmann_json::nlohmann_json)
 # End to end on real fingerprints of generated image sequences.
 splintr_add_test(splintr_slam_e2e_tests integration

@@ -29,7 +29,9 @@ class MapStore {
   MapStore(const MapStore&) = delete;
   MapStore& operator=(const MapStore&) = delete;
 
-  // The stored map and belief (empty for a new map).
+  // The stored map and belief (empty for a new map). Throws common::InputError naming the path
+  // when the belief names a node the map lacks, or a stored step is negative or later than the
+  // belief's (the last committed event's).
   SlamState Load();
   // Per-step data of the caller (e.g. the testbed's input fingerprint and ground truth),
   // committed in the same transaction as the step: key -> bytes.
@@ -49,6 +51,8 @@ class MapStore {
 
  private:
   void Exec(const char* sql);
+  SlamState LoadSnapshot();
+  void CheckState(const SlamState& state);
   [[noreturn]] void Fail(const std::string& what) const;
   std::string path_;
   Mode mode_;

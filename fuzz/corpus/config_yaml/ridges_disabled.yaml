@@ -1,0 +1,4 @@
+ridges:
+  keypoint: {enabled: false}
+  object: {enabled: false}
+  text: {enabled: false}
