@@ -9,18 +9,22 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "common/errors.h"
-#include "common/file.h"
 #include "splintr/config.h"
 #include "splintr/slam/store.h"
 
 namespace {
 
+// In memory when the machine has /dev/shm (the store syncs every commit; a disk would make
+// this a few runs a second).
 std::string Scratch() {
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / ("splintr_fuzz_map_" + std::to_string(::getpid()))).string();
+  std::error_code ec;
+  const std::filesystem::path base =
+      std::filesystem::is_directory("/dev/shm", ec) ? std::filesystem::path("/dev/shm") : std::filesystem::temp_directory_path();
+  const std::string dir = (base / ("splintr_fuzz_map_" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(dir);
   return dir + "/map.db";
 }
@@ -31,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const splintr::Config config = splintr::Config::Defaults();
   static const std::string path = Scratch();
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::remove((path + suffix).c_str());
-  if (size > 0) common::WriteFileAtomic(path, std::string(reinterpret_cast<const char*>(data), size));
+  if (size > 0) std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
     splintr::slam::MapStore store(path, splintr::slam::MapStore::Mode::kReadWrite, config);
     const splintr::slam::SlamState state = store.Load();

@@ -195,8 +195,9 @@ cv::Mat ReadImage(const std::string& path, const ImageLimits& limits) {
   {
     StderrCapture capture;
     try {
-      img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-                         cv::IMREAD_UNCHANGED);
+      // From the file, not imdecode: libjpeg's file source warns on a truncated file, the
+      // memory source OpenCV uses for imdecode stops without a word.
+      img = cv::imread(path, cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception& e) {
       img.release();
       printed = e.err;
@@ -206,8 +207,12 @@ cv::Mat ReadImage(const std::string& path, const ImageLimits& limits) {
   }
   const std::string said = printed.empty() ? "" : " (decoder: " + printed + ")";
   if (img.empty()) throw common::InputError(path, "", "", "cannot read image (corrupt or not an image)" + said);
-  // libjpeg pads a truncated or damaged file with grey and only warns: a decode check.
+  // libjpeg pads a truncated or damaged file with grey and only warns: a decode check, and
+  // the end-of-image marker (ITU T.81 §B.2.1) must be there.
   if (jpeg && !printed.empty()) throw common::InputError(path, "", "", "corrupt or truncated JPEG" + said);
+  if (jpeg && bytes.rfind("\xFF\xD9") == std::string::npos) {
+    throw common::InputError(path, "", "", "truncated JPEG (no end-of-image marker)");
+  }
   if (!printed.empty()) common::Log(common::LogLevel::kDebug, path + ": image decoder: " + printed);
   CheckSize(path, img.size(), limits);  // formats without a header check
   return ToBgr8(img, path);

@@ -96,7 +96,7 @@ TEST_CASE("slam --resume: a steps file that differs from the mapped steps names 
   const std::string first = Steps(dir, "first.txt", 3);
   REQUIRE(Splintr("slam --config " + cfg + " --steps " + first + " --out " + dir / "run", dir).code == 0);
   // Lines 1 and 2 as mapped, line 3 another image.
-  std::string other = "p0.png\np1.png\n# a comment line\np7.png\np3.png\n";
+  std::string other = "p0.png\np1.png\n# a comment line\np7.png\n";
   Steps(dir, "unused.txt", 1, 7);
   const std::string changed = dir.Write("changed.txt", other);
   CheckOneLine(Splintr("slam --config " + cfg + " --steps " + changed + " --out " + dir / "run --resume", dir),

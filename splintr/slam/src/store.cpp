@@ -94,7 +94,20 @@ MapStore::MapStore(const std::string& path, Mode mode, const Config& config) : p
     Fail("cannot open map: " + msg);
   }
   sqlite3_busy_timeout(db_, 5000);
+  // A constructor that throws runs no destructor: the connection is closed here.
+  try {
+    Setup(exists);
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
 
+void MapStore::Setup(bool exists) {
+  const std::string& path = path_;
+  const Mode mode = mode_;
+  std::error_code ec;
   // An existing file must already be a SPLINTR map of a version we read.
   bool fresh = !exists;
   if (exists) {

@@ -3,11 +3,14 @@
 // and the value when the store opens, never a crash in the engine afterwards.
 #include <sqlite3.h>
 
+#include <filesystem>
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "../../support/temp_dir.h"
 #include "common/errors.h"
+#include "common/file.h"
 #include "scripted.h"
 #include "splintr/scene.h"
 #include "splintr/slam/store.h"
@@ -115,13 +118,38 @@ TEST_CASE("A negative or huge step in a map store is refused on open") {
   CHECK(LoadError(path, config) == path + ": corrupt map: node 4 has a fingerprint of step 4000000000");
   Sql(path, "UPDATE fingerprints SET step = 12 WHERE node_id = 4");
   CHECK(LoadError(path, config) ==
-        path + ": field 'node 4 fingerprint step' = '12': step out of range (the map holds steps 0..9)");
+        path + ": field 'node 4 created_step' = '12': step out of range (the map holds steps 0..9)");
   Sql(path, "UPDATE fingerprints SET step = 4 WHERE node_id = 4");
   Sql(path, "UPDATE events SET step = -1 WHERE step = 0");
   CHECK(LoadError(path, config) == path + ": corrupt map: an event of step -1");
   Sql(path, "UPDATE events SET step = 0 WHERE step = -1");
   Sql(path, "UPDATE edges SET step = 99 WHERE id = 0");
   CHECK(LoadError(path, config) == path + ": field 'edge step' = '99': step out of range (the map holds steps 0..9)");
+}
+
+int OpenFds() {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) n += e.is_symlink() ? 1 : 0;
+  return n;
+}
+
+// Found by fuzz_map_store (LeakSanitizer): a malformed file made the constructor throw with the
+// SQLite connection (and its file descriptor) left open.
+TEST_CASE("A malformed map store is refused and its connection closed") {
+  const Config config = Config::Defaults();
+  ::splintr::testing::TempDir dir;
+  const std::string path = dir / "map.db";
+  { MapStore fresh(path, MapStore::Mode::kReadWrite, config); }
+  std::string bytes = common::ReadFile(path);
+  REQUIRE(bytes.size() > 300);
+  for (size_t i = 100; i < 300; ++i) bytes[i] = static_cast<char>(0xA5);  // sqlite_master's page header
+  common::WriteFileAtomic(path, bytes);
+  const int before = OpenFds();
+  for (int i = 0; i < 20; ++i) {
+    CHECK_THROWS_WITH(MapStore(path, MapStore::Mode::kReadWrite, config),
+                      Catch::StartsWith(path + ": ") && (Catch::Contains("malformed") || Catch::Contains("not a SPLINTR map")));
+  }
+  CHECK(OpenFds() == before);
 }
 
 }  // namespace

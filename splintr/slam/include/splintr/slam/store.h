@@ -51,6 +51,7 @@ class MapStore {
 
  private:
   void Exec(const char* sql);
+  void Setup(bool exists);  // the constructor's checks of an opened file
   SlamState LoadSnapshot();
   void CheckState(const SlamState& state);
   [[noreturn]] void Fail(const std::string& what) const;
