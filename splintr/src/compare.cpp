@@ -8,8 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include "splintr/learned_weights.h"
+#include "common/options.h"
 
 namespace splintr {
+
+std::string CompareContext::Validate() const {
+  if (!average_keypoint_count) return "";
+  return common::FirstError({common::CheckFinite("average_keypoint_count", *average_keypoint_count),
+                             common::CheckPositive("average_keypoint_count", *average_keypoint_count)});
+}
 
 const char* WarningText(Warning w) {
   switch (w) {

@@ -24,10 +24,13 @@ struct DocumentFrequencies {
 };
 
 struct CompareContext {
-  std::optional<double> average_keypoint_count;  // mean keypoints per scene seen so far (§4.1.1)
+  std::optional<double> average_keypoint_count;  // mean keypoints per scene seen so far (§4.1.1),
+                                                 // > 0, finite
   // Word frequencies over the map's nodes, for the text ridge's `idf` option; null: none
   // (every word weighs 1, as eq. 4.3). Not owned; must outlive the comparison.
   const DocumentFrequencies* word_frequencies = nullptr;
+  // "" or "average_keypoint_count = v: ..." (a caller's value, e.g. `compare --average-keypoints`).
+  std::string Validate() const;
 };
 
 }  // namespace splintr
