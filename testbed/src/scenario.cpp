@@ -287,16 +287,46 @@ void MergeInto(YAML::Node base, const YAML::Node& overlay) {
 
 }  // namespace
 
+namespace {
+
+// A profile's overlay with its `base:` chain resolved: the base profile's overlay (a name in
+// assets/profiles/ or a path relative to this file), then this file's keys over it. A chain
+// longer than kMaxDepth (or a cycle) is bad input.
+YAML::Node ResolvedOverlay(const std::string& file, int depth = 0) {
+  constexpr int kMaxDepth = 8;
+  const YAML::Node overlay = common::ReadYamlFile(file);
+  if (!overlay || overlay.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!overlay.IsMap()) throw common::InputError(file, "", "", "a profile is a YAML mapping of splintr options");
+  YAML::Node own = YAML::Clone(overlay);
+  own.remove("base");
+  splintr::slam::SlamConfig::FromYaml(own, file);  // its own keys checked, with their lines
+  // A weights file is relative to the profile naming it, wherever the overlay ends up.
+  if (own["compare"] && own["compare"]["weights_file"] && own["compare"]["weights_file"].IsScalar()) {
+    own["compare"]["weights_file"] = common::ResolveBeside(file, own["compare"]["weights_file"].as<std::string>());
+  }
+  if (!overlay["base"]) return own;
+  const YAML::Node b = overlay["base"];
+  if (!b.IsScalar() || b.as<std::string>() == "thesis") {
+    if (b.IsScalar()) return own;
+    throw common::InputError(file, "base", "", "the base profile is a name or a YAML path");
+  }
+  if (depth >= kMaxDepth) {
+    throw common::InputError(file, "base", b.as<std::string>(), "profiles based on each other more than 8 deep (a cycle?)");
+  }
+  const std::string base_file =
+      ProfileFile(b.as<std::string>(), std::filesystem::path(file).parent_path().string(), file);
+  YAML::Node merged = ResolvedOverlay(base_file, depth + 1);
+  MergeInto(merged, own);
+  return merged;
+}
+
+}  // namespace
+
 splintr::slam::SlamConfig ProfileConfig(const Scenario& s, size_t index) {
   const std::string& file = index < s.profile_files.size() ? s.profile_files[index] : std::string();
   if (file.empty()) return splintr::slam::SlamConfig::FromYaml(YAML::Load(s.splintr.ToYaml()), s.source);
   YAML::Node root = YAML::Load(s.splintr.ToYaml());
-  const YAML::Node overlay = common::ReadYamlFile(file);
-  if (overlay && !overlay.IsNull()) {
-    if (!overlay.IsMap()) throw common::InputError(file, "", "", "a profile is a YAML mapping of splintr options");
-    splintr::slam::SlamConfig::FromYaml(overlay, file);  // its own keys checked, with their lines
-    MergeInto(root, overlay);
-  }
+  MergeInto(root, ResolvedOverlay(file));
   return splintr::slam::SlamConfig::FromYaml(root, file);
 }
 

@@ -860,13 +860,14 @@ Views Renderer::Capture(const glm::mat4& X_WC, const glm::mat4& X_WD, const Worl
     // The webcam model: the pinhole render with headroom, developed as the C910 would.
     const internal::Target& t = wc.color.high_res ? impl_->hi : impl_->lo;
     impl_->DrawColor(t, X_WC, state);
-    cv::Mat render, labels;
-    impl_->ReadColor(t, &render, &labels);
+    cv::Mat render, labels, surface;
+    impl_->ReadColor(t, &render, &labels, &surface);
     const auto t0 = std::chrono::steady_clock::now();
     WebcamFrame f = impl_->model->Capture(render, labels, motion, noise_seed);
     v.rgb_hi = std::move(f.rgb_hi);
     v.rgb = std::move(f.rgb);
     v.labels = std::move(f.labels);
+    v.surface = impl_->model->Geometry(surface);
     impl_->timings.downsample_ms = Ms(t0);
   } else if (wc.color.high_res) {
     // High resolution, then INTER_AREA down; labels by nearest (centre-exact) sampling.

@@ -509,6 +509,16 @@ double WebcamModel::Exposure(const cv::Mat& meter, const CaptureMotion& motion) 
   return E;
 }
 
+cv::Mat WebcamModel::Geometry(const cv::Mat& ids) const {
+  const WebcamSensorModel& m = camera_.color.sensor_model;
+  cv::Mat g = m.distortion.enabled ? Remap(ids, true, cv::INTER_NEAREST) : ids;
+  if (m.distortion.enabled && m.distortion.undistort) g = Remap(g, false, cv::INTER_NEAREST);
+  if (!camera_.color.high_res) return g;
+  cv::Mat out;
+  cv::resize(g, out, cv::Size(camera_.width, camera_.height), 0, 0, cv::INTER_NEAREST_EXACT);
+  return out;
+}
+
 WebcamFrame WebcamModel::Capture(const cv::Mat& render, const cv::Mat& labels, const CaptureMotion& motion,
                                  uint64_t seed) {
   CV_Assert(render.type() == CV_32FC4 && render.size() == cv::Size(K_.width, K_.height));
@@ -539,8 +549,6 @@ WebcamFrame WebcamModel::Capture(const cv::Mat& render, const cv::Mat& labels, c
   } else {
     optical = DecodeRender(render, vignetting_);
   }
-  cv::Mat geometry =
-      m.distortion.enabled ? Remap(labels, true, cv::INTER_NEAREST) : labels;
   // Exposure: manual, or the AE from the frames before this one (which meter the view
   // unblurred: a blur hardly changes a mean, and so the exposure does not depend on it).
   const cv::Mat meter = MeteringImage(optical);
@@ -558,19 +566,15 @@ WebcamFrame WebcamModel::Capture(const cv::Mat& render, const cv::Mat& labels, c
   cv::Mat frame = ExposeToneMap8(optical, time_rel, gain, m.noise, seed);
   if (m.jpeg.enabled) frame = JpegRoundTrip(frame, m.jpeg.quality);
   // The robot's side: undistortion, downsampling to the output size.
-  if (m.distortion.enabled && m.distortion.undistort) {
-    frame = Remap(frame, false, cv::INTER_LINEAR);
-    geometry = Remap(geometry, false, cv::INTER_NEAREST);
-  }
+  if (m.distortion.enabled && m.distortion.undistort) frame = Remap(frame, false, cv::INTER_LINEAR);
   const cv::Size out(camera_.width, camera_.height);
   if (!camera_.color.high_res) {
     f.rgb = frame;
-    f.labels = geometry;
   } else {
     f.rgb_hi = frame;
     cv::resize(frame, f.rgb, out, 0, 0, cv::INTER_AREA);
-    cv::resize(geometry, f.labels, out, 0, 0, cv::INTER_NEAREST_EXACT);
   }
+  f.labels = Geometry(labels);
   // The state for the next capture.
   state_.streaming = true;
   state_.exposure = f.exposure;

@@ -171,7 +171,10 @@ std::string ProfileFile(const std::string& name, const std::string& scenario_dir
 std::string ProfileLabel(const std::string& entry);
 
 // The SPLINTR configuration of profile `index` of the scenario: its `splintr` section with the
-// profile's overlay applied (mappings merged key by key, the overlay's values win).
+// profile's overlay applied (mappings merged key by key, the overlay's values win). An overlay
+// may name another profile as its `base:` (a name in assets/profiles/ or a path relative to
+// it), whose overlay is applied first: `{base: verified, slam: {closure_consistency_steps: 0}}`
+// is the verified profile without temporal consistency.
 splintr::slam::SlamConfig ProfileConfig(const Scenario& scenario, size_t index);
 
 // Loads a scenario; unknown keys, wrong types and out-of-range values throw

@@ -353,6 +353,7 @@ TEST_CASE("decals darken what they cover and never brighten it; ids are the surf
   CHECK(cv::countNonZero(d.labels != b.labels) == 0);
   CHECK(cv::countNonZero(d.surface != b.surface) == 0);
   CHECK(cv::countNonZero(d.depth_mm != b.depth_mm) == 0);
+}
 
 // ---------------------------------------------------------------------------------------
 // The webcam model through the renderer (its stages alone: webcam_model_test.cpp).

@@ -131,6 +131,10 @@ class WebcamModel {
   // `seed` the noise seed. Advances the state.
   WebcamFrame Capture(const cv::Mat& render, const cv::Mat& labels, const CaptureMotion& motion, uint64_t seed);
 
+  // An id image at the render size (labels, surface classes) through the frame's geometric
+  // stages only (lens, undistortion, downsampling; nearest sampling), aligned with `rgb`.
+  cv::Mat Geometry(const cv::Mat& ids) const;
+
   const WebcamState& state() const { return state_; }
   void set_state(const WebcamState& s) { state_ = s; }
   void Reset() { state_ = WebcamState{}; }
