@@ -6,6 +6,7 @@ add_library(splintr_common
   src/file.cpp
   src/format.cpp
   src/json.cpp
+  src/lock.cpp
   src/log.cpp
   src/options.cpp
   src/threads.cpp
