@@ -1,6 +1,8 @@
 // Foreign meshes (OBJ, DAE, FBX, ...) through assimp, flattened into W.
+#include <cmath>
 #include <filesystem>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -13,13 +15,49 @@ namespace fs = std::filesystem;
 
 namespace sim::internal {
 
-void ReadAssimp(const std::string& path, bool y_up, World* world) {
+namespace {
+
+// Assimp's file access confined to the mesh's directory: a material library (OBJ mtllib) or
+// any other file the importer asks for outside it is refused before it is opened.
+class ConfinedIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  ConfinedIOSystem(std::string main, std::string dir) : main_(std::move(main)), dir_(std::move(dir)) {}
+  bool Exists(const char* file) const override { return Allowed(file) && DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (!Allowed(file)) return nullptr;
+    return DefaultIOSystem::Open(file, mode);
+  }
+  const std::string& refused() const { return refused_; }
+
+ private:
+  bool Allowed(const char* file) const {
+    if (file == main_) return true;  // the mesh the user named
+    std::string uri = fs::path(file).lexically_relative(dir_).string();
+    if (uri.empty()) uri = file;
+    const std::string why = OutsideDirectory(dir_, file, uri);
+    if (!why.empty() && refused_.empty() && DefaultIOSystem::Exists(file)) refused_ = uri + "\t" + why;
+    return why.empty();
+  }
+  std::string main_, dir_;
+  mutable std::string refused_;  // the first refused file that exists, with why
+};
+
+}  // namespace
+
+void ReadAssimp(const std::string& path, bool y_up, const WorldLoadLimits& limits, World* world) {
   Assimp::Importer importer;
+  const std::string dir = fs::path(path).parent_path().empty() ? "." : fs::path(path).parent_path().string();
+  auto* io = new ConfinedIOSystem(path, dir);  // owned by the importer
+  importer.SetIOHandler(io);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_PreTransformVertices |
                 aiProcess_ValidateDataStructure);
+  if (!io->refused().empty()) {
+    const size_t tab = io->refused().find('\t');
+    Fail(path, "mtllib", io->refused().substr(tab + 1), Printable(io->refused().substr(0, tab)));
+  }
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    Fail(path, "", std::string("assimp: ") + importer.GetErrorString());
+    Fail(path, "", std::string("assimp: ") + Printable(importer.GetErrorString()));
   if (scene->mNumMeshes == 0) Fail(path, "", "no meshes");
   // Materials: diffuse colour and texture (read relative to the mesh's directory).
   const size_t mat_base = world->materials.size();
@@ -34,23 +72,35 @@ void ReadAssimp(const std::string& path, bool y_up, World* world) {
     if (am->Get(AI_MATKEY_COLOR_EMISSIVE, e) == AI_SUCCESS) m.emissive = std::max({e.r, e.g, e.b});
     aiString tex;
     if (am->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {
-      const fs::path tp = fs::path(path).parent_path() / tex.C_Str();
+      const std::string field = "materials[" + std::to_string(i) + "].texture";
+      const fs::path tp = fs::path(dir) / tex.C_Str();
+      const std::string why = OutsideDirectory(dir, tp.string(), tex.C_Str());
+      if (!why.empty()) Fail(path, field, why, Printable(tex.C_Str()));
       m.texture_bgr = cv::imread(tp.string(), cv::IMREAD_COLOR);
-      if (m.texture_bgr.empty()) Fail(path, "materials[" + std::to_string(i) + "].texture", "cannot read", tp.string());
+      if (m.texture_bgr.empty()) Fail(path, field, "cannot read", Printable(tex.C_Str()));
       m.texture_path = tex.C_Str();
     }
     world->materials.push_back(std::move(m));
   }
   // Meshes, already in the scene frame (PreTransformVertices).
   const glm::mat4 X_WS = y_up ? glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}) : glm::mat4(1.0f);
+  size_t vertices = 0;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
     const aiMesh* am = scene->mMeshes[i];
+    vertices += am->mNumVertices;
+    if (vertices > static_cast<size_t>(limits.max_vertices))
+      Fail(path, "meshes[" + std::to_string(i) + "]",
+           "more vertices than the limit (max_vertices " + std::to_string(limits.max_vertices) + ")",
+           std::to_string(vertices));
     Mesh m;
     m.name = am->mName.length ? am->mName.C_Str() : "mesh " + std::to_string(i);
     m.X_WM = X_WS;
     m.material = static_cast<int>(mat_base + am->mMaterialIndex);
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       m.positions.emplace_back(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
+      if (!std::isfinite(m.positions.back().x) || !std::isfinite(m.positions.back().y) ||
+          !std::isfinite(m.positions.back().z))
+        Fail(path, "meshes[" + std::to_string(i) + "]", "a vertex is not finite (NaN or infinity)");
       m.normals.push_back(am->HasNormals() ? glm::vec3(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z)
                                            : glm::vec3(0, 0, 1));
       m.uvs.push_back(am->HasTextureCoords(0)

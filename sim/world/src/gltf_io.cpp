@@ -2,6 +2,7 @@
 // written scenes hang under a root node rotating W into glTF (-90° about x), and read
 // scenes are rotated back (+90° about x). Mesh metadata (prop label, door index,
 // collision) rides in node extras; material colour and emissive in material extras.
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -49,14 +50,35 @@ int AddAccessor(tinygltf::Model& model, int view, int component, int type, size_
 }
 
 // Image loader callback: decode with OpenCV into 8-bit BGR (3 components).
+// `user` is the WorldLoadLimits; a PNG's header size is checked before decoding, any
+// image's decoded size after.
 bool LoadImageCv(tinygltf::Image* image, const int index, std::string* err, std::string*, int,
-                 int, const unsigned char* bytes, int size, void*) {
-  cv::Mat img = cv::imdecode(cv::Mat(1, size, CV_8U, const_cast<unsigned char*>(bytes)),
-                             cv::IMREAD_COLOR);
+                 int, const unsigned char* bytes, int size, void* user) {
+  const auto* limits = static_cast<const WorldLoadLimits*>(user);
+  const auto too_big = [&](uint64_t w, uint64_t h) {
+    if (w * h <= static_cast<uint64_t>(limits->max_texture_pixels)) return false;
+    if (err) *err += "image " + std::to_string(index) + " is " + std::to_string(w) + " x " + std::to_string(h) +
+                     " pixels, more than max_texture_pixels";
+    return true;
+  };
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (size >= 24 && std::memcmp(bytes, kPng, 8) == 0) {
+    const auto be32 = [&](int at) {
+      return (uint64_t{bytes[at]} << 24) | (uint64_t{bytes[at + 1]} << 16) | (uint64_t{bytes[at + 2]} << 8) | bytes[at + 3];
+    };
+    if (too_big(be32(16), be32(20))) return false;
+  }
+  cv::Mat img;
+  try {
+    img = cv::imdecode(cv::Mat(1, size, CV_8U, const_cast<unsigned char*>(bytes)), cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    img.release();  // reported below as undecodable
+  }
   if (img.empty()) {
     if (err) *err += "image " + std::to_string(index) + " (" + image->uri + ") cannot be decoded";
     return false;
   }
+  if (too_big(static_cast<uint64_t>(img.cols), static_cast<uint64_t>(img.rows))) return false;
   image->width = img.cols;
   image->height = img.rows;
   image->component = 3;
@@ -72,44 +94,122 @@ bool NoImageWrite(const std::string*, const std::string*, const tinygltf::Image*
   return false;
 }
 
-// Reads `count` elements of an accessor as floats (VEC2/VEC3) into `out`.
-template <int N>
-std::vector<glm::vec<N, float>> ReadFloats(const tinygltf::Model& model, int accessor_index,
-                                           const std::string& path) {
-  const auto& acc = model.accessors.at(accessor_index);
-  if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || acc.bufferView < 0)
-    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "expected float data");
-  const auto& view = model.bufferViews.at(acc.bufferView);
-  const auto& buf = model.buffers.at(view.buffer).data;
-  const size_t stride = view.byteStride ? view.byteStride : sizeof(float) * N;
-  const size_t start = view.byteOffset + acc.byteOffset;
-  if (acc.count > 0 && start + stride * (acc.count - 1) + sizeof(float) * N > buf.size())
-    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "runs past its buffer");
-  std::vector<glm::vec<N, float>> out(acc.count);
-  for (size_t i = 0; i < acc.count; ++i) std::memcpy(&out[i], buf.data() + start + i * stride, sizeof(float) * N);
+// The bytes of an accessor's `count` elements of `elem` bytes each, every offset checked
+// without overflow against its buffer view and the view against its buffer; the first
+// element's address and the stride.
+struct AccessorBytes {
+  const unsigned char* first = nullptr;
+  size_t stride = 0, count = 0;
+};
+
+AccessorBytes CheckedAccessor(const tinygltf::Model& model, int accessor_index, size_t elem, size_t max_count,
+                              const std::string& path) {
+  const std::string f = "accessors[" + std::to_string(accessor_index) + "]";
+  if (accessor_index < 0 || static_cast<size_t>(accessor_index) >= model.accessors.size())
+    Fail(path, f, "no such accessor");
+  const auto& acc = model.accessors[accessor_index];
+  if (acc.bufferView < 0 || static_cast<size_t>(acc.bufferView) >= model.bufferViews.size())
+    Fail(path, f + ".bufferView", "no such buffer view", std::to_string(acc.bufferView));
+  if (acc.sparse.isSparse) Fail(path, f + ".sparse", "sparse accessors are not supported");
+  const auto& view = model.bufferViews[acc.bufferView];
+  const std::string vf = "bufferViews[" + std::to_string(acc.bufferView) + "]";
+  if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model.buffers.size())
+    Fail(path, vf + ".buffer", "no such buffer", std::to_string(view.buffer));
+  const auto& buf = model.buffers[view.buffer].data;
+  // The view inside its buffer: offset <= size, length <= size - offset (no sum that can wrap).
+  if (view.byteOffset > buf.size() || view.byteLength > buf.size() - view.byteOffset)
+    Fail(path, vf, "runs past its buffer",
+         "offset " + std::to_string(view.byteOffset) + " + length " + std::to_string(view.byteLength) + " > " +
+             std::to_string(buf.size()));
+  if (acc.count > max_count)
+    Fail(path, f + ".count", "more elements than the vertex limit (" + std::to_string(max_count) + ")",
+         std::to_string(acc.count));
+  const size_t stride = view.byteStride ? view.byteStride : elem;
+  if (stride < elem) Fail(path, vf + ".byteStride", "smaller than an element", std::to_string(view.byteStride));
+  AccessorBytes out;
+  out.stride = stride;
+  out.count = acc.count;
+  if (acc.count == 0) return out;
+  // The accessor inside its view: byteOffset + stride * (count - 1) + elem <= byteLength,
+  // each step checked by subtraction from what is left.
+  size_t left = view.byteLength;
+  if (acc.byteOffset > left) Fail(path, f + ".byteOffset", "past the end of its buffer view", std::to_string(acc.byteOffset));
+  left -= acc.byteOffset;
+  if (elem > left || (acc.count - 1) > (left - elem) / stride)
+    Fail(path, f, "runs past its buffer view", std::to_string(acc.count) + " elements");
+  out.first = buf.data() + view.byteOffset + acc.byteOffset;
   return out;
 }
 
-std::vector<uint32_t> ReadIndices(const tinygltf::Model& model, int accessor_index,
+// Reads `count` elements of an accessor as floats (VEC2/VEC3) into `out`.
+template <int N>
+std::vector<glm::vec<N, float>> ReadFloats(const tinygltf::Model& model, int accessor_index, size_t max_count,
+                                           const std::string& path) {
+  if (accessor_index < 0 || static_cast<size_t>(accessor_index) >= model.accessors.size())
+    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "no such accessor");
+  const auto& acc = model.accessors[accessor_index];
+  const int want = N == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
+  if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || acc.type != want)
+    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "expected float VEC" + std::to_string(N) + " data");
+  const AccessorBytes a = CheckedAccessor(model, accessor_index, sizeof(float) * N, max_count, path);
+  std::vector<glm::vec<N, float>> out(a.count);
+  for (size_t i = 0; i < a.count; ++i) std::memcpy(&out[i], a.first + i * a.stride, sizeof(float) * N);
+  return out;
+}
+
+std::vector<uint32_t> ReadIndices(const tinygltf::Model& model, int accessor_index, size_t max_count,
                                   const std::string& path) {
-  const auto& acc = model.accessors.at(accessor_index);
-  const auto& view = model.bufferViews.at(acc.bufferView);
-  const auto& buf = model.buffers.at(view.buffer).data;
+  if (accessor_index < 0 || static_cast<size_t>(accessor_index) >= model.accessors.size())
+    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "no such accessor");
+  const auto& acc = model.accessors[accessor_index];
   const int size = tinygltf::GetComponentSizeInBytes(acc.componentType);
-  if (size != 1 && size != 2 && size != 4)
+  if ((size != 1 && size != 2 && size != 4) || acc.type != TINYGLTF_TYPE_SCALAR ||
+      acc.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
     Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "bad index type");
-  const size_t stride = view.byteStride ? view.byteStride : size;
-  const size_t start = view.byteOffset + acc.byteOffset;
-  if (acc.count > 0 && start + stride * (acc.count - 1) + size > buf.size())
-    Fail(path, "accessors[" + std::to_string(accessor_index) + "]", "runs past its buffer");
-  std::vector<uint32_t> out(acc.count);
-  for (size_t i = 0; i < acc.count; ++i) {
-    const unsigned char* p = buf.data() + start + i * stride;
+  // Indices: three per triangle of at most max_count vertices each... bounded like vertices x 3.
+  const AccessorBytes a = CheckedAccessor(model, accessor_index, static_cast<size_t>(size), max_count * 3, path);
+  std::vector<uint32_t> out(a.count);
+  for (size_t i = 0; i < a.count; ++i) {
+    const unsigned char* p = a.first + i * a.stride;
     if (size == 1) out[i] = *p;
     else if (size == 2) { uint16_t v; std::memcpy(&v, p, 2); out[i] = v; }
     else std::memcpy(&out[i], p, 4);
   }
   return out;
+}
+
+template <typename V>
+bool AllFinite(const std::vector<V>& values) {
+  for (const V& v : values)
+    for (int k = 0; k < V::length(); ++k)
+      if (!std::isfinite(v[k])) return false;
+  return true;
+}
+
+// File access for tinygltf confined to the world directory: a buffer or image URI that
+// resolves outside is refused before it is opened (and remembered for the message).
+struct Confined {
+  std::string dir;      // the world directory
+  std::string refused;  // the first refused path, with why
+};
+
+bool ConfinedExists(const std::string& file, void* user) {
+  auto* c = static_cast<Confined*>(user);
+  if (!tinygltf::FileExists(file, nullptr)) return false;
+  std::string uri = fs::path(file).lexically_relative(c->dir).string();
+  if (uri.empty()) uri = file;
+  const std::string why = OutsideDirectory(c->dir, file, uri);
+  if (why.empty()) return true;
+  if (c->refused.empty()) c->refused = uri + "\t" + why;
+  return false;
+}
+
+bool ConfinedRead(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
+  if (!ConfinedExists(file, user)) {
+    if (err) *err += "refused: outside the world directory\n";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, file, nullptr);
 }
 
 glm::mat4 NodeMatrix(const tinygltf::Node& n) {
@@ -133,7 +233,7 @@ glm::mat4 NodeMatrix(const tinygltf::Node& n) {
 void WriteGltf(const World& world, const std::string& gltf_path, const std::string& bin_name) {
   tinygltf::Model model;
   model.asset.version = "2.0";
-  model.asset.generator = "splintr-sim build-world";
+  model.asset.generator = kGenerator;
   model.buffers.resize(1);
   model.buffers[0].uri = bin_name;
   // One sampler: repeat, trilinear mipmaps.
@@ -235,18 +335,29 @@ void WriteGltf(const World& world, const std::string& gltf_path, const std::stri
     Fail(gltf_path, "", "tinygltf could not write");
 }
 
-void ReadGltf(const std::string& path, World* world) {
+void ReadGltf(const std::string& path, const WorldLoadLimits& limits, World* world) {
   tinygltf::Model model;
   tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(&LoadImageCv, nullptr);
+  gltf.SetImageLoader(&LoadImageCv, const_cast<WorldLoadLimits*>(&limits));
+  Confined confined{fs::path(path).parent_path().empty() ? "." : fs::path(path).parent_path().string(), ""};
+  gltf.SetFsCallbacks(tinygltf::FsCallbacks{&ConfinedExists, &tinygltf::ExpandFilePath, &ConfinedRead,
+                                            &tinygltf::WriteWholeFile, &confined});
   std::string err, warn;
   const bool binary = fs::path(path).extension() == ".glb";
-  const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
-                         : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
-  if (!ok) {
-    for (auto& c : err) if (c == '\n') c = ' ';
-    Fail(path, "", "tinygltf: " + (err.empty() ? std::string("cannot load") : err));
+  // The file itself is read here (it may be a symlink anywhere: the user named it).
+  std::vector<unsigned char> bytes;
+  std::string read_err;
+  if (!tinygltf::ReadWholeFile(&bytes, &read_err, path, nullptr)) Fail(path, "", "cannot read");
+  const std::string base = confined.dir;
+  const bool ok =
+      binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base)
+             : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                        static_cast<unsigned>(bytes.size()), base);
+  if (!confined.refused.empty()) {
+    const size_t tab = confined.refused.find('\t');
+    Fail(path, "uri", confined.refused.substr(tab + 1), Printable(confined.refused.substr(0, tab)));
   }
+  if (!ok) Fail(path, "", "tinygltf: " + Printable(err.empty() ? std::string("cannot load") : err));
   try {
     // Materials: base colour texture as BGR, colour/emissive from extras or PBR factors.
     const size_t mat_base = world->materials.size();
@@ -265,6 +376,9 @@ void ReadGltf(const std::string& path, World* world) {
       if (ti >= 0) {
         const auto& tex = model.textures.at(ti);
         const auto& img = model.images.at(tex.source);
+        if (img.width <= 0 || img.height <= 0 ||
+            img.image.size() != static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 3)
+          Fail(path, "images[" + std::to_string(tex.source) + "]", "decoded size does not match", img.uri);
         if (img.image.empty() || img.component != 3)
           Fail(path, "images[" + std::to_string(tex.source) + "]", "no decoded image data", img.uri);
         m.texture_bgr = cv::Mat(img.height, img.width, CV_8UC3, const_cast<unsigned char*>(img.image.data())).clone();
@@ -272,17 +386,30 @@ void ReadGltf(const std::string& path, World* world) {
       }
       world->materials.push_back(std::move(m));
     }
-    // Nodes, depth-first from the scene roots, accumulating transforms.
+    // Nodes, depth-first from the scene roots, accumulating transforms. glTF nodes form a
+    // forest: a node reached twice (listing itself or an ancestor as a child, or two
+    // parents) is refused, and so is nesting deeper than the limit.
     const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
     if (model.scenes.empty()) Fail(path, "scenes", "no scene");
-    std::vector<std::pair<int, glm::mat4>> stack;
-    for (int n : model.scenes.at(scene).nodes) stack.emplace_back(n, GltfToW());
+    struct Visit { int node, depth; glm::mat4 parent; };
+    std::vector<Visit> stack;
+    std::vector<char> reached(model.nodes.size(), 0);
+    size_t vertices = 0;
+    for (int n : model.scenes.at(scene).nodes) stack.push_back({n, 1, GltfToW()});
     while (!stack.empty()) {
-      auto [ni, parent] = stack.back();
+      const Visit v = stack.back();
       stack.pop_back();
-      const auto& node = model.nodes.at(ni);
-      const glm::mat4 X = parent * NodeMatrix(node);
-      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.emplace_back(*it, X);
+      const int ni = v.node;
+      const std::string nf = "nodes[" + std::to_string(ni) + "]";
+      if (ni < 0 || static_cast<size_t>(ni) >= model.nodes.size()) Fail(path, nf, "no such node");
+      if (reached[ni]) Fail(path, nf, "reached twice: a node is its own ancestor or has two parents (a cycle)");
+      reached[ni] = 1;
+      if (v.depth > limits.max_node_depth)
+        Fail(path, nf, "nested deeper than the limit (max_node_depth " + std::to_string(limits.max_node_depth) + ")",
+             std::to_string(v.depth));
+      const auto& node = model.nodes[ni];
+      const glm::mat4 X = v.parent * NodeMatrix(node);
+      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back({*it, v.depth + 1, X});
       if (node.mesh < 0) continue;
       const auto& gmesh = model.meshes.at(node.mesh);
       for (size_t pi = 0; pi < gmesh.primitives.size(); ++pi) {
@@ -293,16 +420,22 @@ void ReadGltf(const std::string& path, World* world) {
         m.name = node.name.empty() ? gmesh.name : node.name;
         m.X_WM = X;
         if (!prim.attributes.count("POSITION")) Fail(path, f, "primitive without POSITION");
-        m.positions = ReadFloats<3>(model, prim.attributes.at("POSITION"), path);
-        if (prim.attributes.count("NORMAL")) m.normals = ReadFloats<3>(model, prim.attributes.at("NORMAL"), path);
-        if (prim.attributes.count("TEXCOORD_0")) m.uvs = ReadFloats<2>(model, prim.attributes.at("TEXCOORD_0"), path);
+        const size_t budget = static_cast<size_t>(limits.max_vertices) - vertices;
+        m.positions = ReadFloats<3>(model, prim.attributes.at("POSITION"), budget, path);
+        vertices += m.positions.size();
+        if (prim.attributes.count("NORMAL")) m.normals = ReadFloats<3>(model, prim.attributes.at("NORMAL"), budget, path);
+        if (prim.attributes.count("TEXCOORD_0")) m.uvs = ReadFloats<2>(model, prim.attributes.at("TEXCOORD_0"), budget, path);
         if (prim.indices >= 0) {
-          m.indices = ReadIndices(model, prim.indices, path);
+          m.indices = ReadIndices(model, prim.indices, budget, path);
         } else {
           for (uint32_t i = 0; i < m.positions.size(); ++i) m.indices.push_back(i);
         }
         for (uint32_t i : m.indices)
           if (i >= m.positions.size()) Fail(path, f, "index out of range", std::to_string(i));
+        if (!AllFinite(m.positions) || !AllFinite(m.normals) || !AllFinite(m.uvs))
+          Fail(path, f, "a vertex attribute is not finite (NaN or infinity)");
+        for (int k = 0; k < 16; ++k)
+          if (!std::isfinite(glm::value_ptr(m.X_WM)[k])) Fail(path, nf, "its transform is not finite");
         if (m.indices.size() % 3) Fail(path, f, "index count not a multiple of 3");
         if (m.normals.size() != m.positions.size()) m.normals.assign(m.positions.size(), glm::vec3(0, 0, 1));
         if (m.uvs.size() != m.positions.size()) m.uvs.assign(m.positions.size(), glm::vec2(0));
@@ -311,7 +444,11 @@ void ReadGltf(const std::string& path, World* world) {
           Fail(path, f, "material index out of range", std::to_string(prim.material));
         if (node.extras.Has("label")) m.label = node.extras.Get("label").GetNumberAsInt();
         if (node.extras.Has("door")) m.door = node.extras.Get("door").GetNumberAsInt();
-        if (node.extras.Has("collides")) m.collides = node.extras.Get("collides").Get<bool>();
+        if (node.extras.Has("collides")) {
+          const auto& c = node.extras.Get("collides");
+          if (!c.IsBool()) Fail(path, nf + ".extras.collides", "must be true or false");
+          m.collides = c.Get<bool>();
+        }
         if (m.door >= static_cast<int>(world->doors.size()))
           Fail(path, "nodes[" + std::to_string(ni) + "].extras.door", "no such door in the ground truth",
                std::to_string(m.door));

@@ -1,5 +1,7 @@
 // ground_truth.yaml: places, edges, props, doors, lights and ambient of a world. Also the
 // sidecar format for a foreign mesh (with `up_axis: y|z`).
+#include <cmath>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -109,7 +111,13 @@ struct GtReader {
   glm::vec3 Vec3(const YAML::Node& n, const std::string& key, const std::string& field) const {
     const auto v = Get<std::vector<double>>(n, key, field, {0, 0, 0});
     if (v.size() != 3) Fail(common::YamlWhere(path, n[key]), Key(field, key), "expected [x, y, z]");
+    for (const double x : v) Finite(n, key, field, x);
     return {v[0], v[1], v[2]};
+  }
+  // A number read from `n[key]` must be finite (NaN and infinity reach the renderer and Bullet).
+  double Finite(const YAML::Node& n, const std::string& key, const std::string& field, double x) const {
+    if (!std::isfinite(x)) Fail(common::YamlWhere(path, n[key]), Key(field, key), "must be finite", std::to_string(x));
+    return x;
   }
 };
 
@@ -121,7 +129,7 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
   common::CheckYamlKeys(root, path, "", {"name", "ambient", "up_axis", "lights", "doors", "props", "places", "edges"});
   const GtReader r{path};
   if (root["name"]) world->name = r.Get<std::string>(root, "name", "", world->name);
-  world->ambient = r.Get<float>(root, "ambient", "", world->ambient);
+  world->ambient = static_cast<float>(r.Finite(root, "ambient", "", r.Get<float>(root, "ambient", "", world->ambient)));
   if (y_up) {
     const std::string up = r.Get<std::string>(root, "up_axis", "", "z");
     if (up != "y" && up != "z") Fail(common::YamlWhere(path, root["up_axis"]), "up_axis", "expected y or z", up);
@@ -135,7 +143,7 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     Light l;
     l.p_W = r.Vec3(n, "p", f);
     if (n["color"]) l.color = r.Vec3(n, "color", f);
-    l.intensity = r.Get<float>(n, "intensity", f, 1.0f);
+    l.intensity = static_cast<float>(r.Finite(n, "intensity", f, r.Get<float>(n, "intensity", f, 1.0f)));
     world->lights.push_back(l);
   }
   // Doors.
@@ -147,7 +155,7 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     d.id = r.Get<std::string>(n, "id", f, "");
     d.room_number = r.Get<std::string>(n, "room_number", f, "");
     d.hinge_W = r.Vec3(n, "hinge", f);
-    d.open_sign = r.Get<float>(n, "open_sign", f, 1.0f);
+    d.open_sign = static_cast<float>(r.Finite(n, "open_sign", f, r.Get<float>(n, "open_sign", f, 1.0f)));
     const std::string s = r.Get<std::string>(n, "state", f, "closed");
     const std::optional<DoorState> state = DoorStateFromName(s);
     if (!state) Fail(common::YamlWhere(path, n["state"]), f + ".state", "must be one of closed, ajar, open", s);
@@ -167,9 +175,10 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     p.name = r.Get<std::string>(n, "name", f, "");
     p.kind = r.Get<std::string>(n, "kind", f, "");
     p.p_W = r.Vec3(n, "p", f);
-    p.yaw = r.Get<float>(n, "yaw", f, 0.0f);
+    p.yaw = static_cast<float>(r.Finite(n, "yaw", f, r.Get<float>(n, "yaw", f, 0.0f)));
     const auto sz = r.Get<std::vector<float>>(n, "size", f, {0, 0});
     if (sz.size() != 2) Fail(path, f + ".size", "expected [width, height]");
+    for (const float x : sz) r.Finite(n, "size", f, x);
     p.size = {sz[0], sz[1]};
     p.text = r.Get<std::string>(n, "text", f, "");
     world->truth.props.push_back(p);
@@ -181,12 +190,14 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
     const std::string f = "places[" + std::to_string(i) + "]";
     Place p;
     p.id = r.Get<int>(n, "id", f, static_cast<int>(i));
-    p.x = r.Get<double>(n, "x", f, 0.0);
-    p.y = r.Get<double>(n, "y", f, 0.0);
-    p.yaw = r.Get<double>(n, "yaw", f, 0.0);
+    p.x = r.Finite(n, "x", f, r.Get<double>(n, "x", f, 0.0));
+    p.y = r.Finite(n, "y", f, r.Get<double>(n, "y", f, 0.0));
+    p.yaw = r.Finite(n, "yaw", f, r.Get<double>(n, "yaw", f, 0.0));
     p.corridor = r.Get<std::string>(n, "corridor", f, "");
     world->truth.places.push_back(p);
   }
+  std::set<int> place_ids;
+  for (const Place& p : world->truth.places) place_ids.insert(p.id);
   const auto edges = r.List(root, "edges", {});
   for (size_t i = 0; i < edges.size(); ++i) {
     const auto& n = edges[i];
@@ -198,6 +209,9 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up) {
       Fail(common::YamlWhere(path, n), f, "expected [a, b]");
     }
     if (e.size() != 2) Fail(common::YamlWhere(path, n), f, "expected [a, b]");
+    for (const int id : e) {
+      if (!place_ids.count(id)) Fail(common::YamlWhere(path, n), f, "no place with this id", std::to_string(id));
+    }
     world->truth.edges.emplace_back(e[0], e[1]);
   }
 }

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/errors.h"
+#include "sim/world/load.h"
 #include "sim/world/world.h"
 
 namespace YAML { class Node; }
@@ -49,10 +50,23 @@ void ReadGroundTruthYaml(const std::string& path, World* world, bool* y_up = nul
 
 // ---- glTF (gltf_io.cpp). Coordinates: W is +z up, glTF +y up. ----
 void WriteGltf(const World& world, const std::string& gltf_path, const std::string& bin_name);
-void ReadGltf(const std::string& path, World* world);
+void ReadGltf(const std::string& path, const WorldLoadLimits& limits, World* world);
 
 // ---- assimp (assimp_io.cpp): any other mesh format, assumed +z up unless the
 // sidecar says `up_axis: y`. ----
-void ReadAssimp(const std::string& path, bool y_up, World* world);
+void ReadAssimp(const std::string& path, bool y_up, const WorldLoadLimits& limits, World* world);
+
+// ---- Path safety (world.cpp): a world directory is a trust boundary. ----
+// "" when `file` (a path as it will be opened) resolves inside `dir` (symlinks followed, by
+// std::filesystem::weakly_canonical), else what is wrong. `uri` is the name as written in the
+// file, refused outright when absolute or containing a ".." part.
+std::string OutsideDirectory(const std::string& dir, const std::string& file, const std::string& uri);
+// `name` as a file name: every character outside [A-Za-z0-9_.-] becomes '_' and a leading
+// '.' becomes '_' (no separators, no "..", no hidden files); "" becomes "_".
+std::string SafeFileName(const std::string& name);
+// The asset.generator of worlds written by WriteGltf.
+inline constexpr const char* kGenerator = "splintr-sim build-world";
+// A third-party message made safe to print: printable ASCII only, at most 200 characters.
+std::string Printable(const std::string& message);
 
 }  // namespace sim::internal

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <optional>
 #include <sstream>
 
@@ -121,6 +122,11 @@ std::string PlanCorridor::Validate() const {
   if (points.size() < 2) return "points = <list>: expected at least two [x, y] points";
   for (size_t k = 0; k < points.size(); ++k) {
     if (points[k].size() != 2) return "points = <list>: point " + std::to_string(k) + " is not [x, y]";
+    for (const double c : points[k]) {
+      if (!std::isfinite(c)) {
+        return "points = " + common::FormatShortest(c) + ": point " + std::to_string(k) + " is not finite";
+      }
+    }
   }
   std::vector<glm::vec2> p;
   for (const auto& q : points) p.emplace_back(q[0], q[1]);
@@ -216,7 +222,53 @@ std::string Plan::Validate() const {
   return e;
 }
 
-Plan PlanFromYaml(YAML::Node root, const std::string& source) {
+void PlanLimits::Visit(common::OptionsVisitor& v) {
+  v.Field("max_extent_m", &max_extent_m, "|x| and |y| of every corridor point, m, [1, 1e6]");
+  v.Field("max_corridor_length_m", &max_corridor_length_m, "summed centre-line length, m, [1, 1e6]");
+  v.Field("max_points", &max_points, "corridor points over the plan, [2, 1000000]");
+}
+
+std::string PlanLimits::Validate() const {
+  return common::FirstError({common::CheckRange("max_extent_m", max_extent_m, 1, 1e6),
+                             common::CheckRange("max_corridor_length_m", max_corridor_length_m, 1, 1e6),
+                             common::CheckRange("max_points", max_points, 2, 1000000)});
+}
+
+namespace {
+
+// "" when the corridors stay within `limits` (points already finite), else the message.
+std::string CheckPlanLimits(const Plan& plan, const PlanLimits& limits) {
+  size_t points = 0;
+  double length = 0;
+  for (size_t i = 0; i < plan.corridors.size(); ++i) {
+    const PlanCorridor& c = plan.corridors[i];
+    const std::string key = Item("corridors", i) + ".points";
+    points += c.points.size();
+    if (points > static_cast<size_t>(limits.max_points)) {
+      return key + " = <list>: more than " + std::to_string(limits.max_points) + " points in the plan (max_points)";
+    }
+    for (size_t k = 0; k < c.points.size(); ++k) {
+      for (const double x : c.points[k]) {
+        if (std::abs(x) > limits.max_extent_m) {
+          return key + " = " + common::FormatShortest(x) + ": point " + std::to_string(k) + " is beyond the world extent (|x|, |y| <= " +
+                 common::FormatShortest(limits.max_extent_m) + " m, max_extent_m)";
+        }
+      }
+      const size_t next = k + 1 < c.points.size() ? k + 1 : (c.closed ? 0 : k);
+      length += std::hypot(c.points[next][0] - c.points[k][0], c.points[next][1] - c.points[k][1]);
+    }
+    if (length > limits.max_corridor_length_m) {
+      return key + " = <list>: the corridors' centre lines exceed " + common::FormatShortest(limits.max_corridor_length_m) +
+             " m in all (max_corridor_length_m)";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+Plan PlanFromYaml(YAML::Node root, const std::string& source, const PlanLimits& limits) {
+  common::ThrowIfInvalid(limits.Validate(), "<plan limits>", "");
   Plan plan;
   plan.source = source;
   HexColoursToLists(root, source);  // in place: a clone would lose the lines
@@ -252,14 +304,17 @@ Plan PlanFromYaml(YAML::Node root, const std::string& source) {
     common::RequireKeys(plan.lines, source, Item("props", i), {"kind", "corridor", "side", "at"});
   }
   common::ThrowIfInvalid(plan.Validate(), source, "", &plan.lines);
+  common::ThrowIfInvalid(CheckPlanLimits(plan, limits), source, "", &plan.lines);
   return plan;
 }
 
-Plan ParsePlan(const std::string& yaml_text, const std::string& source) {
-  return PlanFromYaml(common::ParseYaml(yaml_text, source), source);
+Plan ParsePlan(const std::string& yaml_text, const std::string& source, const PlanLimits& limits) {
+  return PlanFromYaml(common::ParseYaml(yaml_text, source), source, limits);
 }
 
-Plan LoadPlan(const std::string& plan_path) { return PlanFromYaml(common::ReadYamlFile(plan_path), plan_path); }
+Plan LoadPlan(const std::string& plan_path, const PlanLimits& limits) {
+  return PlanFromYaml(common::ReadYamlFile(plan_path), plan_path, limits);
+}
 
 namespace {
 
@@ -283,6 +338,7 @@ struct Builder {
   std::map<MeshKey, int> mesh_index;
   std::vector<std::pair<glm::vec2, glm::vec2>> walls2d;  // kept wall pieces, for adjacency
   int texture_count = 0;
+  std::set<std::string> texture_files;  // texture file names taken, without ".png"
 
   int Material(const std::string& name, cv::Mat texture, glm::vec3 color, float emissive) {
     auto it = material_index.find(name);
@@ -290,7 +346,15 @@ struct Builder {
     sim::Material m;
     m.name = name;
     m.texture_bgr = std::move(texture);
-    if (!m.texture_bgr.empty()) m.texture_path = "textures/" + name + ".png";
+    // The texture's file name: the material name made safe (a plan's names are user input),
+    // and distinct from every earlier texture's even when two names sanitise alike.
+    if (!m.texture_bgr.empty()) {
+      const std::string safe = internal::SafeFileName(name);
+      std::string file = safe;
+      for (int k = 2; texture_files.count(file); ++k) file = safe + "_" + std::to_string(k);
+      texture_files.insert(file);
+      m.texture_path = "textures/" + file + ".png";
+    }
     m.color = color;
     m.emissive = emissive;
     world.materials.push_back(std::move(m));

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/file.h"
@@ -17,6 +18,61 @@
 namespace fs = std::filesystem;
 
 namespace sim {
+
+void WorldLoadLimits::Visit(common::OptionsVisitor& v) {
+  v.Field("max_node_depth", &max_node_depth, "glTF node nesting, [1, 100000]");
+  v.Field("max_vertices", &max_vertices, "vertices over all meshes, [1, 100000000]");
+  v.Field("max_texture_pixels", &max_texture_pixels, "pixels of one texture image, [1, 268435456]");
+}
+
+std::string WorldLoadLimits::Validate() const {
+  return common::FirstError({common::CheckRange("max_node_depth", max_node_depth, 1, 100000),
+                             common::CheckRange("max_vertices", max_vertices, 1, 100000000),
+                             common::CheckRange("max_texture_pixels", max_texture_pixels, 1, 268435456)});
+}
+
+namespace internal {
+
+std::string OutsideDirectory(const std::string& dir, const std::string& file, const std::string& uri) {
+  const fs::path u(uri);
+  if (u.is_absolute()) return "an absolute path; a world's files are named relative to its directory";
+  for (const fs::path& part : u) {
+    if (part == "..") return "climbs out of the world directory with \"..\"";
+  }
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  if (ec) return "the world directory cannot be resolved: " + ec.message();
+  const fs::path target = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  if (ec) return "cannot be resolved: " + ec.message();
+  // Component-wise prefix: /w/hall must not accept /w/hall2/x.
+  auto r = root.begin(), t = target.begin();
+  for (; r != root.end() && !r->empty(); ++r, ++t) {
+    if (t == target.end() || *r != *t) return "resolves outside the world directory (a symlink?)";
+  }
+  return "";
+}
+
+std::string SafeFileName(const std::string& name) {
+  std::string out = name.empty() ? "_" : name;
+  for (char& c : out) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-' || c == '.';
+    if (!ok) c = '_';
+  }
+  if (out[0] == '.') out[0] = '_';
+  return out;
+}
+
+std::string Printable(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    if (out.size() >= 200) return out + "...";
+    out += (c >= 32 && c < 127) ? c : ' ';
+  }
+  return out;
+}
+
+}  // namespace internal
 
 // Linear scan: worlds have at most a few hundred places.
 int GroundTruth::NearestPlace(double x, double y) const {
@@ -88,25 +144,69 @@ size_t TriangleCount(const World& world) {
   return n;
 }
 
+namespace {
+
+// A texture path WriteWorld may write: "textures/NAME.png" with NAME a safe file name
+// (internal::SafeFileName's alphabet, no leading dot).
+bool IsTexturePath(const std::string& p) {
+  const std::string pre = "textures/", ext = ".png";
+  if (p.size() <= pre.size() + ext.size() || p.compare(0, pre.size(), pre) != 0 ||
+      p.compare(p.size() - ext.size(), ext.size(), ext) != 0)
+    return false;
+  const std::string name = p.substr(pre.size(), p.size() - pre.size() - ext.size());
+  return !name.empty() && name == internal::SafeFileName(name);
+}
+
+// The textures an earlier build-world wrote into `dir`: the image URIs of its world.gltf, when
+// that file is ours (asset.generator) and each URI is a texture path. Unreadable or foreign
+// files give none: then nothing is deleted.
+std::vector<std::string> PreviouslyWrittenTextures(const fs::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  if (!fs::is_regular_file(dir / "world.gltf", ec)) return names;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(common::ReadFile((dir / "world.gltf").string()));
+    if (j.value("/asset/generator"_json_pointer, std::string()) != internal::kGenerator) return names;
+    for (const auto& img : j.value("images", nlohmann::json::array())) {
+      const std::string uri = img.value("uri", std::string());
+      if (IsTexturePath(uri)) names.push_back(fs::path(uri).filename().string());
+    }
+  } catch (const std::exception&) {
+    names.clear();
+  }
+  return names;
+}
+
+}  // namespace
+
 // world.gltf + world.bin + textures/*.png + ground_truth.yaml. The glTF pair is written
 // into a temporary sub-directory and renamed into place; PNGs and YAML atomically.
+// Stale textures: only PNGs the previous build-world's world.gltf in DIR listed (its own
+// output) and this world does not use are removed; any other file in DIR/textures/ stays.
+// (Not a fresh directory renamed over textures/: that would delete a user's files in it too.)
 void WriteWorld(const World& world, const std::string& dir) {
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "textures", ec);
   if (ec) internal::Fail(dir, "", "cannot create the directory: " + ec.message());
-  // Textures, each once; stale PNGs from an earlier build are removed.
+  const std::vector<std::string> earlier = PreviouslyWrittenTextures(dir);
+  // Textures, each once.
   std::vector<std::string> written;
-  for (const Material& m : world.materials) {
+  for (size_t i = 0; i < world.materials.size(); ++i) {
+    const Material& m = world.materials[i];
     if (m.texture_bgr.empty()) continue;
+    if (!IsTexturePath(m.texture_path))
+      internal::Fail(dir, "materials[" + std::to_string(i) + "].texture",
+                     "not a texture path this writer makes (textures/NAME.png, NAME of [A-Za-z0-9_.-])",
+                     internal::Printable(m.texture_path));
     std::vector<uchar> png;
     cv::imencode(".png", m.texture_bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
     common::WriteFileAtomic((fs::path(dir) / m.texture_path).string(),
                               std::string(png.begin(), png.end()));
     written.push_back(fs::path(m.texture_path).filename().string());
   }
-  for (const auto& e : fs::directory_iterator(fs::path(dir) / "textures"))
-    if (std::find(written.begin(), written.end(), e.path().filename().string()) == written.end())
-      fs::remove(e.path());
+  for (const std::string& name : earlier)
+    if (std::find(written.begin(), written.end(), name) == written.end())
+      fs::remove(fs::path(dir) / "textures" / name, ec);
   // glTF + bin via a temporary directory.
   const fs::path tmp = fs::path(dir) / ".tmp_gltf";
   fs::create_directories(tmp);
@@ -119,7 +219,8 @@ void WriteWorld(const World& world, const std::string& dir) {
 
 // name -> <source>/assets/hallways/<name>/; directory -> its world.gltf; file -> by
 // extension (.gltf/.glb tinygltf, else assimp) with an optional sidecar YAML.
-World LoadWorld(const std::string& name_or_path) {
+World LoadWorld(const std::string& name_or_path, const WorldLoadLimits& limits) {
+  common::ThrowIfInvalid(limits.Validate(), "<world load limits>", "");
   fs::path p(name_or_path);
   if (!fs::exists(p) && p.is_relative() && !name_or_path.empty() &&
       name_or_path.find('/') == std::string::npos)
@@ -146,9 +247,9 @@ World LoadWorld(const std::string& name_or_path) {
   bool y_up = false;  // a sidecar may state a foreign mesh's up axis
   if (!truth_file.empty()) internal::ReadGroundTruthYaml(truth_file.string(), &world, &y_up);
   if (ext == ".gltf" || ext == ".glb") {
-    internal::ReadGltf(mesh_file.string(), &world);
+    internal::ReadGltf(mesh_file.string(), limits, &world);
   } else {
-    internal::ReadAssimp(mesh_file.string(), y_up, &world);
+    internal::ReadAssimp(mesh_file.string(), y_up, limits, &world);
   }
   return world;
 }

@@ -144,3 +144,38 @@ TEST_CASE("plan: missing keys and build errors name the item's line", "[world][p
       {"number: \"101\"", "number: \"A1\", count: 2", "plan.yaml:17", "doors[0].number = A1: must be an integer"},
   });
 }
+
+TEST_CASE("plan: non-finite and far-away coordinates are refused by the world-extent limit", "[world][plan][hostile]") {
+  CheckErrors({
+      {"[[0, 0], [10, 0]]", "[[0, 0], [.inf, 0]]", "plan.yaml:8", "corridors[0].points = inf: point 1 is not finite"},
+      {"[[0, 0], [10, 0]]", "[[0, 0], [10, -.inf]]", "plan.yaml:8", "corridors[0].points = -inf: point 1 is not finite"},
+      {"[[0, 0], [10, 0]]", "[[.nan, 0], [10, 0]]", "plan.yaml:8", "corridors[0].points = nan: point 0 is not finite"},
+      {"[[0, 0], [10, 0]]", "[[0, 0], [1e9, 0]]", "plan.yaml:8", "point 1 is beyond the world extent"},
+      {"[[10, 0], [10, 6]]", "[[10, 0], [10, 1001]]", "plan.yaml:10", "corridors[1].points = 1001"},
+      {"at: 5.0, number", "at: .nan, number", "plan.yaml:17", "doors[0].at = nan"},
+      {"z: 1.5", "z: .nan", "plan.yaml:19", "props[0].z = nan"},
+      {"tile: 0.5", "tile: .inf", "plan.yaml:5", "materials.floor.tile = inf"},
+      {"seed: 3\n", "seed: 3\nambient: .nan\n", "plan.yaml:3", "ambient = nan"},
+  });
+  // The other limits: summed length and points, as options of the loader.
+  const auto error_with = [](const sim::PlanLimits& limits) -> std::string {
+    try {
+      sim::ParsePlan(kPlan, "plan.yaml", limits);
+    } catch (const common::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK_THAT(error_with({.max_corridor_length_m = 12}), Catch::Contains("plan.yaml:10") && Catch::Contains("max_corridor_length_m"));
+  CHECK_THAT(error_with({.max_points = 3}), Catch::Contains("plan.yaml:10") && Catch::Contains("max_points"));
+  CHECK_THAT(error_with({.max_extent_m = 9}), Catch::Contains("plan.yaml:8") && Catch::Contains("max_extent_m"));
+  CHECK(error_with({}) == "no error");
+}
+
+TEST_CASE("plan: unknown keys anywhere are refused with file:line and the dotted key", "[world][plan][hostile]") {
+  CheckErrors({
+      {"seed: 3\n", "seed: 3\nlights: 4\n", "plan.yaml:3", "field 'lights': unknown key"},
+      {"{kind: ceiling_tile}", "{kind: ceiling_tile, shine: 1}", "plan.yaml:6", "field 'materials.ceil.shine': unknown key"},
+      {"name: \"logo\"", "name: \"logo\", colour: red", "plan.yaml:19", "field 'props[0].colour': unknown key"},
+  });
+}

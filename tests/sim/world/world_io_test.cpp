@@ -8,6 +8,10 @@
 #include <sstream>
 #include <unistd.h>
 #include <algorithm>
+#include <limits>
+#include <set>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "common/errors.h"
 #include "sim/world/build.h"
@@ -230,4 +234,193 @@ TEST_CASE("plan: the shipped plans rebuild their shipped worlds byte for byte", 
     CHECK(files + 1 == shipped_files);
     fs::remove_all(out);
   }
+}
+
+// ---- Hostile worlds (issue 14): offsets that wrap, cycles, limits, files outside the world.
+
+namespace {
+
+// A glTF of one triangle over `bin` (36 bytes of positions), with `accessor` and `view`
+// replacing the defaults and `extra` appended to the top-level object.
+std::string TriangleGltf(const std::string& accessor = R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+                         const std::string& view = R"({"buffer":0,"byteOffset":0,"byteLength":36})",
+                         const std::string& buffer_uri = "tri.bin", const std::string& nodes = R"([{"mesh":0}])") {
+  return R"({"asset":{"version":"2.0"},"buffers":[{"uri":")" + buffer_uri + R"(","byteLength":36}],"bufferViews":[)" + view +
+         R"(],"accessors":[)" + accessor + R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":)" + nodes +
+         R"(,"scenes":[{"nodes":[0]}],"scene":0})";
+}
+
+void WriteTriangleBin(const fs::path& p) {
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(v), sizeof(v));
+}
+
+// The InputError of loading `path` (fails the test when there is none).
+common::InputError LoadInputError(const std::string& path, const sim::WorldLoadLimits& limits = {}) {
+  try {
+    sim::LoadWorld(path, limits);
+  } catch (const common::InputError& e) {
+    return e;
+  }
+  FAIL("loaded without an error: " << path);
+  return common::InputError("", "", "", "");
+}
+
+}  // namespace
+
+TEST_CASE("glTF: offsets and counts that wrap the bounds check are refused, never read", "[world][io][hostile]") {
+  const fs::path dir = TempDir("wrap");
+  WriteTriangleBin(dir / "tri.bin");
+  // The valid triangle loads.
+  std::ofstream(dir / "ok.gltf") << TriangleGltf();
+  CHECK(sim::TriangleCount(sim::LoadWorld((dir / "ok.gltf").string())) == 1);
+  struct Case { const char* name; std::string accessor, view; };
+  for (const Case& c : std::vector<Case>{
+           // start + stride * (count - 1) wraps to a small number: the old check passed it.
+           {"accessor offset near 2^64", R"({"bufferView":0,"byteOffset":18446744073709551600,"componentType":5126,"count":3,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":0,"byteLength":36})"},
+           {"view offset near 2^64", R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":18446744073709551604,"byteLength":36})"},
+           {"stride past its view", R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":0,"byteLength":36,"byteStride":252})"},
+           {"view longer than its buffer", R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":4,"byteLength":36})"},
+           {"accessor past its view", R"({"bufferView":0,"byteOffset":4,"componentType":5126,"count":3,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":0,"byteLength":36})"},
+           {"count beyond the vertex limit", R"({"bufferView":0,"componentType":5126,"count":4611686018427387904,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":0,"byteLength":36})"},
+       }) {
+    INFO(c.name);
+    std::ofstream(dir / "bad.gltf") << TriangleGltf(c.accessor, c.view);
+    const common::InputError e = LoadInputError((dir / "bad.gltf").string());
+    CHECK_THAT(e.file(), Catch::Contains("bad.gltf"));
+    CHECK_THAT(e.field(), Catch::StartsWith("accessors[0]") || Catch::StartsWith("bufferViews[0]"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("glTF: a node listing itself or an ancestor, or nesting past the limit, is refused", "[world][io][hostile]") {
+  const fs::path dir = TempDir("cycle");
+  WriteTriangleBin(dir / "tri.bin");
+  for (const std::string nodes : {std::string(R"([{"mesh":0,"children":[0]}])"),
+                                  std::string(R"([{"children":[1]},{"children":[2]},{"mesh":0,"children":[1]}])"),
+                                  std::string(R"([{"children":[1,1]},{"mesh":0}])")}) {
+    INFO(nodes);
+    std::ofstream(dir / "cycle.gltf") << TriangleGltf(R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+                                                      R"({"buffer":0,"byteOffset":0,"byteLength":36})", "tri.bin", nodes);
+    const common::InputError e = LoadInputError((dir / "cycle.gltf").string());
+    CHECK_THAT(e.field(), Catch::StartsWith("nodes["));
+    CHECK_THAT(e.problem(), Catch::Contains("cycle"));
+  }
+  // A chain 10 deep: fine by default, refused with max_node_depth 5.
+  std::string chain = "[";
+  for (int i = 0; i < 10; ++i) chain += (i ? "," : "") + (i < 9 ? R"({"children":[)" + std::to_string(i + 1) + "]}" : R"({"mesh":0})");
+  chain += "]";
+  std::ofstream(dir / "deep.gltf") << TriangleGltf(R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+                                                   R"({"buffer":0,"byteOffset":0,"byteLength":36})", "tri.bin", chain);
+  CHECK(sim::TriangleCount(sim::LoadWorld((dir / "deep.gltf").string())) == 1);
+  const common::InputError e = LoadInputError((dir / "deep.gltf").string(), sim::WorldLoadLimits{.max_node_depth = 5});
+  CHECK(e.field() == "nodes[5]");
+  CHECK_THAT(e.problem(), Catch::Contains("max_node_depth"));
+  // And the vertex limit.
+  const common::InputError v = LoadInputError((dir / "deep.gltf").string(), sim::WorldLoadLimits{.max_vertices = 2});
+  CHECK_THAT(v.problem(), Catch::Contains("vertex limit"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("glTF and OBJ: files outside the world directory are never read, and no bytes of them printed",
+          "[world][io][hostile]") {
+  const fs::path root = TempDir("escape");
+  const fs::path dir = root / "world";
+  fs::create_directories(dir / "sub");
+  // A secret outside the world, 36 bytes so a glTF buffer of that length would accept it.
+  std::ofstream(root / "secret.bin") << "SECRET-BYTES-OUTSIDE-THE-WORLD-DIR!!";
+  fs::create_symlink(root / "secret.bin", dir / "link.bin");
+  cv::imwrite((root / "secret.png").string(), cv::Mat(4, 4, CV_8UC3, cv::Scalar(1, 2, 3)));
+  for (const std::string uri : {std::string("../secret.bin"), std::string("sub/../../secret.bin"), std::string("link.bin"),
+                                std::string("%2e%2e/secret.bin"), (root / "secret.bin").string()}) {
+    INFO(uri);
+    std::ofstream(dir / "world.gltf") << TriangleGltf(R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+                                                      R"({"buffer":0,"byteOffset":0,"byteLength":36})", uri);
+    const common::InputError e = LoadInputError(dir.string());
+    CHECK_THAT(e.what(), !Catch::Contains("SECRET"));
+  }
+  std::ofstream(dir / "world.gltf") << TriangleGltf(R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+                                                    R"({"buffer":0,"byteOffset":0,"byteLength":36})", "../secret.bin");
+  const common::InputError e = LoadInputError(dir.string());
+  CHECK(e.field() == "uri");
+  CHECK(e.value() == "../secret.bin");
+  CHECK_THAT(e.problem(), Catch::Contains("out of the world directory"));
+  // An image URI climbing out.
+  WriteTriangleBin(dir / "tri.bin");
+  std::ofstream(dir / "img.gltf")
+      << R"({"asset":{"version":"2.0"},"buffers":[{"uri":"tri.bin","byteLength":36}],"bufferViews":[{"buffer":0,"byteLength":36}],)"
+         R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],"images":[{"uri":"../secret.png"}],)"
+         R"("textures":[{"source":0}],"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],)"
+         R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
+  const common::InputError img = LoadInputError((dir / "img.gltf").string());
+  CHECK(img.value() == "../secret.png");
+  // OBJ: a material library and a texture outside the directory.
+  std::ofstream(root / "evil.mtl") << "newmtl m\nKd 1 0 0\n";
+  std::ofstream(dir / "lib.obj") << "mtllib ../evil.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m\nf 1 2 3\n";
+  const common::InputError lib = LoadInputError((dir / "lib.obj").string());
+  CHECK(lib.value() == "../evil.mtl");
+  std::ofstream(dir / "tex.mtl") << "newmtl m\nKd 1 0 0\nmap_Kd ../secret.png\n";
+  std::ofstream(dir / "tex.obj") << "mtllib tex.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m\nf 1 2 3\n";
+  const common::InputError tex = LoadInputError((dir / "tex.obj").string());
+  CHECK_THAT(tex.field(), Catch::StartsWith("materials[") && Catch::EndsWith("].texture"));
+  CHECK(tex.value() == "../secret.png");
+  fs::remove_all(root);
+}
+
+TEST_CASE("glTF: non-finite vertices are refused", "[world][io][hostile]") {
+  const fs::path dir = TempDir("nan");
+  const float v[9] = {0, 0, 0, std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, std::numeric_limits<float>::infinity(), 0};
+  std::ofstream(dir / "tri.bin", std::ios::binary).write(reinterpret_cast<const char*>(v), sizeof(v));
+  std::ofstream(dir / "nan.gltf") << TriangleGltf();
+  CHECK_THAT(LoadInputError((dir / "nan.gltf").string()).problem(), Catch::Contains("not finite"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("build-world: material names cannot leave textures/, and only its own stale textures are deleted",
+          "[world][io][hostile]") {
+  const fs::path root = TempDir("names");
+  const fs::path dir = root / "out";
+  const std::string plan = R"(name: evil
+materials:
+  "../../escaped": {kind: smooth}
+  "a/b": {kind: smooth}
+  "a_b": {kind: carpet}
+  ".hidden": {kind: floor_tile}
+  ceil: {kind: ceiling_tile}
+corridors:
+  - {name: hall, points: [[0, 0], [4, 0]], left: "../../escaped", right: "a/b", floor: ".hidden", ceiling: ceil}
+  - {name: side, points: [[4, 0], [4, 3]], left: a_b, right: a_b, floor: ".hidden", ceiling: ceil}
+)";
+  const sim::World world = sim::BuildWorldFromPlanText(plan, "evil.yaml");
+  std::set<std::string> paths;
+  for (const sim::Material& m : world.materials) {
+    if (m.texture_path.empty()) continue;
+    INFO(m.texture_path);
+    CHECK_THAT(m.texture_path, Catch::StartsWith("textures/"));
+    CHECK(m.texture_path.find('/', 9) == std::string::npos);
+    CHECK(m.texture_path.find("..") == std::string::npos);
+    CHECK(m.texture_path[9] != '.');
+    CHECK(paths.insert(m.texture_path).second);  // "a/b" and "a_b" get distinct files
+  }
+  fs::create_directories(dir / "textures");
+  std::ofstream(dir / "textures" / "users_own.png") << "mine";
+  sim::WriteWorld(world, dir.string());
+  CHECK_FALSE(fs::exists(root / "escaped.png"));
+  CHECK_FALSE(fs::exists(fs::temp_directory_path() / "escaped.png"));
+  CHECK(fs::exists(dir / "textures" / "users_own.png"));
+  // A rebuild of another plan removes the first build's textures it does not use, keeps the user's.
+  const std::string first_texture = (dir / *paths.begin()).string();
+  REQUIRE(fs::exists(first_texture));
+  sim::WriteWorld(sim::BuildWorldFromPlanText(kPlan, "inline"), dir.string());
+  CHECK_FALSE(fs::exists(first_texture));
+  CHECK(splintr::testing::Slurp(dir / "textures" / "users_own.png") == "mine");
+  // The rebuilt world loads (its own textures all there).
+  CHECK(sim::TriangleCount(sim::LoadWorld(dir.string())) > 0);
+  fs::remove_all(root);
 }

@@ -127,11 +127,25 @@ struct Plan {
   std::string Validate() const;
 };
 
+// What a plan may ask the builder for: a plan is untrusted input, and building time grows
+// with its corridors' length (places, lights, wall pieces) and its points (wall clipping is
+// quadratic in segments). Exceeding one is an InputError naming the file, line and key.
+// Defaults: the shipped plans span < 100 m with < 100 m of corridor and < 60 points.
+struct PlanLimits {
+  double max_extent_m = 1000;           // |x| and |y| of every corridor point, m, [1, 1e6]: a
+                                        // 2 km x 2 km floor is larger than any building's
+  double max_corridor_length_m = 5000;  // summed centre-line length, m, [1, 1e6]
+  int max_points = 2000;                // corridor points over the plan, [2, 1000000]
+  void Visit(common::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
 // Parses a plan; `source` names the text in errors. Throws common::InputError. PlanFromYaml
-// rewrites the document's "#rrggbb" colours as [r, g, b] lists in place.
-Plan PlanFromYaml(YAML::Node root, const std::string& source);
-Plan ParsePlan(const std::string& yaml_text, const std::string& source);
-Plan LoadPlan(const std::string& plan_path);
+// rewrites the document's "#rrggbb" colours as [r, g, b] lists in place. Every number must
+// be finite; the plan must stay within `limits`.
+Plan PlanFromYaml(YAML::Node root, const std::string& source, const PlanLimits& limits = {});
+Plan ParsePlan(const std::string& yaml_text, const std::string& source, const PlanLimits& limits = {});
+Plan LoadPlan(const std::string& plan_path, const PlanLimits& limits = {});
 
 // Builds the world of a plan. Throws common::InputError naming the plan's file, line and key
 // when a name is unknown or something does not fit (a door past its corridor's end).
