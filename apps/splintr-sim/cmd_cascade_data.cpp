@@ -12,6 +12,7 @@
 #include "testbed/datagen/cascade_data.h"
 #include "sim/world/load.h"
 #include "common/errors.h"
+#include "common/lock.h"
 #include "common/options.h"
 
 namespace fs = std::filesystem;
@@ -61,7 +62,7 @@ void AddCascadeDataCommand(CLI::App& app) {
     }
     if (o.world.empty()) throw common::InputError("<argument>", "--world", "", "a world is required");
     if (o.object.empty()) throw common::InputError("<argument>", "--object", "", "an object (prop name or kind) is required");
-    if (args->out.empty()) throw common::InputError("<argument>", "--out", "", "an output directory is required");
+    common::CheckOutputDir(args->out, "--out");
     common::ThrowIfInvalid(o.Validate(), "<argument>", "");
     // A bare world name must exist under assets/hallways/.
     const fs::path hallways = fs::path(SPLINTR_SOURCE_DIR) / "assets" / "hallways";
@@ -74,6 +75,7 @@ void AddCascadeDataCommand(CLI::App& app) {
       throw common::InputError("<argument>", "--world", o.world, "no such world or directory; worlds: " + list);
     }
     const sim::World w = sim::LoadWorld(o.world);
+    const common::OutputDirLock lock(args->out, "--out");  // OUT is this run's while it writes
     const testbed::datagen::DatagenReport r = testbed::datagen::GenerateCascadeData(w, o, args->out);
     std::printf("cascade-data %s / %s -> %s: %s\n", w.name.c_str(), o.object.c_str(), args->out.c_str(), r.Summary().c_str());
   });

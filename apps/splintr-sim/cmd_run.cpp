@@ -6,14 +6,42 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <iostream>
 
 #include "commands.h"
+#include "common/errors.h"
 #include "common/format.h"
+#include "common/lock.h"
+#include "splintr/slam/store.h"
 #include "testbed/runner.h"
 
 namespace {
+
+// Without --resume a run starts a fresh map.db in OUT, replacing one only when an earlier
+// `splintr-sim run` made it (its map carries the expanded scenario): a map from `splintr
+// slam`, from elsewhere, or any other file named map.db is the user's and is not deleted.
+void CheckFreshMapReplaceable(const testbed::Scenario& s, const std::string& out) {
+  namespace fs = std::filesystem;
+  const fs::path db = fs::path(out) / "map.db";
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(db, ec))) return;
+  bool ours = false;
+  if (fs::is_regular_file(fs::symlink_status(db, ec))) {
+    try {
+      splintr::slam::MapStore store(db.string(), splintr::slam::MapStore::Mode::kReadOnly, s.splintr.core);
+      ours = store.Meta("scenario").has_value();
+    } catch (const common::InputError&) {
+      ours = false;  // not a SPLINTR map at all
+    }
+  }
+  if (!ours) {
+    throw common::InputError(db.string(), "--out", out,
+                             "a map.db not made by splintr-sim run is here and would be replaced; continue it with "
+                             "--resume or run into an empty directory");
+  }
+}
 
 // Progress on stderr: a redrawn bar with ETA on a terminal, else a line every `every` steps.
 void PrintProgress(const testbed::RunProgress& p, bool bar, int every) {
@@ -50,6 +78,9 @@ void AddRunCommand(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->callback([=] {
     const testbed::Scenario s = testbed::LoadScenario(*scenario, *sets);
+    // OUT is this run's for as long as it runs: a second run into it fails at once.
+    const common::OutputDirLock lock(*out, "--out");
+    if (!*resume) CheckFreshMapReplaceable(s, *out);
     testbed::RunOptions o;
     o.out_dir = *out;
     o.frames = !*no_frames;

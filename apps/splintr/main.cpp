@@ -14,6 +14,7 @@
 #include "cmd_slam.h"
 #include "common/errors.h"
 #include "common/file.h"
+#include "common/lock.h"
 #include "splintr/compare.h"
 #include "splintr/config.h"
 #include "splintr/fingerprint.h"
@@ -191,6 +192,7 @@ int Run(int argc, char** argv) {
   }
   if (slm->parsed()) {
     slam_args.config_file = slam_cfg.config_path;
+    const common::OutputDirLock out_lock(slam_args.out_dir, "--out");  // --out is this run's while it maps
     return splintr::cli::RunSlam(slam_args, slam_cfg.Root());
   }
   if (cascade_cmds.Parsed()) return cascade_cmds.Run();

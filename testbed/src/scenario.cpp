@@ -1,8 +1,10 @@
 #include "testbed/scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,6 +15,11 @@ namespace testbed {
 namespace {
 
 using common::YamlWhere;
+
+// Pose bounds of a start, kidnap or prop move: 10 km (far beyond any building; a world's
+// plan extent is limited to 1 km) and 100 rad (any heading, written unwrapped).
+constexpr double kMaxPoseXY = 1e4;   // m
+constexpr double kMaxPoseYaw = 100;  // rad
 
 std::string Scalar(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : std::string("<") + (n.IsMap() ? "map" : "list") + ">"; }
 
@@ -47,8 +54,12 @@ Pose2D PoseOf(const YAML::Node& n, const std::string& file, const std::string& k
   p.x = Number(n["x"], file, key + ".x");
   p.y = Number(n["y"], file, key + ".y");
   if (n["yaw"]) p.yaw = Number(n["yaw"], file, key + ".yaw");
-  if (std::abs(p.x) > 1e4 || std::abs(p.y) > 1e4 || std::abs(p.yaw) > 100) {
-    throw common::InputError(common::YamlWhere(file, n), key, "", "pose out of range (|x|, |y| <= 1e4 m, |yaw| <= 100 rad)");
+  // Each coordinate finite and in range (a NaN fails every comparison, so test for "inside").
+  for (const auto& [k, value, limit] : {std::tuple{"x", p.x, kMaxPoseXY}, {"y", p.y, kMaxPoseXY}, {"yaw", p.yaw, kMaxPoseYaw}}) {
+    if (!(std::abs(value) <= limit)) {
+      throw common::InputError(common::YamlWhere(file, n[k]), key + "." + k, Scalar(n[k]),
+                               "must be finite, |x|, |y| <= 1e4 m and |yaw| <= 100 rad");
+    }
   }
   return p;
 }

@@ -1,4 +1,5 @@
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -14,6 +15,7 @@
 
 #include "../support/run_tool.h"
 #include "../support/temp_dir.h"
+#include "common/lock.h"
 #include "splintr/synthetic.h"
 
 namespace {
@@ -234,6 +236,30 @@ TEST_CASE("slam: bad steps files and maps give one line and exit 2") {
     CHECK(Lines(r.err) == 1);
     CHECK(r.err.find(c.expect) != std::string::npos);
   }
+}
+
+TEST_CASE("slam --out: the root, an existing file and a directory another run holds are refused, exit 2") {
+  splintr::testing::TempDir dir;
+  WriteScenes(dir);
+  const std::string ok = dir.Write("ok.txt", "a.png\n");
+  const std::string file = dir.Write("a_file", "user data");
+  const common::OutputDirLock held(dir / "busy");  // as a running `splintr slam` would hold it
+  struct Case {
+    std::string out, expect;
+  } cases[] = {
+      {"/", "file-system root"},
+      {file, "not a directory"},
+      {dir / "busy", "locked by pid " + std::to_string(::getpid())},
+  };
+  for (const Case& c : cases) {
+    INFO(c.out);
+    const Result r = Splintr("slam --steps " + ok + " --out " + c.out, dir);
+    CHECK(r.code == 2);
+    CHECK(Lines(r.err) == 1);
+    CHECK(r.err.find(c.expect) != std::string::npos);
+  }
+  CHECK(Slurp(file) == "user data");
+  CHECK_FALSE(std::filesystem::exists(dir / "busy/map.db"));
 }
 
 TEST_CASE("Every subcommand has --help") {

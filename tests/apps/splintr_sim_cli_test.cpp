@@ -4,11 +4,15 @@
 // configuration is one line naming the file, line and key, with exit 2.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "common/format.h"
+#include "common/lock.h"
 #include "sim/world/load.h"
 #include "../support/run_tool.h"
 
@@ -135,4 +139,67 @@ TEST_CASE("bad configuration for config, render and drive: one line with file, l
   CHECK(typo.code == 2);
   CHECK_THAT(typo.err, Catch::Contains("typo.yaml:2") && Catch::Contains("depth.deph"));
   CHECK(RunTool(kSim + " config", dir).code == 2);  // nothing to do without --dump
+}
+
+// ---- Output directories (issue 14): locked for the run, never the root or a file, and a
+// map.db that splintr-sim run did not make is not deleted.
+
+TEST_CASE("run, build-world and cascade-data refuse --out of /, a file, or a directory another run holds") {
+  TempDir dir;
+  const std::string scenario = std::string(SPLINTR_SOURCE_DIR) + "/scenarios/boyd_floor1.yaml";
+  const std::string plan = std::string(SPLINTR_SOURCE_DIR) + "/assets/hallways/elevator_lobbies/plan.yaml";
+  const std::string file = dir.Write("a_file", "user data");
+  const common::OutputDirLock held(dir / "busy");  // as a running command would hold it
+  const std::string pid = "locked by pid " + std::to_string(::getpid());
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"run " + scenario + " --out /", "file-system root"},
+      {"run " + scenario + " --out " + file, "not a directory"},
+      {"run " + scenario + " --out " + (dir / "busy"), pid},
+      {"build-world " + plan + " -o /", "file-system root"},
+      {"build-world " + plan + " -o " + file, "not a directory"},
+      {"build-world " + plan + " -o " + (dir / "busy"), pid},
+      {"cascade-data --world elevator_lobbies --object exit_sign --positives 1 --negatives 0 --out " + file,
+       "not a directory"},
+      {"cascade-data --world elevator_lobbies --object exit_sign --positives 1 --negatives 0 --out " + (dir / "busy"),
+       pid},
+  };
+  for (const Case& c : cases) {
+    INFO(c.args);
+    const auto r = RunTool(kSim + " " + c.args, dir);
+    CHECK(r.code == 2);
+    CHECK(Lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::Contains(c.expect));
+  }
+  CHECK(Slurp(file) == "user data");
+  CHECK_FALSE(std::filesystem::exists(dir / "busy/map.db"));
+  CHECK_FALSE(std::filesystem::exists(dir / "busy/world.gltf"));
+}
+
+TEST_CASE("run without --resume does not delete a map.db it did not make") {
+  TempDir dir;
+  const std::string scenario = std::string(SPLINTR_SOURCE_DIR) + "/scenarios/boyd_floor1.yaml";
+  std::filesystem::create_directories(dir / "out");
+  const std::string db = dir.Write("out/map.db", "somebody's map");
+  const auto r = RunTool(kSim + " run " + scenario + " --out " + (dir / "out"), dir);
+  CHECK(r.code == 2);
+  CHECK(Lines(r.err) == 1);
+  CHECK_THAT(r.err, Catch::Contains("map.db") && Catch::Contains("--resume") && Catch::Contains("empty directory"));
+  CHECK(Slurp(db) == "somebody's map");
+  CHECK_FALSE(std::filesystem::exists(dir / "out/.lock"));  // released at exit
+}
+
+TEST_CASE("a scenario with a NaN start or a corrupt event row: one line, exit 2") {
+  TempDir dir;
+  for (const std::string yaml : {std::string("world: boyd_floor1\nroute: r.yaml\nstart: {x: .nan, y: 0}\n"),
+                                 std::string("world: boyd_floor1\nroute: r.yaml\nevents:\n  - [1, 2]\n"),
+                                 std::string("world: boyd_floor1\nroute: r.yaml\n[a, b]: 1\n")}) {
+    INFO(yaml);
+    const std::string path = dir.Write("s.yaml", yaml);
+    const auto r = RunTool(kSim + " run " + path + " --out " + (dir / "out"), dir);
+    CHECK(r.code == 2);
+    CHECK(Lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::Contains("s.yaml") && !Catch::Contains("internal error"));
+  }
 }

@@ -37,3 +37,7 @@ foreach(scenario boyd_floor1 aliasing_corridor elevator_lobbies kidnapped door_s
   set_tests_properties(scenario:${scenario} PROPERTIES LABELS scenario TIMEOUT 1800
                        ENVIRONMENT OMP_THREAD_LIMIT=1)
 endforeach()
+# Hostile scenario input (issue 14): loading only, no run.
+splintr_add_test(testbed_scenario_input_tests unit
+  SOURCES scenario_input_test.cpp
+  LIBS splintr_testbed)
