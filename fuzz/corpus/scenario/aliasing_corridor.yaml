@@ -1,0 +1,15 @@
+# Perceptual aliasing: a 30 m cinder-block corridor with identical doors every 3 m on both
+# sides, differing only in their room numbers. The robot walks 19 m east and 12 m back; only
+# the room numbers (the text ridge) tell the places apart. Issue 6's goal: SPLINTR's R@100P
+# at least twice the keypoint-only baseline's.
+name: aliasing_corridor
+seed: 1
+world: aliasing_corridor
+route: ../assets/routes/aliasing_corridor_revisit.yaml
+views: [left, right]
+baselines: [keypoint_only, keypoint_count, colour_only]
+expect: {}
+goals:
+  min_recall_at_100p_over_keypoint_only: 2.0
+splintr:
+  compare: {threshold: 0.7}
