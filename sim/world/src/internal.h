@@ -61,8 +61,8 @@ void ReadAssimp(const std::string& path, bool y_up, const WorldLoadLimits& limit
 // std::filesystem::weakly_canonical), else what is wrong. `uri` is the name as written in the
 // file, refused outright when absolute or containing a ".." part.
 std::string OutsideDirectory(const std::string& dir, const std::string& file, const std::string& uri);
-// `name` as a file name: every character outside [A-Za-z0-9_.-] becomes '_' and a leading
-// '.' becomes '_' (no separators, no "..", no hidden files); "" becomes "_".
+// `name` as a file name: every character outside [A-Za-z0-9_.-] becomes '_', and so does a
+// leading '.' and a '.' after a '.' (no separators, no "..", no hidden files); "" is "_".
 std::string SafeFileName(const std::string& name);
 // The asset.generator of worlds written by WriteGltf.
 inline constexpr const char* kGenerator = "splintr-sim build-world";

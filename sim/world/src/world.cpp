@@ -59,7 +59,10 @@ std::string SafeFileName(const std::string& name) {
                     c == '-' || c == '.';
     if (!ok) c = '_';
   }
-  if (out[0] == '.') out[0] = '_';
+  // No leading '.' (hidden files, "..") and no ".." anywhere.
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (out[i] == '.' && (i == 0 || out[i - 1] == '.')) out[i] = '_';
+  }
   return out;
 }
 

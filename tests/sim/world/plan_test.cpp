@@ -147,15 +147,15 @@ TEST_CASE("plan: missing keys and build errors name the item's line", "[world][p
 
 TEST_CASE("plan: non-finite and far-away coordinates are refused by the world-extent limit", "[world][plan][hostile]") {
   CheckErrors({
-      {"[[0, 0], [10, 0]]", "[[0, 0], [.inf, 0]]", "plan.yaml:8", "corridors[0].points = inf: point 1 is not finite"},
-      {"[[0, 0], [10, 0]]", "[[0, 0], [10, -.inf]]", "plan.yaml:8", "corridors[0].points = -inf: point 1 is not finite"},
-      {"[[0, 0], [10, 0]]", "[[.nan, 0], [10, 0]]", "plan.yaml:8", "corridors[0].points = nan: point 0 is not finite"},
+      {"[[0, 0], [10, 0]]", "[[0, 0], [.inf, 0]]", "plan.yaml:8", "field 'corridors[0].points' = '.inf': must be a finite number"},
+      {"[[0, 0], [10, 0]]", "[[0, 0], [10, -.inf]]", "plan.yaml:8", "field 'corridors[0].points' = '-.inf': must be a finite number"},
+      {"[[0, 0], [10, 0]]", "[[.nan, 0], [10, 0]]", "plan.yaml:8", "field 'corridors[0].points' = '.nan': must be a finite number"},
       {"[[0, 0], [10, 0]]", "[[0, 0], [1e9, 0]]", "plan.yaml:8", "point 1 is beyond the world extent"},
       {"[[10, 0], [10, 6]]", "[[10, 0], [10, 1001]]", "plan.yaml:10", "corridors[1].points = 1001"},
-      {"at: 5.0, number", "at: .nan, number", "plan.yaml:17", "doors[0].at = nan"},
-      {"z: 1.5", "z: .nan", "plan.yaml:19", "props[0].z = nan"},
-      {"tile: 0.5", "tile: .inf", "plan.yaml:5", "materials.floor.tile = inf"},
-      {"seed: 3\n", "seed: 3\nambient: .nan\n", "plan.yaml:3", "ambient = nan"},
+      {"at: 5.0, number", "at: .nan, number", "plan.yaml:17", "field 'doors[0].at' = '.nan': must be a finite number"},
+      {"z: 1.5", "z: .nan", "plan.yaml:19", "field 'props[0].z' = '.nan'"},
+      {"tile: 0.5", "tile: .inf", "plan.yaml:5", "field 'materials.floor.tile' = '.inf'"},
+      {"seed: 3\n", "seed: 3\nambient: .nan\n", "plan.yaml:3", "field 'ambient' = '.nan'"},
   });
   // The other limits: summed length and points, as options of the loader.
   const auto error_with = [](const sim::PlanLimits& limits) -> std::string {
