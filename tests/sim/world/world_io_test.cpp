@@ -158,6 +158,10 @@ TEST_CASE("a bad ground-truth sidecar names the file, the line and the dotted ke
            {"name: h\nplaces:\n  - {id: 0, x: 1, y: 0, heading: 2}\n", "hall.yaml:3", "places[0].heading"},
            {"name: h\nup_axis: z\nlamps: []\n", "hall.yaml:3", "lamps"},
            {"name: h\nedges: {a: 1}\n", "hall.yaml:2", "edges"},
+           // Non-finite numbers and edges to no place (issue 14).
+           {"name: h\nplaces:\n  - {id: 0, x: .nan, y: 0}\n", "hall.yaml:3", "places[0].x"},
+           {"name: h\nlights:\n  - {p: [0, .inf, 2]}\n", "hall.yaml:3", "lights[0].p"},
+           {"name: h\nplaces:\n  - {id: 0, x: 1, y: 0}\nedges:\n  - [0, 7]\n", "hall.yaml:5", "edges[0]"},
        }) {
     INFO(k.sidecar);
     std::ofstream(dir / "hall.yaml") << k.sidecar;
