@@ -192,7 +192,7 @@ TEST_CASE("run without --resume does not delete a map.db it did not make") {
 
 TEST_CASE("a scenario with a NaN start or a corrupt event row: one line, exit 2") {
   TempDir dir;
-  for (const std::string yaml : {std::string("world: boyd_floor1\nroute: r.yaml\nstart: {x: .nan, y: 0}\n"),
+  for (const std::string& yaml : {std::string("world: boyd_floor1\nroute: r.yaml\nstart: {x: .nan, y: 0}\n"),
                                  std::string("world: boyd_floor1\nroute: r.yaml\nevents:\n  - [1, 2]\n"),
                                  std::string("world: boyd_floor1\nroute: r.yaml\n[a, b]: 1\n")}) {
     INFO(yaml);

@@ -17,7 +17,7 @@ using splintr::testing::TempDir;
 TEST_CASE("CheckOutputDir refuses the root, an existing file and an empty name", "[lock]") {
   TempDir dir;
   const std::string file = dir.Write("a_file", "user data");
-  for (const std::string bad : {std::string("/"), std::string("//"), std::string("/tmp/.."), file, std::string()}) {
+  for (const std::string& bad : {std::string("/"), std::string("//"), std::string("/tmp/.."), file, std::string()}) {
     INFO(bad);
     try {
       common::CheckOutputDir(bad, "--out");

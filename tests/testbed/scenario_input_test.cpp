@@ -47,7 +47,7 @@ TEST_CASE("NaN and infinity in a start pose, a kidnap or a prop move are refused
 
 TEST_CASE("Corrupt event rows and a YAML list as a key are input errors naming the file", "[scenario][hostile]") {
   splintr::testing::TempDir dir;
-  for (const std::string yaml : {
+  for (const std::string& yaml : {
            std::string("route: r.yaml\nevents:\n  - 3\n"),
            std::string("route: r.yaml\nevents:\n  - [step, 3]\n"),
            std::string("route: r.yaml\nevents:\n  - {step: [3], light: 1}\n"),

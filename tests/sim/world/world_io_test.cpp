@@ -306,7 +306,7 @@ TEST_CASE("glTF: offsets and counts that wrap the bounds check are refused, neve
 TEST_CASE("glTF: a node listing itself or an ancestor, or nesting past the limit, is refused", "[world][io][hostile]") {
   const fs::path dir = TempDir("cycle");
   WriteTriangleBin(dir / "tri.bin");
-  for (const std::string nodes : {std::string(R"([{"mesh":0,"children":[0]}])"),
+  for (const std::string& nodes : {std::string(R"([{"mesh":0,"children":[0]}])"),
                                   std::string(R"([{"children":[1]},{"children":[2]},{"mesh":0,"children":[1]}])"),
                                   std::string(R"([{"children":[1,1]},{"mesh":0}])")}) {
     INFO(nodes);
@@ -341,7 +341,7 @@ TEST_CASE("glTF and OBJ: files outside the world directory are never read, and n
   std::ofstream(root / "secret.bin") << "SECRET-BYTES-OUTSIDE-THE-WORLD-DIR!!";
   fs::create_symlink(root / "secret.bin", dir / "link.bin");
   cv::imwrite((root / "secret.png").string(), cv::Mat(4, 4, CV_8UC3, cv::Scalar(1, 2, 3)));
-  for (const std::string uri : {std::string("../secret.bin"), std::string("sub/../../secret.bin"), std::string("link.bin"),
+  for (const std::string& uri : {std::string("../secret.bin"), std::string("sub/../../secret.bin"), std::string("link.bin"),
                                 std::string("%2e%2e/secret.bin"), (root / "secret.bin").string()}) {
     INFO(uri);
     std::ofstream(dir / "world.gltf") << TriangleGltf(R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
