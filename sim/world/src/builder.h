@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -45,6 +46,7 @@ struct Builder {
   std::map<MeshKey, int> mesh_index;
   std::vector<std::pair<glm::vec2, glm::vec2>> walls2d;  // kept wall pieces, for adjacency
   int texture_count = 0;
+  std::set<std::string> texture_files;  // texture file names taken, without the extension
 
   // `ext`: the texture's file type, ".png" or ".jpg" (photographs).
   int Material(const std::string& name, cv::Mat texture, glm::vec3 color, float emissive,
@@ -54,7 +56,15 @@ struct Builder {
     sim::Material m;
     m.name = name;
     m.texture_bgr = std::move(texture);
-    if (!m.texture_bgr.empty()) m.texture_path = "textures/" + name + ext;
+    // The texture's file name: the material name made safe (a plan's names are user input),
+    // and distinct from every earlier texture's even when two names sanitise alike.
+    if (!m.texture_bgr.empty()) {
+      const std::string safe = internal::SafeFileName(name);
+      std::string file = safe;
+      for (int k = 2; texture_files.count(file); ++k) file = safe + "_" + std::to_string(k);
+      texture_files.insert(file);
+      m.texture_path = "textures/" + file + ext;
+    }
     m.color = color;
     m.emissive = emissive;
     world.materials.push_back(std::move(m));

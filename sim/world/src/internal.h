@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/errors.h"
+#include "sim/world/load.h"
 #include "sim/world/world.h"
 
 struct aiMaterial;
@@ -83,11 +84,11 @@ void ReadAttribution(const std::string& path, World* world);
 
 // ---- glTF (gltf_io.cpp). Coordinates: W is +z up, glTF +y up. ----
 void WriteGltf(const World& world, const std::string& gltf_path, const std::string& bin_name);
-void ReadGltf(const std::string& path, World* world);
+void ReadGltf(const std::string& path, const WorldLoadLimits& limits, World* world);
 
 // ---- assimp (assimp_io.cpp): any other mesh format, assumed +z up unless the
 // sidecar says `up_axis: y`. ----
-void ReadAssimp(const std::string& path, bool y_up, World* world);
+void ReadAssimp(const std::string& path, bool y_up, const WorldLoadLimits& limits, World* world);
 // An assimp material's name, diffuse colour (grey 0.8 when it has none) and diffuse texture
 // path as written in the file ("" = none).
 struct AiMaterial {
@@ -100,5 +101,18 @@ AiMaterial ReadAiMaterial(const aiMaterial& am);
 // flipped to image rows, as sim::Mesh) and its triangles (points and lines are dropped).
 void CopyAiMesh(const aiMesh& am, glm::vec3 default_normal, std::vector<glm::vec3>* positions,
                 std::vector<glm::vec3>* normals, std::vector<glm::vec2>* uvs, std::vector<uint32_t>* indices);
+
+// ---- Path safety (world.cpp): a world directory is a trust boundary. ----
+// "" when `file` (a path as it will be opened) resolves inside `dir` (symlinks followed, by
+// std::filesystem::weakly_canonical), else what is wrong. `uri` is the name as written in the
+// file, refused outright when absolute or containing a ".." part.
+std::string OutsideDirectory(const std::string& dir, const std::string& file, const std::string& uri);
+// `name` as a file name: every character outside [A-Za-z0-9_.-] becomes '_', and so does a
+// leading '.' and a '.' after a '.' (no separators, no "..", no hidden files); "" is "_".
+std::string SafeFileName(const std::string& name);
+// The asset.generator of worlds written by WriteGltf.
+inline constexpr const char* kGenerator = "splintr-sim build-world";
+// A third-party message made safe to print: printable ASCII only, at most 200 characters.
+std::string Printable(const std::string& message);
 
 }  // namespace sim::internal
