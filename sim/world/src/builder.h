@@ -17,6 +17,7 @@
 #include <glm/glm.hpp>
 #include <opencv2/core.hpp>
 
+#include "internal.h"
 #include "sim/world/world.h"
 
 namespace sim {
