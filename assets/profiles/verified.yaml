@@ -12,6 +12,10 @@ compare:
   # Two different room numbers read at the two places are evidence against the match: veto it
   # (compare.h; the text ridge reports the conflict).
   conflicts: veto
+  # The weighted sum's weights and threshold learned by logistic regression (learned_weights.h)
+  # on the same/different-place pairs of the TRAINING worlds dressing_demo, furniture_demo and
+  # cascade_eval (scripts/fit_weights) — none of them is scored by the suite.
+  weights_file: verified_weights.yaml
 ridges:
   keypoint:
     # Ratio-tested mutual matches, a RANSAC homography per pair of views, the inliers over
@@ -26,5 +30,3 @@ slam:
   # A single-candidate loop closure needs 3 consecutive agreeing steps along neighbouring nodes
   # (ORB-SLAM's loop closing, Mur-Artal et al. 2015); rejections are counted in the belief.
   closure_consistency_steps: 3
-# Not set (left at the thesis's equal weights): compare.weights_file. Weights fitted with
-# `splintr fit-weights` on training worlds' pairs would go there, never pairs of a scored world.

@@ -348,8 +348,9 @@ fixtures:
   - {kind: thermostat, p: [7.816728, -0.985, 1.2], yaw: 1.570796, size: [0.09, 0.12, 0.03], corridor: outer}
   - {kind: thermostat, p: [22.985, 0.810648, 1.2], yaw: 3.141593, size: [0.09, 0.12, 0.03], corridor: outer}
   - {kind: electrical_panel, p: [15.17705, -0.994, 1.525], yaw: 1.570796, size: [0.51, 0.91, 0.012], corridor: outer}
-  - {kind: wall_access_panel, p: [6.252575, -0.996, 2.1], yaw: 1.570796, size: [0.305, 0.305, 0.008], corridor: outer}
-  - {kind: wall_access_panel, p: [20.7888, 0.996, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: outer}
+  - {kind: wall_cabinet, p: [14.45258, -0.95, 1.19], yaw: 1.570796, size: [0.41, 0.56, 0.1], corridor: outer}
+  - {kind: wall_access_panel, p: [6.338801, 0.996, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: outer}
+  - {kind: wall_access_panel, p: [21.004, 2.033072, 2.1], yaw: -0, size: [0.305, 0.305, 0.008], corridor: outer}
   - {kind: pull_station, p: [0.9775, 2.4, 1.17], yaw: 3.141593, size: [0.1, 0.13, 0.045], corridor: inner}
   - {kind: pull_station, p: [22, 9.9775, 1.17], yaw: -1.570796, size: [0.1, 0.13, 0.045], corridor: inner}
   - {kind: strobe, p: [-0.975, 4.57, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: inner}
@@ -357,8 +358,9 @@ fixtures:
   - {kind: thermostat, p: [-0.985, 8.588083, 1.2], yaw: -0, size: [0.09, 0.12, 0.03], corridor: inner}
   - {kind: thermostat, p: [15.37775, 8.015, 1.2], yaw: 1.570796, size: [0.09, 0.12, 0.03], corridor: inner}
   - {kind: electrical_panel, p: [6.624889, 8.006, 1.525], yaw: 1.570796, size: [0.51, 0.91, 0.012], corridor: inner}
-  - {kind: wall_access_panel, p: [0.996, 5.761148, 2.1], yaw: 3.141593, size: [0.305, 0.305, 0.008], corridor: inner}
-  - {kind: wall_access_panel, p: [15.77142, 9.996, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: inner}
+  - {kind: wall_cabinet, p: [5.061149, 8.05, 1.19], yaw: 1.570796, size: [0.41, 0.56, 0.1], corridor: inner}
+  - {kind: wall_access_panel, p: [0.2714243, 9.996, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: inner}
+  - {kind: wall_access_panel, p: [16.93209, 8.004, 2.1], yaw: 1.570796, size: [0.305, 0.305, 0.008], corridor: inner}
   - {kind: strobe, p: [10.025, 4.5, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: connector}
   - {kind: thermostat, p: [11.985, 5.348753, 1.2], yaw: 3.141593, size: [0.09, 0.12, 0.03], corridor: connector}
   - {kind: wall_access_panel, p: [11.996, 5.86438, 2.1], yaw: 3.141593, size: [0.305, 0.305, 0.008], corridor: connector}

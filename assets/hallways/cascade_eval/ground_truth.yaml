@@ -181,7 +181,8 @@ fixtures:
   - {kind: strobe, p: [13.78, 1.275, 2.2], yaw: -1.570796, size: [0.13, 0.13, 0.05], corridor: main}
   - {kind: thermostat, p: [8.560647, -1.285, 1.2], yaw: 1.570796, size: [0.09, 0.12, 0.03], corridor: main}
   - {kind: electrical_panel, p: [8.977052, -1.294, 1.525], yaw: 1.570796, size: [0.51, 0.91, 0.012], corridor: main}
-  - {kind: wall_access_panel, p: [8.002575, -1.296, 2.1], yaw: 1.570796, size: [0.305, 0.305, 0.008], corridor: main}
+  - {kind: wall_cabinet, p: [8.052575, -1.25, 1.19], yaw: 1.570796, size: [0.41, 0.56, 0.1], corridor: main}
+  - {kind: wall_access_panel, p: [7.588801, 1.296, 2.1], yaw: -1.570796, size: [0.305, 0.305, 0.008], corridor: main}
   - {kind: pull_station, p: [9.9775, 9.8, 1.17], yaw: 3.141593, size: [0.1, 0.13, 0.045], corridor: wing}
   - {kind: strobe, p: [8.025, 4.57, 2.2], yaw: -0, size: [0.13, 0.13, 0.05], corridor: wing}
   - {kind: strobe, p: [9.975, 6.43, 2.2], yaw: 3.141593, size: [0.13, 0.13, 0.05], corridor: wing}

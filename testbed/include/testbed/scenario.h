@@ -138,7 +138,7 @@ struct Scenario {
   // is; first, its map is the run's main one) and others, each an overlay on it from
   // assets/profiles/NAME.yaml (or a YAML path, relative to the scenario) that must change
   // comparison options only (every profile compares the same fingerprints).
-  std::vector<std::string> profiles = {"thesis"};
+  std::vector<std::string> profiles = {"thesis", "verified"};  // issue 13: every scenario maps both
   std::vector<std::string> profile_files;    // each profile's overlay file ("" for thesis); filled
                                              // by LoadScenario, not saved
   std::vector<Expectations> expect;          // a failed one makes the run exit 1; YAML: one
