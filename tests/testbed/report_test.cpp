@@ -147,11 +147,14 @@ TEST_CASE("The report of a short run carries every node, frame, score and expect
   CHECK(html.size() < 5u * 1024 * 1024);
   const json d = PageData(html);
 
-  // The scores are score.json's: SPLINTR's with the extra false match, then the baseline.
-  REQUIRE(d["methods"].size() == 2);
+  // The scores are score.json's: SPLINTR's with the extra false match, the run's second
+  // profile (profiles: [thesis, verified] by default), then the baseline.
+  REQUIRE(d["methods"].size() == 3);
   CHECK(d["methods"][0]["score"] == score);
-  CHECK(d["methods"][1]["name"] == "keypoint_only");
-  CHECK(d["methods"][1]["score"]["recall_at_100p"] == 0.125);
+  CHECK(d["methods"][1]["name"] == "SPLINTR verified");
+  CHECK(d["methods"][1]["score"] == json::parse(Slurp(run + "/profiles/verified/score.json")));
+  CHECK(d["methods"][2]["name"] == "keypoint_only");
+  CHECK(d["methods"][2]["score"]["recall_at_100p"] == 0.125);
   // One map node per node of score.json, each with its scored view and its fingerprint's
   // five ridge descriptions.
   const int nodes = score["nodes"].get<int>();

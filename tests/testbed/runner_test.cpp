@@ -34,10 +34,12 @@ TEST_CASE("A short boyd_floor1 run writes its results and repeats byte for byte"
   CHECK(r.truth[0].x == Approx(1.0).margin(0.05));
   CHECK(r.truth[3].x == Approx(4.0).margin(0.1));
   CHECK(r.truth[3].y == Approx(0.0).margin(0.1));
-  // Every stage was timed: rendering, fusing, the five ridges, SLAM.
+  // Every stage was timed: rendering, fusing, the five ridges, SLAM, the image-level protocol
+  // and the second profile (profiles: [thesis, verified] by default).
   std::vector<std::string> stages;
   for (const StageTiming& t : r.timing) stages.push_back(t.stage);
-  CHECK(stages == std::vector<std::string>{"render", "fuse", "keypoint", "object", "lines", "color", "text", "retrieval", "slam"});
+  CHECK(stages == std::vector<std::string>{"render", "fuse", "keypoint", "object", "lines", "color", "text", "retrieval",
+                                           "slam", "image-level protocol", "profile verified"});
   for (const StageTiming& t : r.timing) CHECK(t.seconds_per_step >= 0);
   for (const char* f : {"scenario.yaml", "map.db", "map.dot", "map.svg", "events.jsonl", "truth.jsonl", "score.json",
                         "timing.json",
