@@ -1321,7 +1321,10 @@ void Dresser::DoorLeaf(const DoorSite& site, float W, float H) {
   b_.world.materials[steel].specular = 0.5f;  // brushed stainless (F0 of steel ~0.55)
   b_.world.materials[steel].shininess = 20.0f;
   const int alu = MaterialIndex("door_hardware", nullptr, {0.7f, 0.7f, 0.68f});
-  Mesh& hw = door_mesh(alu, false);
+  // The hardware mesh, fetched at each use: door_mesh may add meshes (world.meshes grows),
+  // so a reference kept across calls would dangle (found by ASan).
+  auto hw = [&]() -> Mesh& { return door_mesh(alu, false); };
+  hw();  // created here, so the world's mesh order (and its bytes) stay as they were
   if (vision) {
     // Wired-glass tint over the hole (multiplies the room behind), a steel glazing bead.
     const int glass = MaterialIndex("vision_glass", nullptr, {0.72f, 0.8f, 0.78f});
@@ -1332,7 +1335,7 @@ void Dresser::DoorLeaf(const DoorSite& site, float W, float H) {
     const float b = 0.015f, yb = y0 - sg * 0.004f;
     for (const auto& q : std::vector<std::array<float, 4>>{{gx0 - b, gx1 + b, gz1, gz1 + b}, {gx0 - b, gx1 + b, gz0 - b, gz0},
                                                             {gx0 - b, gx0, gz0, gz1}, {gx1, gx1 + b, gz0, gz1}})
-      AddBox(hw, {(q[0] + q[1]) / 2, (y0 + yb) / 2, (q[2] + q[3]) / 2}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
+      AddBox(hw(), {(q[0] + q[1]) / 2, (y0 + yb) / 2, (q[2] + q[3]) / 2}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
              {(q[1] - q[0]) / 2, std::fabs(y0 - yb) / 2, (q[3] - q[2]) / 2});
     fixture("vision_lite", {(gx0 + gx1) / 2, y0, (gz0 + gz1) / 2}, {gx1 - gx0, gz1 - gz0, 0.04f});
   }
@@ -1340,9 +1343,9 @@ void Dresser::DoorLeaf(const DoorSite& site, float W, float H) {
   for (const float face : {y0, y1}) {
     const float out = face == y0 ? -sg : sg;
     const glm::vec3 rose(W - 0.07f, face, 1.0f);
-    AddTube(hw, rose, rose + glm::vec3(0, out * 0.012f, 0), 0.028f, 16);
-    AddTube(hw, rose + glm::vec3(0, out * 0.012f, 0), rose + glm::vec3(0, out * 0.055f, 0), 0.009f, 8);
-    AddTube(hw, rose + glm::vec3(0.008f, out * 0.055f, 0), rose + glm::vec3(-0.115f, out * 0.055f, 0), 0.0095f, 8);
+    AddTube(hw(), rose, rose + glm::vec3(0, out * 0.012f, 0), 0.028f, 16);
+    AddTube(hw(), rose + glm::vec3(0, out * 0.012f, 0), rose + glm::vec3(0, out * 0.055f, 0), 0.009f, 8);
+    AddTube(hw(), rose + glm::vec3(0.008f, out * 0.055f, 0), rose + glm::vec3(-0.115f, out * 0.055f, 0), 0.0095f, 8);
     fixture("lever_handle", rose + glm::vec3(-0.05f, out * 0.03f, 0), {0.13f, 0.06f, 0.06f});
   }
   if (kick) {
@@ -1354,8 +1357,8 @@ void Dresser::DoorLeaf(const DoorSite& site, float W, float H) {
   }
   if (closer) {
     const float yc = y0 - sg * 0.03f;
-    AddBox(hw, {0.2f, yc, H - 0.12f}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.14f, 0.028f, 0.035f});
-    AddBox(hw, {0.5f, y0 - sg * 0.05f, H - 0.09f}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.18f, 0.008f, 0.008f});
+    AddBox(hw(), {0.2f, yc, H - 0.12f}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.14f, 0.028f, 0.035f});
+    AddBox(hw(), {0.5f, y0 - sg * 0.05f, H - 0.09f}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.18f, 0.008f, 0.008f});
     fixture("door_closer", {0.2f, yc, H - 0.12f}, {0.28f, 0.07f, 0.056f});
   }
   if (r.Chance(D(site.corridor).walls.grime)) {
