@@ -18,6 +18,7 @@
 #include "splintr/compare.h"
 #include "splintr/fingerprint.h"
 #include "splintr/keypoint_ridge.h"
+#include "splintr/learned_weights.h"
 #include "splintr/scene.h"
 #include "splintr/slam/store.h"
 #include "testbed/scenario.h"
@@ -116,23 +117,6 @@ void ForEachLabelledPair(const RunSteps& r, Fn&& fn) {
       if (same || different) fn(i, j, same);
     }
   }
-}
-
-// One line of a PAIRS file (splintr/learned_weights.h): the header without a report, else the
-// label and each ridge's similarity, empty when the ridge was excluded.
-std::string PairsLine(const std::vector<std::string>& ridges, int label = 0, const splintr::CompareReport* rep = nullptr) {
-  std::string line = rep ? std::to_string(label) : std::string("label");
-  for (const std::string& name : ridges) {
-    line += ",";
-    if (!rep) {
-      line += name;
-      continue;
-    }
-    for (const splintr::RidgeReport& rr : rep->ridges) {
-      if (rr.outcome.name == name && rr.outcome.included) line += common::FormatFixed(rr.outcome.similarity, 6);
-    }
-  }
-  return line + "\n";
 }
 
 }  // namespace
@@ -241,18 +225,16 @@ PairsSummary WritePairs(const std::vector<std::string>& run_dirs, const std::str
     if (header.empty()) {
       header = ridges;
       text = "# labelled same/different-place pairs for `splintr fit-weights` (profile " + profile + ")\n";
-      text += PairsLine(ridges);
+      text += splintr::PairsHeader(ridges) + "\n";
     } else if (ridges != header) {
-      std::string got = PairsLine(ridges), want = PairsLine(header);
-      got.pop_back();
-      want.pop_back();
-      throw common::InputError(dir + "/scenario.yaml", "splintr.ridges", got, "not the ridges of the first run (" + want + ")");
+      throw common::InputError(dir + "/scenario.yaml", "splintr.ridges", splintr::PairsHeader(ridges),
+                               "not the ridges of the first run (" + splintr::PairsHeader(header) + ")");
     }
     text += "# run " + dir + " (scenario " + r.scenario.name + ", world " + r.scenario.world + ")\n";
     ++summary.runs;
     ForEachLabelledPair(r, [&](size_t i, size_t j, bool same) {
       const splintr::CompareReport rep = splintr::Compare(core, r.fp[j], r.fp[i]);
-      text += PairsLine(ridges, same ? 1 : 0, &rep);
+      text += splintr::PairsRow(same ? 1 : 0, rep, ridges) + "\n";
       ++(same ? summary.same : summary.different);
     });
   }
