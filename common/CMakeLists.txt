@@ -9,6 +9,7 @@ add_library(splintr_common
   src/lock.cpp
   src/log.cpp
   src/options.cpp
+  src/stderr_capture.cpp
   src/threads.cpp
 )
 target_include_directories(splintr_common PUBLIC include)

@@ -17,6 +17,7 @@
 #include "common/errors.h"
 #include "common/file.h"
 #include "common/log.h"
+#include "common/stderr_capture.h"
 
 namespace splintr {
 
@@ -93,60 +94,6 @@ void CheckSize(const std::string& path, cv::Size size, const ImageLimits& limits
   }
 }
 
-// What libpng, libjpeg and OpenCV's codecs print on stderr (fd 2) while one image decodes, so
-// it can be folded into our one line instead of preceding it. One capture at a time.
-class StderrCapture {
- public:
-  StderrCapture() : lock_(Mutex()) {
-    std::fflush(stderr);
-    std::cerr.flush();
-    file_ = std::tmpfile();
-    if (file_) saved_ = ::dup(2);
-    if (saved_ >= 0 && ::dup2(::fileno(file_), 2) < 0) {
-      ::close(saved_);
-      saved_ = -1;
-    }
-  }
-  ~StderrCapture() { Finish(); }
-  // Restores stderr; returns what was printed, newlines as "; ".
-  std::string Finish() {
-    std::string text;
-    if (saved_ >= 0) {
-      std::fflush(stderr);
-      std::cerr.flush();
-      ::dup2(saved_, 2);
-      ::close(saved_);
-      saved_ = -1;
-      std::rewind(file_);
-      char buf[512];
-      for (size_t n; (n = std::fread(buf, 1, sizeof(buf), file_)) > 0 && text.size() < 4096;) text.append(buf, n);
-    }
-    if (file_) {
-      std::fclose(file_);
-      file_ = nullptr;
-    }
-    std::string out;
-    for (char c : text) {
-      if (c == '\n' || c == '\r') {
-        if (!out.empty() && out.back() != ' ') out += "; ";
-      } else {
-        out += c;
-      }
-    }
-    while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
-    return out;
-  }
-
- private:
-  static std::mutex& Mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock_;
-  std::FILE* file_ = nullptr;
-  int saved_ = -1;
-};
-
 }  // namespace
 
 std::shared_ptr<const void> SceneCache::GetOrCompute(const std::string& key,
@@ -193,7 +140,7 @@ cv::Mat ReadImage(const std::string& path, const ImageLimits& limits) {
   cv::Mat img;
   std::string printed;
   {
-    StderrCapture capture;
+    common::StderrCapture capture;
     try {
       // From the file, not imdecode: libjpeg's file source warns on a truncated file, the
       // memory source OpenCV uses for imdecode stops without a word.

@@ -9,6 +9,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/stderr_capture.h"
+
 #include "internal.h"
 
 namespace fs = std::filesystem;
@@ -100,8 +102,16 @@ void ReadAssimp(const std::string& path, bool y_up, const WorldLoadLimits& limit
       const fs::path tp = fs::path(dir) / info.texture;
       const std::string why = OutsideDirectory(dir, tp.string(), info.texture);
       if (!why.empty()) Fail(path, field, why, Printable(info.texture));
-      m.texture_bgr = cv::imread(tp.string(), cv::IMREAD_COLOR);
-      if (m.texture_bgr.empty()) Fail(path, field, "cannot read", Printable(info.texture));
+      std::string printed;
+      {
+        common::StderrCapture capture;  // the decoder's warnings go into our line, not before it
+        m.texture_bgr = cv::imread(tp.string(), cv::IMREAD_COLOR);
+        printed = capture.Finish();
+      }
+      if (m.texture_bgr.empty()) {
+        Fail(path, field, printed.empty() ? "cannot read" : "cannot read (decoder: " + printed + ")",
+             Printable(info.texture));
+      }
       m.texture_path = info.texture;
     }
     world->materials.push_back(std::move(m));

@@ -14,7 +14,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/log.h"
 #include "common/rng.h"
+#include "common/stderr_capture.h"
 #include "furniture.h"
 #include "internal.h"
 #include "sim/world/build.h"
@@ -47,8 +49,20 @@ const PhotoInfo* FindPhoto(const std::string& name) {
 
 cv::Mat LoadPhoto(const PhotoInfo& photo) {
   const std::string path = std::string(kSkimageDataDir) + photo.file;
-  cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
-  if (img.empty()) throw std::runtime_error(path + ": cannot read the photograph (install python3-skimage)");
+  cv::Mat img;
+  std::string printed;
+  {
+    // libpng warns about the ICC profiles of astronaut.png, chelsea.png and page.png
+    // ("iCCP: known incorrect sRGB profile"): harmless, kept off stderr.
+    common::StderrCapture capture;
+    img = cv::imread(path, cv::IMREAD_COLOR);
+    printed = capture.Finish();
+  }
+  if (img.empty()) {
+    throw std::runtime_error(path + ": cannot read the photograph (install python3-skimage)" +
+                             (printed.empty() ? std::string() : " (decoder: " + printed + ")"));
+  }
+  if (!printed.empty()) common::Log(common::LogLevel::kDebug, path + ": image decoder: " + printed);
   return img;
 }
 

@@ -13,6 +13,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <tiny_gltf.h>
 
+#include "common/stderr_capture.h"
+
 #include "internal.h"
 
 namespace fs = std::filesystem;
@@ -70,13 +72,19 @@ bool LoadImageCv(tinygltf::Image* image, const int index, std::string* err, std:
     if (too_big(be32(16), be32(20))) return false;
   }
   cv::Mat img;
+  std::string printed;
   try {
+    common::StderrCapture capture;  // the decoder's warnings go into our message, not before it
     img = cv::imdecode(cv::Mat(1, size, CV_8U, const_cast<unsigned char*>(bytes)), cv::IMREAD_COLOR);
+    printed = capture.Finish();
   } catch (const cv::Exception&) {
     img.release();  // reported below as undecodable
   }
   if (img.empty()) {
-    if (err) *err += "image " + std::to_string(index) + " (" + image->uri + ") cannot be decoded";
+    if (err) {
+      *err += "image " + std::to_string(index) + " (" + image->uri + ") cannot be decoded" +
+              (printed.empty() ? std::string() : " (decoder: " + printed + ")");
+    }
     return false;
   }
   if (too_big(static_cast<uint64_t>(img.cols), static_cast<uint64_t>(img.rows))) return false;

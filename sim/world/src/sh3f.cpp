@@ -18,6 +18,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <unzip.h>
 
+#include "common/stderr_capture.h"
+
 #include "internal.h"
 
 namespace sim::internal {
@@ -349,6 +351,7 @@ LoadedModel LoadCatalogModel(const ZipArchive& zip, const CatalogModel& model) {
     if (!info.texture.empty()) {
       const std::string entry = NormalizeEntry(dir + "/" + info.texture);
       if (const auto bytes = zip.Read(entry)) {
+        common::StderrCapture capture;  // libpng/libjpeg warnings of the catalogue's textures stay off stderr
         m.texture_bgr = cv::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, const_cast<char*>(bytes->data())),
                                      cv::IMREAD_COLOR);
         if (!m.texture_bgr.empty()) m.texture_entry = entry;

@@ -93,3 +93,27 @@ TEST_CASE("render --place writes the four images", "[cli]") {
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("build-world: libpng's warnings about the photographs' ICC profiles stay off stderr", "[cli]") {
+  // astronaut.png, chelsea.png and page.png carry ICC profiles libpng warns about
+  // ("iCCP: known incorrect sRGB profile"); issue 14: stderr carries our lines only.
+  const fs::path dir = TempDir("photo_stderr");
+  std::ofstream(dir / "plan.yaml") << "name: photo_stderr\nseed: 1\nplace_spacing: 1.0\n"
+                                      "materials:\n  wall: {kind: smooth, color: \"#d0d0d0\"}\n"
+                                      "corridors:\n  - {name: hall, points: [[0, 0], [4, 0]], width: 2.0, height: 2.5,"
+                                      " left: wall, right: wall, floor: wall, ceiling: wall}\n"
+                                      "props:\n"
+                                      "  - {kind: poster, corridor: hall, side: left, at: 1.0, name: p1, title: A,"
+                                      " photo: astronaut, text: \"x\"}\n"
+                                      "  - {kind: poster, corridor: hall, side: right, at: 2.5, name: p2, title: B,"
+                                      " photo: chelsea, text: \"y\"}\n";
+  const Run r = Exec("build-world " + (dir / "plan.yaml").string() + " -o " + (dir / "out").string() + " 2>" +
+                     (dir / "stderr.txt").string() + " >/dev/null");
+  CHECK(r.code == 0);
+  std::ifstream in(dir / "stderr.txt");
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(err.empty());
+  CHECK(err.find("libpng") == std::string::npos);
+  CHECK(fs::exists(dir / "out" / "world.bin"));
+  fs::remove_all(dir);
+}
