@@ -4,12 +4,16 @@
 // 1600x1200 capture through the C910 webcam model (sim/render/webcam_model.h): its defaults,
 // and every stage on while turning. Prints a markdown table; the "downsample / webcam model"
 // column is the model's whole cost per frame when it is on.
+// Then where the 640x480 set's time goes: the same set with the furniture models (plan props of
+// kind `model`, sweethome3d-furniture) hidden, the triangles per kind of mesh, and the
+// light-baking subdivision trade-off.
 // Usage: bench_render [frames_per_row=60] [world=boyd_floor1] [rows=9]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -29,12 +33,43 @@ double Fps(int frames, const std::function<void(int)>& f) {
 
 }  // namespace
 
+// A positive integer argument, or a usage line and exit 2.
+int PositiveArg(const char* arg, const char* what) {
+  char* end = nullptr;
+  const long v = std::strtol(arg, &end, 10);
+  if (end == arg || *end != '\0' || v < 1 || v > 1000000) {
+    std::fprintf(stderr, "bench_render: %s must be an integer in [1, 1000000], got '%s' "
+                         "(usage: bench_render [frames_per_row=60] [world=boyd_floor1] [rows=9])\n", what, arg);
+    std::exit(2);
+  }
+  return static_cast<int>(v);
+}
+
 int main(int argc, char** argv) {
-  const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
+  if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("usage: bench_render [frames_per_row=60] [world=boyd_floor1] [rows=9]\n");
+    return 0;
+  }
+  if (argc > 4) {
+    std::fprintf(stderr, "bench_render: at most three arguments (frames_per_row, world, rows)\n");
+    return 2;
+  }
+  const int frames = argc > 1 ? PositiveArg(argv[1], "frames_per_row") : 60;
   const std::string name = argc > 2 ? argv[2] : "boyd_floor1";
-  int rows_left = argc > 3 ? std::atoi(argv[3]) : 9;
+  int rows_left = argc > 3 ? PositiveArg(argv[3], "rows") : 9;
   float light_sample = sim::RendererOptions{}.light_sample_m;
-  const sim::World world = sim::LoadWorld(name);
+  sim::World world;
+  try {
+    world = sim::LoadWorld(name);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_render: %s\n", e.what());
+    return 2;
+  }
+  // The furniture models' meshes (props of kind `model`), to hide them in one row.
+  std::set<int> model_labels;
+  for (const auto& p : world.truth.props)
+    if (p.kind == "model") model_labels.insert(p.label);
+  auto is_model = [&](const sim::Mesh& m) { return m.label != 0 && model_labels.count(m.label) > 0; };
   // Poses: every place, looking left and right of the corridor direction.
   std::vector<glm::mat4> bases;
   for (const auto& p : world.truth.places)
@@ -51,6 +86,7 @@ int main(int argc, char** argv) {
               "|---|---|---|---|---|---|---|---|---|---|\n");
   // The webcam: the ideal pinhole, the C910 model's defaults, or every stage of it on.
   enum class Model { kIdeal, kC910, kEverything };
+  const sim::World* drawn = &world;
   auto row = [&](const char* what, bool hi, bool noise, bool depth_only, Model model = Model::kIdeal) {
     if (rows_left-- <= 0) return;
     sim::RendererOptions o;
@@ -66,7 +102,7 @@ int main(int argc, char** argv) {
       webcam.color.sensor_model.distortion = {.enabled = true, .k1 = -0.05, .k2 = 0.0, .undistort = true};
       motion.turn_rate_radps = 0.5;  // 4.6 px of blur at 640x480
     }
-    sim::Renderer r(world, webcam, depth, o);
+    sim::Renderer r(*drawn, webcam, depth, o);
     sim::RenderTimings sum;
     const double fps = Fps(frames, [&](int i) {
       const glm::mat4& X_WR = bases[static_cast<size_t>(i) % bases.size()];
@@ -93,6 +129,38 @@ int main(int argc, char** argv) {
   row("1600x1200 RGB, C910 model (defaults)", true, true, false, Model::kC910);
   row("1600x1200 RGB, C910 model, AE + lens + undistort + blur", true, true, false, Model::kEverything);
   row("1600x1200 RGB, ideal pinhole (same run, for the ratio)", true, true, false, Model::kIdeal);
+  // Where the 640x480 set's time goes: furniture models hidden (same poses), interleaved
+  // with the full world so machine load affects both alike.
+  sim::World no_models = world;
+  size_t model_tris = 0, model_meshes = 0, all_tris = 0;
+  for (sim::Mesh& m : no_models.meshes) {
+    if (!m.visible) continue;
+    all_tris += m.indices.size() / 3;
+    if (is_model(m)) {
+      model_tris += m.indices.size() / 3;
+      ++model_meshes;
+      m.visible = false;
+    }
+  }
+  // The per-pixel passes: specular shading (64 lights per fragment) off, and the decals
+  // (multiply-blended stains, scuffs, dirt) hidden.
+  sim::World no_specular = world;
+  for (sim::Material& m : no_specular.materials) m.specular = 0.0f;
+  sim::World no_decals = world;
+  for (sim::Mesh& m : no_decals.meshes)
+    if (m.material >= 0 && no_decals.materials[m.material].blend == sim::Material::Blend::kMultiply) m.visible = false;
+  for (int rep = 0; rep < 2; ++rep) {
+    rows_left = 4;
+    drawn = &world;
+    row("640x480 RGB + depth + labels, whole world", false, false, false);
+    drawn = &no_models;
+    row("640x480 RGB + depth + labels, furniture models hidden", false, false, false);
+    drawn = &no_specular;
+    row("640x480 RGB + depth + labels, specular shading off", false, false, false);
+    drawn = &no_decals;
+    row("640x480 RGB + depth + labels, decals hidden", false, false, false);
+  }
+  drawn = &world;
   // Light-baking subdivision trade-off, interleaved so machine load affects both alike.
   for (int rep = 0; rep < 2; ++rep)
     for (float edge : {0.5f, 1.0f, 2.0f, 100.0f}) {
@@ -102,6 +170,8 @@ int main(int argc, char** argv) {
       rows_left = 1;
       row(what, false, false, false);
     }
+  std::printf("\nvisible triangles: %zu, of which furniture models %zu over %zu meshes (%.0f%%)\n", all_tris,
+              model_tris, model_meshes, all_tris ? 100.0 * model_tris / all_tris : 0.0);
   std::getline(std::ifstream("/proc/loadavg"), load);
   std::printf("\nload average at end: %s\n", load.c_str());
   return 0;
