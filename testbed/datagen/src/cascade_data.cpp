@@ -448,6 +448,8 @@ void DatagenOptions::Visit(common::OptionsVisitor& v) {
   v.Field("crop_margin", &crop_margin, ".vec crop: box grown by this fraction per side, [0, 2]");
   v.Field("high_res", &high_res, "render 1600x1200 then INTER_AREA to 640x480 (as the runner)");
   v.Field("save_labels", &save_labels, "also write labels/img_NNNN.png (16-bit prop labels)");
+  v.Field("webcam_model", &webcam_model,
+          "render through the robot's webcam model (CameraConfig::Webcam(), the C910) instead of the ideal pinhole");
 }
 
 std::string DatagenOptions::Validate() const {
@@ -557,9 +559,10 @@ DatagenReport GenerateCascadeData(const World& world, const DatagenOptions& o, c
   // Renderer and free space.
   std::unique_ptr<Renderer> own;
   if (!renderer) {
-    // The ideal pinhole: the data's own light and noise draws are its augmentation, and the
-    // shipped cascades were trained on it (docs/cascades.md).
-    CameraConfig webcam = CameraConfig::IdealWebcam();
+    // The ideal pinhole by default: the data's own light and noise draws are its
+    // augmentation, and the shipped cascades are trained on it (docs/cascades.md); the
+    // robot's C910 model to evaluate them on what SPLINTR sees.
+    CameraConfig webcam = o.webcam_model ? CameraConfig::Webcam() : CameraConfig::IdealWebcam();
     webcam.color.high_res = o.high_res;
     own = std::make_unique<Renderer>(world, webcam, CameraConfig::Kinect());
     renderer = own.get();
@@ -597,7 +600,11 @@ DatagenReport GenerateCascadeData(const World& world, const DatagenOptions& o, c
     s.noise_seed = rng.Bits();
     WorldState state;
     state.light_level = static_cast<float>(s.light);
-    s.views = renderer->Capture(X_WC, X_WC, state, 0);
+    // Each sample its own capture: the model's state (exposure, frame count) starts afresh,
+    // so a sample does not depend on the ones drawn before it. The ideal pinhole has no
+    // noise of its own (its noise is the draw above), so the seed only reaches the model.
+    if (o.webcam_model) renderer->ResetWebcam();
+    s.views = renderer->Capture(X_WC, X_WC, state, o.webcam_model ? s.noise_seed : 0);
     s.seen = PropsInView(s.views.labels, world, X_WC, cam);
     return s;
   };
@@ -769,7 +776,7 @@ DatagenReport GenerateCascadeData(const World& world, const DatagenOptions& o, c
                  "rpy_rad = fixed-axis roll, pitch, yaw (R = Rz Ry Rx); boxes [x, y, w, h] px in the 640x480 frame"},
       {"world", world.name},
       {"options", options},
-      {"webcam", {{"width", cam.width}, {"height", cam.height}, {"hfov_rad", R6(cam.hfov_rad)}, {"high_res", cam.color.high_res}}},
+      {"webcam", {{"width", cam.width}, {"height", cam.height}, {"hfov_rad", R6(cam.hfov_rad)}, {"high_res", cam.color.high_res}, {"model", o.webcam_model ? "C910 (CameraConfig::Webcam)" : "ideal pinhole"}}},
       {"props", props},
       {"negative_kinds", kinds_json},
       {"counts", {{"positives", report.positives}, {"negatives", report.negatives}, {"frames", report.frames},

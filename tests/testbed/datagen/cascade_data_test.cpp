@@ -291,3 +291,45 @@ TEST_CASE("bad input is an common::InputError naming the field and value") {
   }
   fs::remove(yaml);
 }
+
+TEST_CASE("webcam_model renders eval frames through the C910 model: other pixels, same poses, boxes from its labels") {
+  DatagenOptions o{.world = "boyd_floor1", .object = "logo", .eval = true, .frames = 3, .seed = 5,
+                   .noise_min = 0.0, .noise_max = 0.0, .eval_aimed_fraction = 1.0, .high_res = false,
+                   .save_labels = true};
+  const fs::path ideal = Fresh("ideal"), c910 = Fresh("c910"), again = Fresh("c910_again");
+  testbed::datagen::GenerateCascadeData(Boyd(), o, ideal.string(), nullptr);
+  o.webcam_model = true;
+  testbed::datagen::GenerateCascadeData(Boyd(), o, c910.string(), nullptr);
+  testbed::datagen::GenerateCascadeData(Boyd(), o, again.string(), nullptr);
+  // Deterministic: the model's noise is seeded per sample.
+  const auto ta = Tree(c910), tb = Tree(again);
+  REQUIRE(ta.size() == tb.size());
+  for (const auto& [name, bytes] : ta) {
+    INFO(name);
+    CHECK(tb.at(name) == bytes);
+  }
+  const std::string manifest = splintr::testing::Slurp(c910 / "manifest.json");
+  CHECK(manifest.find("C910") != std::string::npos);
+  CHECK(splintr::testing::Slurp(ideal / "manifest.json").find("ideal pinhole") != std::string::npos);
+  const auto info = Lines(c910 / "info.dat");
+  REQUIRE(info.size() == 3);
+  for (const std::string& line : info) {
+    const Listed l = ParseListLine(line);
+    INFO(l.path);
+    const cv::Mat a = cv::imread((ideal / l.path).string(), cv::IMREAD_COLOR);
+    const cv::Mat b = cv::imread((c910 / l.path).string(), cv::IMREAD_COLOR);
+    REQUIRE(a.size() == b.size());
+    CHECK(cv::norm(a, b, cv::NORM_L1) > 0.0);  // vignetting, noise, JPEG, exposure
+    const cv::Mat labels = cv::imread((c910 / "labels" / fs::path(l.path).filename()).string(), cv::IMREAD_UNCHANGED);
+    REQUIRE(labels.type() == CV_16UC1);
+    for (const cv::Rect& box : l.boxes) {
+      // Each box is the tight box of one label's pixels in the model's label image.
+      bool found = false;
+      for (const auto& p : Boyd().truth.props)
+        if (p.kind == "logo" && cv::countNonZero(labels == p.label) > 0 && cv::boundingRect(labels == p.label) == box)
+          found = true;
+      CHECK(found);
+    }
+  }
+  for (const fs::path& d : {ideal, c910, again}) fs::remove_all(d);
+}

@@ -113,6 +113,13 @@ struct DatagenOptions {
   bool high_res = true;                // render 1600x1200 and INTER_AREA to 640x480, as
                                        // the scenario runner does; false: 640x480 direct
   bool save_labels = false;            // also write labels/img_NNNN.png (CV_16UC1)
+  bool webcam_model = false;           // render through the robot's webcam model
+                                       // (CameraConfig::Webcam(): the C910's exposure,
+                                       // vignetting, Poisson-Gaussian noise, JPEG; what the
+                                       // scenario runner sees) instead of the ideal pinhole.
+                                       // Off for training data, whose light and noise draws
+                                       // are the augmentation (docs/cascades.md); on to
+                                       // evaluate a detector on the frames SPLINTR gets
 
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;        // empty = ok, else "key = value: must be ..."
