@@ -9,7 +9,13 @@ route: ../assets/routes/aliasing_corridor_revisit.yaml
 views: [left, right]
 baselines: [keypoint_only, keypoint_count, colour_only]
 expect: {}
+# The verified profile's (issue 13): R@100P >= 0.9 with the revisits walked the other way
+# recognised, and at the image level above DBoW2's 0.30 on these frames.
 goals:
-  min_recall_at_100p_over_keypoint_only: 2.0
+  - profile: thesis
+    min_recall_at_100p_over_keypoint_only: 2.0
+  - profile: verified
+    min_recall_at_100p: 0.9
+    min_image_recall_at_100p: 0.301  # strictly above DBoW2's 0.30 (issue 13)
 splintr:
   compare: {threshold: 0.7}

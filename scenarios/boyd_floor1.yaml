@@ -23,13 +23,22 @@ expect:
 # Targets, reported against in the summary and the report: issue 6's, and the thesis's
 # pattern per corridor (issue 12): the loop closes in the inner hallway with no false
 # closure there, the inner hallway separable, the outer one coiled.
+# The verified profile's are issue 13's: R@100P >= 0.9, edge precision >= 0.95, the loop
+# closed with no false closure, and at the image level above DBoW2's 0.71 on these frames.
 goals:
-  min_correct_loop_closures: 1   # the loop back to the start closes (thesis: 60 -> 3)
-  min_recall_at_100p: 0.9
-  min_edge_precision: 0.95
-  corridors:
-    - {corridor: inner, max_places_per_node: 1.3, max_false_loop_closures: 0}
-    - {corridor: outer, min_places_per_node: 2.0}
+  - profile: thesis
+    min_correct_loop_closures: 1   # the loop back to the start closes (thesis: 60 -> 3)
+    min_recall_at_100p: 0.9
+    min_edge_precision: 0.95
+    corridors:
+      - {corridor: inner, max_places_per_node: 1.3, max_false_loop_closures: 0}
+      - {corridor: outer, min_places_per_node: 2.0}
+  - profile: verified
+    min_recall_at_100p: 0.9
+    min_edge_precision: 0.95
+    min_correct_loop_closures: 1
+    max_false_loop_closures: 0
+    min_image_recall_at_100p: 0.711  # strictly above DBoW2's 0.71 (issue 13)
 splintr:
   compare: {threshold: 0.7}
   ridges:

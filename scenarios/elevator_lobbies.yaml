@@ -12,5 +12,8 @@ baselines: [keypoint_only, colour_only]
 expect:
   max_false_loop_closures: 0     # the sixth-floor lobby is never taken for the fifth
   relocalize_within_steps: 3     # back on the fifth floor (the kidnap onto mapped ground)
+goals:
+  - profile: verified            # issue 13: no false loop closure
+    max_false_loop_closures: 0
 splintr:
   slam: {kidnap_search: true}

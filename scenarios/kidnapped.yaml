@@ -10,5 +10,11 @@ views: [left, right]
 baselines: [keypoint_only]
 expect:
   relocalize_within_steps: 3
+# The verified profile's (issue 13): relocalized within 3 steps; at the image level DBoW2
+# reaches 1.00 on these frames, which can only be equalled.
+goals:
+  - profile: verified
+    relocalize_within_steps: 3
+    min_image_recall_at_100p: 1.0
 splintr:
   slam: {kidnap_search: true}
