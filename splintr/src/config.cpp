@@ -43,7 +43,11 @@ void CompareOptions::Visit(common::OptionsVisitor& v) {
 }
 
 std::string CompareOptions::Validate() const {
-  if (!(threshold > 0 && threshold < 1)) return common::CheckRange("threshold", threshold, 1e-9, 1 - 1e-9);
+  if (!(threshold > 0 && threshold < 1)) {
+    std::ostringstream m;  // as CheckRange prints its values
+    m << "threshold = " << threshold << ": must be in (0, 1)";
+    return m.str();
+  }
   return common::FirstError({common::CheckRange("max_keypoint_weight_factor", max_keypoint_weight_factor, 1, 10),
                              common::CheckRange("conflict_penalty", conflict_penalty, 0, 1)});
 }

@@ -139,12 +139,11 @@ TEST_CASE("Bad input: one line naming the file or value, exit code 2") {
     INFO(c.args);
     const Result r = Splintr(c.args, dir);
     CHECK(r.code == 2);
-    // OpenCV may log its own warning line before ours; ours is the last line.
-    const size_t start = r.err.rfind('\n', r.err.size() >= 2 ? r.err.size() - 2 : 0);
-    const std::string last = r.err.substr(start == std::string::npos ? 0 : start + 1);
-    CHECK(Lines(last) == 1);
-    CHECK(last.rfind("splintr: ", 0) == 0);
-    CHECK(last.find(c.expect) != std::string::npos);
+    // One line, ours: the libraries' own lines are folded into it (issue 14).
+    INFO("stderr: " << r.err);
+    CHECK(Lines(r.err) == 1);
+    CHECK(r.err.rfind("splintr: ", 0) == 0);
+    CHECK(r.err.find(c.expect) != std::string::npos);
   }
 }
 

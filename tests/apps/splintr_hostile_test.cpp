@@ -3,6 +3,7 @@
 // own lines before ours.
 #include <sqlite3.h>
 
+#include <fstream>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -77,6 +78,22 @@ TEST_CASE("Half a JPEG and a too-large image: one line naming the file, exit 2")
   std::string views;
   for (int i = 0; i < 60; ++i) views += (i ? "," : "") + dir / "v.png";
   CheckOneLine(Splintr("compare " + views + " " + dir / "v.png", dir), {"images.max_fused_width", "'38400'", "60 views"});
+}
+
+TEST_CASE("An image libpng warns about but decodes: fingerprinted, nothing on stderr") {
+  // scikit-image's astronaut.png carries an ICC profile libpng calls "known incorrect sRGB
+  // profile"; the warning goes into the debug log, not before our output.
+  const std::string photo = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+  REQUIRE(std::ifstream(photo).good());  // python3-skimage (scripts/setup installs it)
+  TempDir dir;
+  const Result r = Splintr("fingerprint " + photo + " --config " +
+                               dir.Write("fast.yaml", "ridges: {text: {enabled: false}, object: {enabled: false}}\n") +
+                               " -o " + dir / "a.fng",
+                           dir);
+  INFO("stderr: " << r.err);
+  CHECK(r.code == 0);
+  CHECK(r.err.empty());
+  CHECK(std::ifstream(dir / "a.fng").good());
 }
 
 // A short sequence of distinct places: steps file `name` of `lines` lines.

@@ -70,5 +70,17 @@ TEST_CASE("Corrupt event rows and a YAML list as a key are input errors naming t
   }
 }
 
+TEST_CASE("A scenario that is a scalar, a list or has a duplicate key is refused naming the file", "[scenario][hostile]") {
+  splintr::testing::TempDir dir;
+  for (const std::string& yaml : {std::string("42\n"), std::string("just words\n"), std::string("- a\n- b\n"),
+                                  std::string("route: r.yaml\nseed: 1\nseed: 2\n")}) {
+    INFO(yaml);
+    const common::InputError e = LoadError(dir, yaml);
+    CHECK_THAT(e.file(), Catch::StartsWith(dir / "s.yaml"));
+  }
+  const common::InputError dup = LoadError(dir, "route: r.yaml\nseed: 1\nseed: 2\n");
+  CHECK_THAT(dup.problem(), Catch::Contains("duplicate"));
+}
+
 }  // namespace
 }  // namespace testbed

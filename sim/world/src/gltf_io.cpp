@@ -3,6 +3,7 @@
 // scenes are rotated back (+90° about x). Mesh metadata (prop label, door index,
 // collision) rides in node extras; material colour and emissive in material extras.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "common/stderr_capture.h"
@@ -373,6 +375,76 @@ void WriteGltf(const World& world, const std::string& gltf_path, const std::stri
     Fail(gltf_path, "", "tinygltf could not write");
 }
 
+namespace {
+
+// The glTF JSON of a .gltf file or of a .glb's first chunk (glTF 2.0 §4.4.3), or "" when
+// there is none (tinygltf then reports the file).
+std::string GltfJsonText(const std::vector<unsigned char>& bytes, bool binary) {
+  if (!binary) return std::string(bytes.begin(), bytes.end());
+  if (bytes.size() < 20 || std::memcmp(bytes.data(), "glTF", 4) != 0) return "";
+  const auto le32 = [&](size_t at) {
+    return uint64_t{bytes[at]} | (uint64_t{bytes[at + 1]} << 8) | (uint64_t{bytes[at + 2]} << 16) |
+           (uint64_t{bytes[at + 3]} << 24);
+  };
+  const uint64_t length = le32(12);
+  if (length > bytes.size() - 20) return "";
+  return std::string(bytes.begin() + 20, bytes.begin() + 20 + static_cast<std::ptrdiff_t>(length));
+}
+
+// Before tinygltf sees the file: every external buffer and image URI names a file inside the
+// world directory (tinygltf joins an absolute URI to the directory, so its own message would
+// be "file not found"), and the offsets, lengths, strides and counts are non-negative integers
+// (tinygltf takes a negative byteOffset as 0 without a word).
+void PrescanGltf(const std::string& path, const std::string& dir, const std::vector<unsigned char>& bytes, bool binary) {
+  const nlohmann::json j = nlohmann::json::parse(GltfJsonText(bytes, binary), nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return;  // tinygltf names the parse error
+  for (const char* list : {"buffers", "images"}) {
+    const auto it = j.find(list);
+    if (it == j.end() || !it->is_array()) continue;
+    for (size_t i = 0; i < it->size(); ++i) {
+      const nlohmann::json& e = (*it)[i];
+      if (!e.is_object() || !e.contains("uri") || !e["uri"].is_string()) continue;
+      const std::string uri = e["uri"].get<std::string>();
+      if (uri.rfind("data:", 0) == 0) continue;  // embedded
+      std::string decoded;  // as tinygltf reads it (percent-decoded)
+      for (size_t k = 0; k < uri.size(); ++k) {
+        if (uri[k] == '%' && k + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[k + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(uri[k + 2]))) {
+          decoded += static_cast<char>(std::stoi(uri.substr(k + 1, 2), nullptr, 16));
+          k += 2;
+        } else {
+          decoded += uri[k];
+        }
+      }
+      const fs::path file = fs::path(decoded).is_absolute() ? fs::path(decoded) : fs::path(dir) / decoded;
+      const std::string why = OutsideDirectory(dir, file.string(), decoded);
+      if (!why.empty()) Fail(path, std::string(list) + "[" + std::to_string(i) + "].uri", why, Printable(uri));
+    }
+  }
+  const std::pair<const char*, std::vector<const char*>> counted[] = {
+      {"accessors", {"byteOffset", "count", "bufferView"}},
+      {"bufferViews", {"byteOffset", "byteLength", "byteStride", "buffer"}},
+      {"buffers", {"byteLength"}}};
+  for (const auto& [list, keys] : counted) {
+    const auto it = j.find(list);
+    if (it == j.end() || !it->is_array()) continue;
+    for (size_t i = 0; i < it->size(); ++i) {
+      const nlohmann::json& e = (*it)[i];
+      if (!e.is_object()) continue;
+      for (const char* key : keys) {
+        if (!e.contains(key)) continue;
+        const nlohmann::json& v = e[key];
+        if (!v.is_number_unsigned()) {
+          Fail(path, std::string(list) + "[" + std::to_string(i) + "]." + key, "must be a non-negative integer",
+               Printable(v.dump()));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void ReadGltf(const std::string& path, const WorldLoadLimits& limits, World* world) {
   tinygltf::Model model;
   tinygltf::TinyGLTF gltf;
@@ -387,6 +459,7 @@ void ReadGltf(const std::string& path, const WorldLoadLimits& limits, World* wor
   std::string read_err;
   if (!tinygltf::ReadWholeFile(&bytes, &read_err, path, nullptr)) Fail(path, "", "cannot read");
   const std::string base = confined.dir;
+  PrescanGltf(path, base, bytes, binary);
   const bool ok =
       binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base)
              : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),

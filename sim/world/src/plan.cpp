@@ -384,6 +384,13 @@ std::string CheckPlanLimits(const Plan& plan, const PlanLimits& limits) {
 
 Plan PlanFromYaml(YAML::Node root, const std::string& source, const PlanLimits& limits) {
   common::ThrowIfInvalid(limits.Validate(), "<plan limits>", "");
+  if (!root.IsMap()) {
+    // Before anything indexes it: yaml-cpp's operator[] throws on a scalar and turns a list
+    // into a mapping {0: ...}.
+    const std::string value = root.IsScalar() ? root.Scalar() : root.IsSequence() ? "<list>" : "<empty>";
+    throw common::InputError(root.IsDefined() && !root.IsNull() ? common::YamlWhere(source, root) : source, "", value,
+                             "a floor plan is a YAML mapping (name, corridors, materials, ...)");
+  }
   Plan plan;
   plan.source = source;
   HexColoursToLists(root, source);  // in place: a clone would lose the lines

@@ -177,3 +177,18 @@ TEST_CASE("plan: unknown keys anywhere are refused with file:line and the dotted
       {"name: \"logo\"", "name: \"logo\", colour: red", "plan.yaml:19", "field 'props[0].colour': unknown key"},
   });
 }
+
+TEST_CASE("plan: a document that is a scalar, a list or empty is refused naming the file", "[world][plan][hostile]") {
+  // yaml-cpp's operator[] throws on a scalar (no file name) and turns a list into {0: ...}
+  // ("field '0': unknown key"): the root is checked first.
+  for (const char* text : {"42\n", "just words\n", "- a\n- b\n", "[1, 2]\n", ""}) {
+    INFO("'" << text << "'");
+    try {
+      sim::ParsePlan(text, "plan.yaml");
+      FAIL("accepted");
+    } catch (const common::InputError& e) {
+      CHECK_THAT(e.file(), Catch::StartsWith("plan.yaml"));
+      CHECK_THAT(e.problem(), Catch::Contains("a floor plan is a YAML mapping"));
+    }
+  }
+}

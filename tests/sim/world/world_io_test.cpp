@@ -291,6 +291,13 @@ TEST_CASE("glTF: offsets and counts that wrap the bounds check are refused, neve
             R"({"buffer":0,"byteOffset":4,"byteLength":36})"},
            {"accessor past its view", R"({"bufferView":0,"byteOffset":4,"componentType":5126,"count":3,"type":"VEC3"})",
             R"({"buffer":0,"byteOffset":0,"byteLength":36})"},
+           // Negative or fractional: tinygltf would take a negative offset as 0 silently.
+           {"negative accessor offset", R"({"bufferView":0,"byteOffset":-4,"componentType":5126,"count":3,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":0,"byteLength":36})"},
+           {"negative view length", R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":0,"byteLength":-36})"},
+           {"fractional count", R"({"bufferView":0,"componentType":5126,"count":2.5,"type":"VEC3"})",
+            R"({"buffer":0,"byteOffset":0,"byteLength":36})"},
            {"count beyond the vertex limit", R"({"bufferView":0,"componentType":5126,"count":4611686018427387904,"type":"VEC3"})",
             R"({"buffer":0,"byteOffset":0,"byteLength":36})"},
        }) {
@@ -352,9 +359,17 @@ TEST_CASE("glTF and OBJ: files outside the world directory are never read, and n
   std::ofstream(dir / "world.gltf") << TriangleGltf(R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
                                                     R"({"buffer":0,"byteOffset":0,"byteLength":36})", "../secret.bin");
   const common::InputError e = LoadInputError(dir.string());
-  CHECK(e.field() == "uri");
+  CHECK(e.field() == "buffers[0].uri");
   CHECK(e.value() == "../secret.bin");
   CHECK_THAT(e.problem(), Catch::Contains("out of the world directory"));
+  // An absolute URI is named as such (tinygltf would join it to the directory: "not found").
+  std::ofstream(dir / "world.gltf") << TriangleGltf(R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"})",
+                                                    R"({"buffer":0,"byteOffset":0,"byteLength":36})",
+                                                    (root / "secret.bin").string());
+  const common::InputError abs = LoadInputError(dir.string());
+  CHECK(abs.field() == "buffers[0].uri");
+  CHECK(abs.value() == (root / "secret.bin").string());
+  CHECK_THAT(abs.problem(), Catch::Contains("absolute path"));
   // An image URI climbing out.
   WriteTriangleBin(dir / "tri.bin");
   std::ofstream(dir / "img.gltf")
@@ -363,6 +378,7 @@ TEST_CASE("glTF and OBJ: files outside the world directory are never read, and n
          R"("textures":[{"source":0}],"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],)"
          R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
   const common::InputError img = LoadInputError((dir / "img.gltf").string());
+  CHECK(img.field() == "images[0].uri");
   CHECK(img.value() == "../secret.png");
   // OBJ: a material library and a texture outside the directory.
   std::ofstream(root / "evil.mtl") << "newmtl m\nKd 1 0 0\n";
