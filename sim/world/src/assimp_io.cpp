@@ -50,9 +50,12 @@ namespace {
 class ConfinedIOSystem : public Assimp::DefaultIOSystem {
  public:
   ConfinedIOSystem(std::string main, std::string dir) : main_(std::move(main)), dir_(std::move(dir)) {}
-  bool Exists(const char* file) const override { return Allowed(file) && DefaultIOSystem::Exists(file); }
+  bool Exists(const char* file) const override { return Allowed(file) && Regular(file); }
   Assimp::IOStream* Open(const char* file, const char* mode) override {
-    if (!Allowed(file)) return nullptr;
+    // Only regular files: fopen succeeds on a directory, and assimp's OBJ importer then
+    // throws while reading the "material library" without closing the stream (a leak found
+    // by fuzz_world with `mtllib world://.`).
+    if (!Allowed(file) || !Regular(file)) return nullptr;
     return DefaultIOSystem::Open(file, mode);
   }
   const std::string& refused() const { return refused_; }
@@ -65,6 +68,10 @@ class ConfinedIOSystem : public Assimp::DefaultIOSystem {
     const std::string why = OutsideDirectory(dir_, file, uri);
     if (!why.empty() && refused_.empty() && DefaultIOSystem::Exists(file)) refused_ = uri + "\t" + why;
     return why.empty();
+  }
+  static bool Regular(const char* file) {
+    std::error_code ec;
+    return fs::is_regular_file(file, ec);
   }
   std::string main_, dir_;
   mutable std::string refused_;  // the first refused file that exists, with why

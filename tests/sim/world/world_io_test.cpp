@@ -444,3 +444,18 @@ corridors:
   CHECK(sim::TriangleCount(sim::LoadWorld(dir.string())) > 0);
   fs::remove_all(root);
 }
+
+TEST_CASE("OBJ: a material library that names a directory is not opened (assimp leaked the stream)",
+          "[world][io][hostile]") {
+  // fopen succeeds on a directory; assimp's OBJ importer then threw while reading the
+  // "library" and never closed it (fuzz_world, LeakSanitizer). Only regular files are opened:
+  // the library is missing, the mesh loads with assimp's default material.
+  const fs::path dir = TempDir("mtl_dir");
+  fs::create_directories(dir / "lib");
+  for (const std::string& lib : {std::string("lib"), std::string("."), std::string("world://.")}) {
+    INFO(lib);
+    std::ofstream(dir / "m.obj") << "mtllib " << lib << "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    CHECK(sim::TriangleCount(sim::LoadWorld((dir / "m.obj").string())) == 1);
+  }
+  fs::remove_all(dir);
+}
