@@ -7,897 +7,975 @@
   <width>32</width>
   <stageParams>
     <boostType>GAB</boostType>
-    <minHitRate>9.95000005e-01</minHitRate>
-    <maxFalseAlarm>5.00000000e-01</maxFalseAlarm>
-    <weightTrimRate>9.50000000e-01</weightTrimRate>
+    <minHitRate>9.9500000476837158e-01</minHitRate>
+    <maxFalseAlarm>5.0000000000000000e-01</maxFalseAlarm>
+    <weightTrimRate>9.4999999999999996e-01</weightTrimRate>
     <maxDepth>1</maxDepth>
     <maxWeakCount>100</maxWeakCount></stageParams>
   <featureParams>
     <maxCatCount>0</maxCatCount>
     <featSize>1</featSize>
     <mode>BASIC</mode></featureParams>
-  <stageNum>17</stageNum>
+  <stageNum>18</stageNum>
   <stages>
     <!-- stage 0 -->
     <_>
-      <maxWeakCount>3</maxWeakCount>
-      <stageThreshold>-1.25394893e+00</stageThreshold>
+      <maxWeakCount>2</maxWeakCount>
+      <stageThreshold>-2.5629347562789917e-01</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 0 -1.10980459e-02</internalNodes>
+            0 -1 0 -8.7391380220651627e-03</internalNodes>
           <leafValues>
-            7.56862760e-01 -8.21359217e-01</leafValues></_>
+            6.7636364698410034e-01 -8.4040403366088867e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 1 1.29950438e-02</internalNodes>
+            0 -1 1 5.1522560417652130e-02</internalNodes>
           <leafValues>
-            -9.06492889e-01 6.20550931e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 2 -3.01245488e-02</internalNodes>
-          <leafValues>
-            4.73903149e-01 -8.79254878e-01</leafValues></_>
-      </weakClassifiers></_>
+            -8.9451205730438232e-01 5.8411055803298950e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 1 -->
     <_>
-      <maxWeakCount>5</maxWeakCount>
-      <stageThreshold>-1.32564020e+00</stageThreshold>
+      <maxWeakCount>4</maxWeakCount>
+      <stageThreshold>-1.6691731214523315e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 3 -3.09133492e-02</internalNodes>
+            0 -1 2 -2.8425041586160660e-02</internalNodes>
           <leafValues>
-            7.82082319e-01 -6.94764853e-01</leafValues></_>
+            6.0404038429260254e-01 -7.2631579637527466e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 4 -2.39104778e-02</internalNodes>
+            0 -1 3 -3.7276066839694977e-02</internalNodes>
           <leafValues>
-            5.95824897e-01 -7.76937723e-01</leafValues></_>
+            4.0330216288566589e-01 -9.0783506631851196e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 5 3.65061290e-03</internalNodes>
+            0 -1 4 4.5595385134220123e-02</internalNodes>
           <leafValues>
-            -7.59838581e-01 6.44094348e-01</leafValues></_>
+            -8.1958067417144775e-01 4.3178284168243408e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 6 6.45074397e-02</internalNodes>
+            0 -1 5 -1.0597587563097477e-02</internalNodes>
           <leafValues>
-            -8.22016180e-01 5.20388007e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 7 -6.68470114e-02</internalNodes>
-          <leafValues>
-            3.85513008e-01 -8.51968288e-01</leafValues></_>
-      </weakClassifiers></_>
+            6.6982305049896240e-01 -5.2657884359359741e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 2 -->
     <_>
-      <maxWeakCount>5</maxWeakCount>
-      <stageThreshold>-1.14191508e+00</stageThreshold>
+      <maxWeakCount>6</maxWeakCount>
+      <stageThreshold>-1.4380229711532593e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 8 -5.44527695e-02</internalNodes>
+            0 -1 6 -3.7965282797813416e-02</internalNodes>
           <leafValues>
-            5.86466193e-01 -7.65873015e-01</leafValues></_>
+            7.5358164310455322e-01 -6.0705292224884033e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 9 1.75572336e-02</internalNodes>
+            0 -1 7 8.1156822852790356e-04</internalNodes>
           <leafValues>
-            -8.73948574e-01 4.94571179e-01</leafValues></_>
+            -8.3393818140029907e-01 2.9826226830482483e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 10 -1.21506872e-02</internalNodes>
+            0 -1 8 -1.2724287807941437e-02</internalNodes>
           <leafValues>
-            6.75517559e-01 -6.38366342e-01</leafValues></_>
+            6.0059434175491333e-01 -5.6551599502563477e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 11 6.27488196e-02</internalNodes>
+            0 -1 9 1.6878845170140266e-02</internalNodes>
           <leafValues>
-            -6.36147320e-01 5.41068494e-01</leafValues></_>
+            -4.1452822089195251e-01 6.7802816629409790e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 12 -4.42578737e-03</internalNodes>
+            0 -1 10 3.6911906208842993e-03</internalNodes>
           <leafValues>
-            5.95204413e-01 -5.85567832e-01</leafValues></_>
-      </weakClassifiers></_>
+            -5.0642037391662598e-01 5.9608459472656250e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 11 3.4624293446540833e-02</internalNodes>
+          <leafValues>
+            -6.4290815591812134e-01 3.5723230242729187e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>6</maxWeakCount>
-      <stageThreshold>-1.37855601e+00</stageThreshold>
+      <maxWeakCount>8</maxWeakCount>
+      <stageThreshold>-1.3230361938476562e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 13 -9.66315418e-02</internalNodes>
+            0 -1 12 8.8542476296424866e-02</internalNodes>
           <leafValues>
-            4.34482753e-01 -7.41666675e-01</leafValues></_>
+            -5.4480570554733276e-01 8.1362009048461914e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 14 2.78504957e-02</internalNodes>
+            0 -1 13 5.1447562873363495e-03</internalNodes>
           <leafValues>
-            -8.46435428e-01 3.90456825e-01</leafValues></_>
+            -5.5655622482299805e-01 6.3262355327606201e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 15 -5.25333062e-02</internalNodes>
+            0 -1 14 5.5373192299157381e-04</internalNodes>
           <leafValues>
-            6.35945737e-01 -6.47744775e-01</leafValues></_>
+            -7.7171409130096436e-01 3.2193750143051147e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 5.10057528e-03</internalNodes>
+            0 -1 15 -1.3616721145808697e-02</internalNodes>
           <leafValues>
-            -3.59701186e-01 6.06938958e-01</leafValues></_>
+            5.0254839658737183e-01 -5.1171261072158813e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 17 -1.16449734e-02</internalNodes>
+            0 -1 16 1.0472599416971207e-02</internalNodes>
           <leafValues>
-            6.73277497e-01 -4.29866970e-01</leafValues></_>
+            -8.2157379388809204e-01 1.8263818323612213e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 18 8.77731889e-02</internalNodes>
+            0 -1 17 -1.5584664419293404e-02</internalNodes>
           <leafValues>
-            -6.53510630e-01 4.09966767e-01</leafValues></_>
-      </weakClassifiers></_>
+            6.8622308969497681e-01 -3.2420766353607178e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 18 3.3476002514362335e-02</internalNodes>
+          <leafValues>
+            -3.5492348670959473e-01 5.9222233295440674e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 19 -5.8557996526360512e-03</internalNodes>
+          <leafValues>
+            5.4398435354232788e-01 -3.7696000933647156e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>5</maxWeakCount>
-      <stageThreshold>-1.85323834e+00</stageThreshold>
+      <maxWeakCount>7</maxWeakCount>
+      <stageThreshold>-1.7685288190841675e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 19 -1.23798344e-02</internalNodes>
+            0 -1 20 3.8182459771633148e-02</internalNodes>
           <leafValues>
-            2.88184434e-01 -7.80141830e-01</leafValues></_>
+            -5.6925678253173828e-01 6.0112357139587402e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 20 -6.81114942e-02</internalNodes>
+            0 -1 21 2.7547098696231842e-02</internalNodes>
           <leafValues>
-            5.10521710e-01 -5.98128855e-01</leafValues></_>
+            -5.0238597393035889e-01 4.6049019694328308e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 21 2.85688024e-02</internalNodes>
+            0 -1 22 1.4883598778396845e-03</internalNodes>
           <leafValues>
-            -4.63226259e-01 6.12616956e-01</leafValues></_>
+            -6.7282295227050781e-01 3.9567315578460693e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 22 3.67860729e-03</internalNodes>
+            0 -1 23 -2.2196805104613304e-02</internalNodes>
           <leafValues>
-            -6.69654310e-01 3.92793208e-01</leafValues></_>
+            -8.6989974975585938e-01 2.2804006934165955e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 23 6.02171570e-02</internalNodes>
+            0 -1 24 9.8531879484653473e-03</internalNodes>
           <leafValues>
-            -4.84413981e-01 6.57912850e-01</leafValues></_>
-      </weakClassifiers></_>
+            -5.0491440296173096e-01 3.5867872834205627e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 25 1.6791433095932007e-02</internalNodes>
+          <leafValues>
+            -2.3896774649620056e-01 7.0951277017593384e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 26 7.5367474928498268e-03</internalNodes>
+          <leafValues>
+            -4.7109717130661011e-01 4.1397649049758911e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>10</maxWeakCount>
-      <stageThreshold>-1.98139739e+00</stageThreshold>
+      <maxWeakCount>9</maxWeakCount>
+      <stageThreshold>-1.7180075645446777e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 24 -4.36492488e-02</internalNodes>
+            0 -1 27 -5.7282164692878723e-02</internalNodes>
           <leafValues>
-            5.49738228e-01 -5.78583777e-01</leafValues></_>
+            3.3958724141120911e-01 -6.3654416799545288e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 25 -4.81619872e-02</internalNodes>
+            0 -1 28 4.9948234111070633e-02</internalNodes>
           <leafValues>
-            7.63913155e-01 -3.80376339e-01</leafValues></_>
+            -6.4800572395324707e-01 3.1469571590423584e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 26 -7.96107799e-02</internalNodes>
+            0 -1 29 -1.1293056607246399e-01</internalNodes>
           <leafValues>
-            3.65430087e-01 -6.76936626e-01</leafValues></_>
+            3.1135040521621704e-01 -5.7671064138412476e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 27 1.22695014e-01</internalNodes>
+            0 -1 30 -1.1150823906064034e-02</internalNodes>
           <leafValues>
-            -5.05619228e-01 3.95447880e-01</leafValues></_>
+            6.5316694974899292e-01 -2.8287264704704285e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 28 3.42820713e-04</internalNodes>
+            0 -1 31 4.5712133869528770e-03</internalNodes>
           <leafValues>
-            -7.13274240e-01 2.67150164e-01</leafValues></_>
+            -3.0962759256362915e-01 5.1563984155654907e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 29 6.31054584e-03</internalNodes>
+            0 -1 32 2.6078816503286362e-02</internalNodes>
           <leafValues>
-            -3.76606405e-01 5.71722329e-01</leafValues></_>
+            -6.8971437215805054e-01 2.5736835598945618e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 30 -1.40327243e-02</internalNodes>
+            0 -1 33 -1.7765630036592484e-02</internalNodes>
           <leafValues>
-            4.69831944e-01 -4.02831316e-01</leafValues></_>
+            6.1000329256057739e-01 -3.3422127366065979e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 31 -2.98646241e-02</internalNodes>
+            0 -1 34 -1.0247504542348906e-04</internalNodes>
           <leafValues>
-            5.68282127e-01 -3.80314827e-01</leafValues></_>
+            2.4610531330108643e-01 -7.7134865522384644e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 32 3.66117200e-03</internalNodes>
+            0 -1 35 1.5471193939447403e-02</internalNodes>
           <leafValues>
-            -7.17102408e-01 3.05489570e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 33 2.02808790e-02</internalNodes>
-          <leafValues>
-            -2.63039708e-01 7.04682052e-01</leafValues></_>
-      </weakClassifiers></_>
+            -3.9334252476692200e-01 5.0040745735168457e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 6 -->
     <_>
       <maxWeakCount>8</maxWeakCount>
-      <stageThreshold>-1.30419827e+00</stageThreshold>
+      <stageThreshold>-1.1281967163085938e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 34 5.58114313e-02</internalNodes>
+            0 -1 36 -7.3527465574443340e-03</internalNodes>
           <leafValues>
-            -5.41090310e-01 6.59164011e-01</leafValues></_>
+            3.2083332538604736e-01 -5.7924526929855347e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 4.89689177e-03</internalNodes>
+            0 -1 37 6.2168292701244354e-02</internalNodes>
           <leafValues>
-            -5.36457479e-01 4.62048441e-01</leafValues></_>
+            -3.2478463649749756e-01 6.9709718227386475e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 35 -1.06828824e-01</internalNodes>
+            0 -1 38 1.9170681480318308e-03</internalNodes>
           <leafValues>
-            -8.44994068e-01 2.41658434e-01</leafValues></_>
+            -7.0082324743270874e-01 2.3031869530677795e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 36 -9.02044214e-03</internalNodes>
+            0 -1 39 1.2405389919877052e-02</internalNodes>
           <leafValues>
-            3.10570121e-01 -6.05404556e-01</leafValues></_>
+            2.2316473722457886e-01 -8.0590957403182983e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 37 3.05717308e-02</internalNodes>
+            0 -1 40 -1.2984652072191238e-02</internalNodes>
           <leafValues>
-            -4.02849644e-01 5.74803114e-01</leafValues></_>
+            3.8484060764312744e-01 -4.8108369112014771e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 38 1.21448040e-02</internalNodes>
+            0 -1 41 2.8426749631762505e-02</internalNodes>
           <leafValues>
-            -7.09337354e-01 3.25110197e-01</leafValues></_>
+            1.3460929691791534e-01 -8.9707940816879272e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 39 3.79623398e-02</internalNodes>
+            0 -1 42 1.7576961545273662e-04</internalNodes>
           <leafValues>
-            -3.34727287e-01 6.19304538e-01</leafValues></_>
+            1.6070383787155151e-01 -6.8055194616317749e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 40 8.13332051e-02</internalNodes>
+            0 -1 43 7.7279955148696899e-02</internalNodes>
           <leafValues>
-            -2.33791620e-01 7.99880207e-01</leafValues></_>
-      </weakClassifiers></_>
+            -2.7181518077850342e-01 5.3980904817581177e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>8</maxWeakCount>
-      <stageThreshold>-1.05702651e+00</stageThreshold>
+      <maxWeakCount>9</maxWeakCount>
+      <stageThreshold>-1.4607459306716919e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 3 -3.91669795e-02</internalNodes>
+            0 -1 44 5.5822122842073441e-02</internalNodes>
           <leafValues>
-            4.03726697e-01 -6.19678319e-01</leafValues></_>
+            -4.8460292816162109e-01 4.5098039507865906e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 41 1.31001687e-02</internalNodes>
+            0 -1 45 8.5031092166900635e-03</internalNodes>
           <leafValues>
-            -4.46743101e-01 5.33500612e-01</leafValues></_>
+            -3.7056410312652588e-01 5.0181084871292114e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 42 2.24185698e-02</internalNodes>
+            0 -1 46 7.3524340987205505e-03</internalNodes>
           <leafValues>
-            -3.43038857e-01 5.19359052e-01</leafValues></_>
+            -8.2168704271316528e-01 1.5684664249420166e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 43 -4.36788574e-02</internalNodes>
+            0 -1 47 6.3789710402488708e-03</internalNodes>
           <leafValues>
-            1.97851047e-01 -7.92423368e-01</leafValues></_>
+            -3.1409615278244019e-01 5.1726645231246948e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 44 3.68780345e-02</internalNodes>
+            0 -1 48 4.1277526179328561e-04</internalNodes>
           <leafValues>
-            -2.46590897e-01 7.72844315e-01</leafValues></_>
+            2.6083680987358093e-01 -6.4386844635009766e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 45 3.55984494e-02</internalNodes>
+            0 -1 49 5.3441338241100311e-03</internalNodes>
           <leafValues>
-            -2.47009069e-01 6.59377873e-01</leafValues></_>
+            -3.0071714520454407e-01 4.5549473166465759e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 46 1.31134652e-02</internalNodes>
+            0 -1 50 -1.0816694702953100e-03</internalNodes>
           <leafValues>
-            -3.35858613e-01 4.67580885e-01</leafValues></_>
+            -9.0114438533782959e-01 1.6107387840747833e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 47 -5.60491986e-04</internalNodes>
+            0 -1 51 6.7475825548171997e-02</internalNodes>
           <leafValues>
-            -7.84743547e-01 2.22769275e-01</leafValues></_>
-      </weakClassifiers></_>
+            -2.3983247578144073e-01 7.0835244655609131e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 52 7.9015880823135376e-02</internalNodes>
+          <leafValues>
+            -2.9934167861938477e-01 4.7884508967399597e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>8</maxWeakCount>
-      <stageThreshold>-1.48640156e+00</stageThreshold>
+      <maxWeakCount>9</maxWeakCount>
+      <stageThreshold>-1.0942339897155762e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 48 1.91082835e-01</internalNodes>
+            0 -1 53 5.5067352950572968e-02</internalNodes>
           <leafValues>
-            -5.13866246e-01 5.41401267e-01</leafValues></_>
+            -4.5454546809196472e-01 5.8441555500030518e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 49 1.89137296e-03</internalNodes>
+            0 -1 54 6.4836859703063965e-02</internalNodes>
           <leafValues>
-            -7.31987655e-01 1.71892375e-01</leafValues></_>
+            -3.9636573195457458e-01 4.3541049957275391e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 50 -1.06416445e-03</internalNodes>
+            0 -1 55 -4.4449195265769958e-02</internalNodes>
           <leafValues>
-            -9.29770648e-01 2.37010807e-01</leafValues></_>
+            2.7941691875457764e-01 -7.6955080032348633e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 51 -8.54798872e-03</internalNodes>
+            0 -1 56 3.1921744812279940e-03</internalNodes>
           <leafValues>
-            4.59166318e-01 -3.97755504e-01</leafValues></_>
+            -3.4286239743232727e-01 5.4953217506408691e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 52 1.01075396e-02</internalNodes>
+            0 -1 57 4.4597749365493655e-04</internalNodes>
           <leafValues>
-            -4.26398963e-01 4.60576415e-01</leafValues></_>
+            3.7335583567619324e-01 -4.3070086836814880e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 53 -5.31402417e-04</internalNodes>
+            0 -1 58 6.0493126511573792e-04</internalNodes>
           <leafValues>
-            3.40234309e-01 -4.81138557e-01</leafValues></_>
+            -6.9909763336181641e-01 2.3789463937282562e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 54 -6.98487158e-04</internalNodes>
+            0 -1 59 1.8310004088561982e-04</internalNodes>
           <leafValues>
-            -7.77961671e-01 2.05417633e-01</leafValues></_>
+            1.3173408806324005e-01 -7.9674780368804932e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 55 -1.97367668e-02</internalNodes>
+            0 -1 60 5.9129757573828101e-04</internalNodes>
           <leafValues>
-            5.88925838e-01 -2.81563044e-01</leafValues></_>
-      </weakClassifiers></_>
+            3.1817844510078430e-01 -4.5653045177459717e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 61 5.5019643157720566e-02</internalNodes>
+          <leafValues>
+            -2.9404139518737793e-01 7.7526253461837769e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>9</maxWeakCount>
-      <stageThreshold>-1.22747123e+00</stageThreshold>
+      <maxWeakCount>11</maxWeakCount>
+      <stageThreshold>-1.4872157573699951e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 56 -8.63422751e-02</internalNodes>
+            0 -1 62 2.4173600599169731e-02</internalNodes>
           <leafValues>
-            4.31754887e-01 -5.20745158e-01</leafValues></_>
+            -5.6767284870147705e-01 2.3976607620716095e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 57 6.12044800e-03</internalNodes>
+            0 -1 63 2.1758092567324638e-02</internalNodes>
           <leafValues>
-            -8.92348170e-01 1.65779650e-01</leafValues></_>
+            -2.8983962535858154e-01 5.4775482416152954e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 58 1.04200700e-02</internalNodes>
+            0 -1 64 4.6307295560836792e-03</internalNodes>
           <leafValues>
-            -4.66574341e-01 4.13533181e-01</leafValues></_>
+            -5.0089591741561890e-01 2.8299358487129211e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 59 -2.22622119e-02</internalNodes>
+            0 -1 65 7.2800680063664913e-03</internalNodes>
           <leafValues>
-            4.74160850e-01 -4.31688309e-01</leafValues></_>
+            -3.1366360187530518e-01 4.6956825256347656e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 60 -3.39188101e-03</internalNodes>
+            0 -1 66 -5.2942961454391479e-02</internalNodes>
           <leafValues>
-            3.57934833e-01 -4.69262630e-01</leafValues></_>
+            4.5483702421188354e-01 -3.2237982749938965e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 61 9.07451287e-03</internalNodes>
+            0 -1 67 -1.3093024492263794e-02</internalNodes>
           <leafValues>
-            -7.88852930e-01 1.99620038e-01</leafValues></_>
+            4.7178632020950317e-01 -2.8157895803451538e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 62 2.86858249e-03</internalNodes>
+            0 -1 68 -1.0041758650913835e-03</internalNodes>
           <leafValues>
-            -3.27986956e-01 4.91682798e-01</leafValues></_>
+            -9.4624751806259155e-01 1.5165318548679352e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 63 -2.60332935e-02</internalNodes>
+            0 -1 69 1.1430913209915161e-01</internalNodes>
           <leafValues>
-            5.92447996e-01 -2.74448246e-01</leafValues></_>
+            -3.3760556578636169e-01 3.7196132540702820e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 64 1.70233296e-04</internalNodes>
+            0 -1 70 -9.0021729469299316e-02</internalNodes>
           <leafValues>
-            -8.49169075e-01 1.84624568e-01</leafValues></_>
-      </weakClassifiers></_>
+            6.0076195001602173e-01 -2.0110948383808136e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 71 8.8218860328197479e-03</internalNodes>
+          <leafValues>
+            -3.1278711557388306e-01 3.7240055203437805e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 72 2.4515554308891296e-02</internalNodes>
+          <leafValues>
+            -3.8133504986763000e-01 3.0987650156021118e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 10 -->
     <_>
-      <maxWeakCount>10</maxWeakCount>
-      <stageThreshold>-1.37309444e+00</stageThreshold>
+      <maxWeakCount>11</maxWeakCount>
+      <stageThreshold>-1.0082132816314697e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 65 1.08459547e-01</internalNodes>
+            0 -1 73 -2.0365478098392487e-01</internalNodes>
           <leafValues>
-            -4.72346783e-01 8.51485133e-01</leafValues></_>
+            6.5269458293914795e-01 -4.1442096233367920e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 66 -3.96558233e-02</internalNodes>
+            0 -1 74 2.3609342053532600e-02</internalNodes>
           <leafValues>
-            5.01337171e-01 -4.07574683e-01</leafValues></_>
+            -3.1351208686828613e-01 5.9807431697845459e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 67 1.35442149e-03</internalNodes>
+            0 -1 75 -9.9806170910596848e-03</internalNodes>
           <leafValues>
-            -3.41947198e-01 4.86300915e-01</leafValues></_>
+            5.0238025188446045e-01 -2.0835031569004059e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 68 -3.55462311e-04</internalNodes>
+            0 -1 76 -2.4426390882581472e-03</internalNodes>
           <leafValues>
-            3.01584125e-01 -4.89405125e-01</leafValues></_>
+            2.5049915909767151e-01 -5.7856321334838867e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 69 -6.67897537e-02</internalNodes>
+            0 -1 77 3.0550506198778749e-04</internalNodes>
           <leafValues>
-            4.41900730e-01 -3.84737492e-01</leafValues></_>
+            -7.9271805286407471e-01 1.5003360807895660e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 70 1.58672780e-03</internalNodes>
+            0 -1 78 -2.4778069928288460e-04</internalNodes>
           <leafValues>
-            -3.26495558e-01 3.71200979e-01</leafValues></_>
+            2.6029181480407715e-01 -4.4579854607582092e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 71 3.67966655e-04</internalNodes>
+            0 -1 79 8.6832754313945770e-03</internalNodes>
           <leafValues>
-            2.34533995e-01 -5.92915237e-01</leafValues></_>
+            -3.2008898258209229e-01 3.8879033923149109e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 72 -9.97073017e-04</internalNodes>
+            0 -1 80 1.2175841256976128e-03</internalNodes>
           <leafValues>
-            -9.67871010e-01 7.55064934e-02</leafValues></_>
+            2.2951422631740570e-01 -5.9790146350860596e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 73 1.26351439e-03</internalNodes>
+            0 -1 81 5.1308609545230865e-03</internalNodes>
           <leafValues>
-            -3.37887734e-01 3.56418312e-01</leafValues></_>
+            -2.8188955783843994e-01 4.1140815615653992e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 74 -6.08201325e-03</internalNodes>
+            0 -1 82 2.6185280876234174e-04</internalNodes>
           <leafValues>
-            3.80374163e-01 -3.13699216e-01</leafValues></_>
-      </weakClassifiers></_>
+            2.7629134058952332e-01 -4.3238389492034912e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 83 2.3745340295135975e-03</internalNodes>
+          <leafValues>
+            -3.6953556537628174e-01 3.2175457477569580e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 11 -->
     <_>
-      <maxWeakCount>12</maxWeakCount>
-      <stageThreshold>-1.54984546e+00</stageThreshold>
+      <maxWeakCount>10</maxWeakCount>
+      <stageThreshold>-1.3678140640258789e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 75 -3.31855491e-02</internalNodes>
+            0 -1 84 3.6342865787446499e-03</internalNodes>
           <leafValues>
-            7.69230798e-02 -7.11171687e-01</leafValues></_>
+            -5.9400230646133423e-01 8.1723622977733612e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 76 1.74644776e-03</internalNodes>
+            0 -1 85 2.1569994091987610e-01</internalNodes>
           <leafValues>
-            -5.67529142e-01 2.56283641e-01</leafValues></_>
+            -1.9852429628372192e-01 7.5647252798080444e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 77 8.36022943e-03</internalNodes>
+            0 -1 86 2.9923599213361740e-02</internalNodes>
           <leafValues>
-            -3.39877427e-01 4.49345708e-01</leafValues></_>
+            -5.6693047285079956e-01 2.0560051500797272e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 78 -1.04655934e-04</internalNodes>
+            0 -1 87 -1.1359997093677521e-02</internalNodes>
           <leafValues>
-            3.09088141e-01 -4.10860121e-01</leafValues></_>
+            3.8943377137184143e-01 -4.6396067738533020e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 43 -7.97803700e-02</internalNodes>
+            0 -1 88 1.7333880066871643e-02</internalNodes>
           <leafValues>
-            1.86897010e-01 -6.56353056e-01</leafValues></_>
+            1.4711906015872955e-01 -7.2320455312728882e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 79 6.21502660e-03</internalNodes>
+            0 -1 89 -1.9639452919363976e-02</internalNodes>
           <leafValues>
-            -3.53183836e-01 3.97039980e-01</leafValues></_>
+            3.8227829337120056e-01 -3.6277082562446594e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 80 2.55458849e-03</internalNodes>
+            0 -1 90 1.7412358522415161e-01</internalNodes>
           <leafValues>
-            -3.44909012e-01 4.28574234e-01</leafValues></_>
+            -1.4433901011943817e-01 8.3742409944534302e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 81 4.64322604e-03</internalNodes>
+            0 -1 91 -5.9756665723398328e-04</internalNodes>
           <leafValues>
-            -3.15322548e-01 4.18449789e-01</leafValues></_>
+            -5.4549467563629150e-01 2.4732348322868347e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 82 1.82538107e-03</internalNodes>
+            0 -1 92 1.1814040772151202e-04</internalNodes>
           <leafValues>
-            -8.29525411e-01 1.71328738e-01</leafValues></_>
+            2.3909682035446167e-01 -4.5548298954963684e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 83 -9.71807726e-03</internalNodes>
+            0 -1 93 3.3417498343624175e-04</internalNodes>
           <leafValues>
-            3.95829946e-01 -3.40711683e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 84 5.93543425e-02</internalNodes>
-          <leafValues>
-            -1.93571538e-01 7.22994506e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 85 -2.31644437e-02</internalNodes>
-          <leafValues>
-            -8.02085519e-01 1.59894392e-01</leafValues></_>
-      </weakClassifiers></_>
+            1.9054691493511200e-01 -6.0217142105102539e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 12 -->
     <_>
-      <maxWeakCount>10</maxWeakCount>
-      <stageThreshold>-1.18825245e+00</stageThreshold>
+      <maxWeakCount>12</maxWeakCount>
+      <stageThreshold>-1.2144284248352051e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 86 1.27314374e-01</internalNodes>
+            0 -1 94 3.8771072286181152e-04</internalNodes>
           <leafValues>
-            -4.31884050e-01 8.50000024e-01</leafValues></_>
+            -8.2608693838119507e-01 -8.9755214750766754e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 87 3.28180790e-02</internalNodes>
+            0 -1 95 1.6265985369682312e-01</internalNodes>
           <leafValues>
-            -4.06541526e-01 4.16840345e-01</leafValues></_>
+            -2.3425312340259552e-01 5.5514943599700928e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 88 7.14831501e-02</internalNodes>
+            0 -1 96 3.9876438677310944e-03</internalNodes>
           <leafValues>
-            -1.72654390e-01 7.79162765e-01</leafValues></_>
+            1.5230834484100342e-01 -7.0966160297393799e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 89 4.75893088e-04</internalNodes>
+            0 -1 97 -1.4662967994809151e-02</internalNodes>
           <leafValues>
-            -7.50506639e-01 2.20071003e-01</leafValues></_>
+            -9.2921233177185059e-01 9.9145784974098206e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 90 8.44574906e-03</internalNodes>
+            0 -1 98 2.1197660826146603e-03</internalNodes>
           <leafValues>
-            1.75749928e-01 -5.94503701e-01</leafValues></_>
+            -5.4127544164657593e-01 1.6487903892993927e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 91 1.57268601e-03</internalNodes>
+            0 -1 99 -8.5210194811224937e-03</internalNodes>
           <leafValues>
-            2.42327958e-01 -5.47959268e-01</leafValues></_>
+            2.6352196931838989e-01 -3.9619016647338867e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 92 1.24092497e-01</internalNodes>
+            0 -1 100 5.4858843795955181e-03</internalNodes>
           <leafValues>
-            -1.79476798e-01 7.18937099e-01</leafValues></_>
+            -3.8658413290977478e-01 2.7813100814819336e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 93 -5.40571706e-03</internalNodes>
+            0 -1 101 6.8503548391163349e-04</internalNodes>
           <leafValues>
-            3.19032580e-01 -4.61612791e-01</leafValues></_>
+            1.5326613187789917e-01 -7.2629570960998535e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 94 4.13639995e-04</internalNodes>
+            0 -1 102 4.8545288154855371e-04</internalNodes>
           <leafValues>
-            -4.03955042e-01 3.46432507e-01</leafValues></_>
+            1.1637350916862488e-01 -6.2400025129318237e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 95 1.47109181e-02</internalNodes>
+            0 -1 103 -3.6910761264152825e-04</internalNodes>
           <leafValues>
-            -2.72265375e-01 4.28429365e-01</leafValues></_>
-      </weakClassifiers></_>
+            -7.5891959667205811e-01 1.1232436448335648e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 104 7.3965168558061123e-03</internalNodes>
+          <leafValues>
+            -2.6367121934890747e-01 3.8358098268508911e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 105 -3.3524038735777140e-04</internalNodes>
+          <leafValues>
+            3.5116177797317505e-01 -2.7362576127052307e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 13 -->
     <_>
-      <maxWeakCount>11</maxWeakCount>
-      <stageThreshold>-1.30780923e+00</stageThreshold>
+      <maxWeakCount>10</maxWeakCount>
+      <stageThreshold>-1.0873543024063110e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 96 2.99702166e-03</internalNodes>
+            0 -1 106 2.6889420114457607e-03</internalNodes>
           <leafValues>
-            -6.64935052e-01 6.75324649e-02</leafValues></_>
+            -7.5838923454284668e-01 -1.1070448160171509e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 97 -2.91850977e-02</internalNodes>
+            0 -1 27 -5.1298640668392181e-02</internalNodes>
           <leafValues>
-            4.31837499e-01 -3.97665501e-01</leafValues></_>
+            2.8750523924827576e-01 -4.1928657889366150e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 98 -1.46963187e-02</internalNodes>
+            0 -1 107 3.0730180442333221e-02</internalNodes>
           <leafValues>
-            3.31013858e-01 -4.29163992e-01</leafValues></_>
+            -6.9638621807098389e-01 1.6243614256381989e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 99 -2.50688661e-03</internalNodes>
+            0 -1 108 7.6484233431983739e-05</internalNodes>
           <leafValues>
-            4.26474959e-01 -3.33350807e-01</leafValues></_>
+            2.9130375385284424e-01 -4.3898141384124756e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 100 3.45520750e-02</internalNodes>
+            0 -1 109 -6.6300178878009319e-04</internalNodes>
           <leafValues>
-            -4.28336173e-01 3.29145521e-01</leafValues></_>
+            -9.9253183603286743e-01 1.2632945179939270e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 101 9.33225849e-04</internalNodes>
+            0 -1 110 1.1966851161560044e-04</internalNodes>
           <leafValues>
-            2.27189913e-01 -7.81612813e-01</leafValues></_>
+            1.2787649035453796e-01 -6.2934803962707520e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 102 8.68864078e-03</internalNodes>
+            0 -1 111 8.9554779697209597e-04</internalNodes>
           <leafValues>
-            -4.52029586e-01 2.53637582e-01</leafValues></_>
+            1.3290320336818695e-01 -6.6644906997680664e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 103 4.76301648e-04</internalNodes>
+            0 -1 112 3.4377691335976124e-03</internalNodes>
           <leafValues>
-            2.00072289e-01 -6.00367188e-01</leafValues></_>
+            1.2965896725654602e-01 -6.2805026769638062e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 104 -1.17557049e-01</internalNodes>
+            0 -1 113 3.4001716412603855e-03</internalNodes>
           <leafValues>
-            8.71512771e-01 -1.61084205e-01</leafValues></_>
+            -2.9989013075828552e-01 3.0991753935813904e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 105 1.15354219e-03</internalNodes>
+            0 -1 114 -3.3605364151299000e-03</internalNodes>
           <leafValues>
-            1.61480367e-01 -8.94343317e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 106 -9.70710826e-05</internalNodes>
-          <leafValues>
-            4.61156696e-01 -3.01635116e-01</leafValues></_>
-      </weakClassifiers></_>
+            6.6179764270782471e-01 -1.5612085163593292e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 14 -->
     <_>
       <maxWeakCount>12</maxWeakCount>
-      <stageThreshold>-1.18948770e+00</stageThreshold>
+      <stageThreshold>-1.0984594821929932e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 86 1.19411081e-01</internalNodes>
+            0 -1 115 1.4945568144321442e-01</internalNodes>
           <leafValues>
-            -4.43113774e-01 6.47058845e-01</leafValues></_>
+            -4.2616680264472961e-01 4.1630899906158447e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 107 3.36452562e-04</internalNodes>
+            0 -1 116 -2.7577015571296215e-03</internalNodes>
           <leafValues>
-            -5.57551086e-01 1.96270525e-01</leafValues></_>
+            2.3417697846889496e-01 -5.1223182678222656e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 108 -3.26583278e-03</internalNodes>
+            0 -1 117 -4.3937340378761292e-03</internalNodes>
           <leafValues>
-            4.47520643e-01 -3.56805265e-01</leafValues></_>
+            3.6221951246261597e-01 -3.4893274307250977e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 36 -8.89544189e-03</internalNodes>
+            0 -1 118 2.8663778211921453e-03</internalNodes>
           <leafValues>
-            2.46408001e-01 -5.93569815e-01</leafValues></_>
+            -3.0502998828887939e-01 4.1364672780036926e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 109 8.69152136e-04</internalNodes>
+            0 -1 119 -1.1248438060283661e-01</internalNodes>
           <leafValues>
-            -3.50900620e-01 4.73658025e-01</leafValues></_>
+            6.7033380270004272e-01 -1.7906987667083740e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 110 4.53075254e-03</internalNodes>
+            0 -1 120 1.2675474397838116e-02</internalNodes>
           <leafValues>
-            -6.94985390e-01 2.28353858e-01</leafValues></_>
+            -2.9713964462280273e-01 4.0769281983375549e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 111 8.96549970e-03</internalNodes>
+            0 -1 121 2.0035984562127851e-05</internalNodes>
           <leafValues>
-            -5.26082337e-01 2.87623912e-01</leafValues></_>
+            3.2738751173019409e-01 -3.7395310401916504e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 112 -1.70800765e-03</internalNodes>
+            0 -1 58 2.1360385289881378e-04</internalNodes>
           <leafValues>
-            4.24618900e-01 -3.39955539e-01</leafValues></_>
+            -8.4012871980667114e-01 1.5922269225120544e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 113 1.08939651e-02</internalNodes>
+            0 -1 121 -1.9989073916804045e-04</internalNodes>
           <leafValues>
-            -2.50478983e-01 5.80715179e-01</leafValues></_>
+            -8.9582985639572144e-01 9.6430420875549316e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 114 -5.32268174e-03</internalNodes>
+            0 -1 122 5.0823669880628586e-04</internalNodes>
           <leafValues>
-            5.61802268e-01 -2.25322589e-01</leafValues></_>
+            1.8495602905750275e-01 -4.9111455678939819e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 115 3.28977418e-04</internalNodes>
+            0 -1 123 -6.6367313265800476e-03</internalNodes>
           <leafValues>
-            -3.17965299e-01 3.62903953e-01</leafValues></_>
+            4.0909737348556519e-01 -2.7449005842208862e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 116 9.23451444e-05</internalNodes>
+            0 -1 124 1.6265284270048141e-02</internalNodes>
           <leafValues>
-            -4.37846273e-01 2.55411446e-01</leafValues></_>
-      </weakClassifiers></_>
+            -2.3454749584197998e-01 4.7955131530761719e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 15 -->
     <_>
       <maxWeakCount>12</maxWeakCount>
-      <stageThreshold>-1.29425132e+00</stageThreshold>
+      <stageThreshold>-1.2250696420669556e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 117 8.44152421e-02</internalNodes>
+            0 -1 125 5.0115915946662426e-03</internalNodes>
           <leafValues>
-            -4.22575980e-01 7.84810126e-01</leafValues></_>
+            -6.0292327404022217e-01 4.8678722232580185e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 118 5.70835173e-02</internalNodes>
+            0 -1 126 7.3146566748619080e-02</internalNodes>
           <leafValues>
-            -2.99830228e-01 7.12600350e-01</leafValues></_>
+            -3.2948282361030579e-01 3.6152198910713196e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 119 -4.54781373e-04</internalNodes>
+            0 -1 67 2.0141448825597763e-02</internalNodes>
           <leafValues>
-            4.46660459e-01 -3.32112670e-01</leafValues></_>
+            -1.7430651187896729e-01 6.0242569446563721e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 40 9.74866748e-02</internalNodes>
+            0 -1 127 5.2099977619946003e-04</internalNodes>
           <leafValues>
-            -2.07237825e-01 7.29006410e-01</leafValues></_>
+            -3.2735145092010498e-01 2.9994165897369385e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 120 1.58122461e-03</internalNodes>
+            0 -1 128 -3.6597152939066291e-04</internalNodes>
           <leafValues>
-            -7.61435091e-01 1.71409503e-01</leafValues></_>
+            -6.4185947179794312e-01 1.5866690874099731e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 121 -1.77364200e-02</internalNodes>
+            0 -1 129 2.6265972337569110e-05</internalNodes>
           <leafValues>
-            6.74524546e-01 -2.33115345e-01</leafValues></_>
+            2.8006374835968018e-01 -3.7529605627059937e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 122 5.29335113e-03</internalNodes>
+            0 -1 130 6.0276195406913757e-02</internalNodes>
           <leafValues>
-            -2.94906765e-01 4.88956749e-01</leafValues></_>
+            -1.7671474814414978e-01 6.3647216558456421e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 123 -4.24955413e-03</internalNodes>
+            0 -1 131 -2.2508460097014904e-04</internalNodes>
           <leafValues>
-            6.35365307e-01 -1.81397319e-01</leafValues></_>
+            -5.5483692884445190e-01 2.1711827814579010e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 124 -2.18294226e-04</internalNodes>
+            0 -1 132 -1.0447604581713676e-02</internalNodes>
           <leafValues>
-            -5.44803560e-01 2.68121928e-01</leafValues></_>
+            5.9467792510986328e-01 -2.0747600495815277e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 125 2.68906791e-04</internalNodes>
+            0 -1 133 1.3433139771223068e-02</internalNodes>
           <leafValues>
-            -4.08195466e-01 3.63321006e-01</leafValues></_>
+            -2.6474016904830933e-01 3.4626528620719910e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 126 5.64935943e-03</internalNodes>
+            0 -1 134 1.0170366149395704e-03</internalNodes>
           <leafValues>
-            -3.47481936e-01 3.69201988e-01</leafValues></_>
+            -1.6854551434516907e-01 5.8944493532180786e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 127 -1.04773702e-04</internalNodes>
+            0 -1 135 4.1719123721122742e-02</internalNodes>
           <leafValues>
-            -5.12445331e-01 2.55706668e-01</leafValues></_>
-      </weakClassifiers></_>
+            -2.8575709462165833e-01 4.3131920695304871e-01</leafValues></_></weakClassifiers></_>
     <!-- stage 16 -->
     <_>
-      <maxWeakCount>13</maxWeakCount>
-      <stageThreshold>-1.46109462e+00</stageThreshold>
+      <maxWeakCount>12</maxWeakCount>
+      <stageThreshold>-1.0939325094223022e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 128 1.71882391e-01</internalNodes>
+            0 -1 136 7.3369454185012728e-05</internalNodes>
           <leafValues>
-            -4.37453747e-01 6.93121672e-01</leafValues></_>
+            1.1270125210285187e-01 -5.3312945365905762e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 129 1.55224316e-02</internalNodes>
+            0 -1 66 -5.3443592041730881e-02</internalNodes>
           <leafValues>
-            -5.65623760e-01 2.67277420e-01</leafValues></_>
+            3.4312695264816284e-01 -3.5221979022026062e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 130 1.82919949e-02</internalNodes>
+            0 -1 137 1.3599192607216537e-04</internalNodes>
           <leafValues>
-            -4.63513911e-01 3.91192555e-01</leafValues></_>
+            2.5586289167404175e-01 -4.5279568433761597e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 131 2.46611820e-03</internalNodes>
+            0 -1 138 1.9620128441601992e-03</internalNodes>
           <leafValues>
-            -5.25876939e-01 2.37373307e-01</leafValues></_>
+            -5.7101124525070190e-01 2.1157807111740112e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 132 -1.65916327e-02</internalNodes>
+            0 -1 58 1.3445664662867785e-03</internalNodes>
           <leafValues>
-            4.53320593e-01 -3.35141808e-01</leafValues></_>
+            -5.2863788604736328e-01 1.9321586191654205e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 133 -3.17735155e-03</internalNodes>
+            0 -1 139 2.6749650714918971e-04</internalNodes>
           <leafValues>
-            4.49634969e-01 -3.07262748e-01</leafValues></_>
+            -3.1620872020721436e-01 3.8122838735580444e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 134 3.95874667e-04</internalNodes>
+            0 -1 140 -8.9297725935466588e-05</internalNodes>
           <leafValues>
-            -6.99096441e-01 1.54704168e-01</leafValues></_>
+            3.6740624904632568e-01 -3.6586800217628479e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 135 1.07569769e-01</internalNodes>
+            0 -1 141 7.1412156103178859e-04</internalNodes>
           <leafValues>
-            -1.43947542e-01 9.41233516e-01</leafValues></_>
+            1.7119860649108887e-01 -6.5367186069488525e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 136 9.13425907e-03</internalNodes>
+            0 -1 142 -8.4143975982442498e-04</internalNodes>
           <leafValues>
-            -2.34756842e-01 5.33475697e-01</leafValues></_>
+            -5.4737877845764160e-01 2.0771944522857666e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 137 3.19235562e-03</internalNodes>
+            0 -1 143 -8.9756734669208527e-02</internalNodes>
           <leafValues>
-            1.79756612e-01 -6.80597842e-01</leafValues></_>
+            6.9773995876312256e-01 -2.3440831899642944e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 138 -2.69961893e-04</internalNodes>
+            0 -1 144 1.0322630405426025e-03</internalNodes>
           <leafValues>
-            3.86238456e-01 -3.30086887e-01</leafValues></_>
+            -2.3955096304416656e-01 4.3125253915786743e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 139 -7.60172606e-02</internalNodes>
+            0 -1 145 1.4499032497406006e-01</internalNodes>
           <leafValues>
-            6.99326873e-01 -2.05616578e-01</leafValues></_>
+            -1.4799255132675171e-01 8.0847299098968506e-01</leafValues></_></weakClassifiers></_>
+    <!-- stage 17 -->
+    <_>
+      <maxWeakCount>16</maxWeakCount>
+      <stageThreshold>-1.2610499858856201e+00</stageThreshold>
+      <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 140 -5.62730478e-04</internalNodes>
+            0 -1 146 2.3003976047039032e-01</internalNodes>
           <leafValues>
-            -6.56392872e-01 2.29264662e-01</leafValues></_>
-      </weakClassifiers></_>
-  </stages>
+            -4.1599413752555847e-01 6.0451978445053101e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 147 1.8894358072429895e-03</internalNodes>
+          <leafValues>
+            1.6147296130657196e-01 -5.2422153949737549e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 148 -4.3227418791502714e-04</internalNodes>
+          <leafValues>
+            -2.7793407440185547e-01 3.8812640309333801e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 149 4.4761653989553452e-03</internalNodes>
+          <leafValues>
+            -1.8696022033691406e-01 5.9503382444381714e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 150 8.7219122797250748e-03</internalNodes>
+          <leafValues>
+            1.3461543619632721e-01 -7.5935131311416626e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 151 1.3228298630565405e-03</internalNodes>
+          <leafValues>
+            -2.3123347759246826e-01 4.8300811648368835e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 152 1.5578542649745941e-01</internalNodes>
+          <leafValues>
+            -2.0142276585102081e-01 6.4871585369110107e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 153 1.6477210447192192e-02</internalNodes>
+          <leafValues>
+            -3.9999151229858398e-01 3.0986046791076660e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 154 -1.3177769142203033e-04</internalNodes>
+          <leafValues>
+            2.4013960361480713e-01 -4.9685466289520264e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 155 -1.9495869055390358e-02</internalNodes>
+          <leafValues>
+            7.0593148469924927e-01 -1.7689554393291473e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 156 1.2245149351656437e-02</internalNodes>
+          <leafValues>
+            -1.7301760613918304e-01 6.1634236574172974e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 157 -2.2037874441593885e-04</internalNodes>
+          <leafValues>
+            -7.3511922359466553e-01 1.4936237037181854e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 158 3.8247548043727875e-02</internalNodes>
+          <leafValues>
+            -2.5013029575347900e-01 4.8338624835014343e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 159 2.0169785420875996e-04</internalNodes>
+          <leafValues>
+            2.3462100327014923e-01 -5.6438636779785156e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 160 -4.4764295220375061e-02</internalNodes>
+          <leafValues>
+            7.3261690139770508e-01 -1.5750081837177277e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 161 -2.3273285478353500e-02</internalNodes>
+          <leafValues>
+            3.8977947831153870e-01 -2.4661155045032501e-01</leafValues></_></weakClassifiers></_></stages>
   <features>
     <_>
       <rects>
         <_>
-          6 10 22 2 -1.</_>
+          4 10 23 2 -1.</_>
         <_>
-          6 11 22 1 2.</_></rects>
+          4 11 23 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 0 23 4 -1.</_>
+          7 0 18 8 -1.</_>
         <_>
-          6 2 23 2 2.</_></rects>
+          7 4 18 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 1 12 9 -1.</_>
+          10 9 12 2 -1.</_>
         <_>
-          26 1 6 9 2.</_></rects>
+          14 9 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 9 15 1 -1.</_>
+          18 0 14 11 -1.</_>
         <_>
-          13 9 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 22 4 -1.</_>
-        <_>
-          7 10 22 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 16 2 -1.</_>
-        <_>
-          6 1 16 1 2.</_></rects>
+          25 0 7 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -909,76 +987,6 @@
     <_>
       <rects>
         <_>
-          18 0 14 12 -1.</_>
-        <_>
-          25 0 7 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 8 15 4 -1.</_>
-        <_>
-          14 8 5 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 9 8 -1.</_>
-        <_>
-          15 4 9 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 10 20 2 -1.</_>
-        <_>
-          3 11 20 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 4 12 6 -1.</_>
-        <_>
-          7 4 6 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 5 1 6 -1.</_>
-        <_>
-          14 8 1 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 3 12 9 -1.</_>
-        <_>
-          25 3 6 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 11 8 -1.</_>
-        <_>
-          7 4 11 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 8 15 3 -1.</_>
-        <_>
-          14 8 5 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          20 5 2 4 -1.</_>
-        <_>
-          20 7 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
           10 2 6 7 -1.</_>
         <_>
           12 2 2 7 3.</_></rects>
@@ -986,174 +994,207 @@
     <_>
       <rects>
         <_>
-          0 0 14 11 -1.</_>
+          8 9 15 1 -1.</_>
         <_>
-          7 0 7 11 2.</_></rects>
+          13 9 5 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 10 25 2 -1.</_>
+          16 0 2 4 -1.</_>
         <_>
-          2 11 25 1 2.</_></rects>
+          16 2 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 0 10 10 -1.</_>
+          9 10 17 2 -1.</_>
         <_>
-          25 0 5 10 2.</_></rects>
+          9 11 17 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 4 8 6 -1.</_>
+          19 2 6 8 -1.</_>
         <_>
-          16 4 4 3 2.</_>
-        <_>
-          20 7 4 3 2.</_></rects>
+          21 2 2 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 20 2 -1.</_>
+          10 3 1 6 -1.</_>
         <_>
-          10 1 20 1 2.</_></rects>
+          10 6 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 5 9 6 -1.</_>
+          0 1 14 11 -1.</_>
         <_>
-          8 5 3 6 3.</_></rects>
+          7 1 7 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 4 8 6 -1.</_>
+          2 8 15 2 -1.</_>
         <_>
-          8 4 4 3 2.</_>
-        <_>
-          12 7 4 3 2.</_></rects>
+          7 8 5 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 6 9 5 -1.</_>
+          18 5 4 4 -1.</_>
         <_>
-          17 6 3 5 3.</_></rects>
+          18 5 2 2 2.</_>
+        <_>
+          20 7 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 3 16 8 -1.</_>
+          13 0 3 4 -1.</_>
         <_>
-          24 3 8 8 2.</_></rects>
+          13 2 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 12 12 -1.</_>
+          0 10 24 2 -1.</_>
         <_>
-          6 0 6 12 2.</_></rects>
+          0 11 24 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 0 1 4 -1.</_>
+          16 0 9 8 -1.</_>
         <_>
-          15 2 1 2 2.</_></rects>
+          16 4 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 6 7 3 -1.</_>
+          14 6 3 6 -1.</_>
         <_>
-          13 7 7 1 3.</_></rects>
+          14 8 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 10 17 2 -1.</_>
+          9 5 11 6 -1.</_>
         <_>
-          8 11 17 1 2.</_></rects>
+          9 7 11 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 8 15 1 -1.</_>
+          16 2 6 6 -1.</_>
         <_>
-          14 8 5 1 3.</_></rects>
+          18 2 2 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 0 21 2 -1.</_>
+          2 8 15 1 -1.</_>
         <_>
-          6 1 21 1 2.</_></rects>
+          7 8 5 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 7 20 3 -1.</_>
+          18 1 6 11 -1.</_>
         <_>
-          2 8 20 1 3.</_></rects>
+          20 1 2 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 8 18 1 -1.</_>
+          11 0 10 2 -1.</_>
         <_>
-          6 8 6 1 3.</_></rects>
+          11 1 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 28 9 -1.</_>
+          1 0 22 1 -1.</_>
         <_>
-          14 2 14 9 2.</_></rects>
+          12 0 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 10 32 2 -1.</_>
+          4 9 18 3 -1.</_>
         <_>
-          0 11 32 1 2.</_></rects>
+          4 10 18 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 3 6 6 -1.</_>
+          18 8 9 1 -1.</_>
         <_>
-          13 5 6 2 3.</_></rects>
+          21 8 3 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 24 4 -1.</_>
+          9 3 5 6 -1.</_>
         <_>
-          0 2 24 2 2.</_></rects>
+          9 6 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 5 9 6 -1.</_>
+          8 9 15 2 -1.</_>
         <_>
-          11 7 9 2 3.</_></rects>
+          13 9 5 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 7 15 2 -1.</_>
+          0 4 14 7 -1.</_>
         <_>
-          21 7 5 2 3.</_></rects>
+          7 4 7 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 4 11 4 -1.</_>
+          18 1 14 11 -1.</_>
         <_>
-          8 6 11 2 2.</_></rects>
+          25 1 7 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 4 6 5 -1.</_>
+        <_>
+          19 4 2 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 5 3 7 -1.</_>
+        <_>
+          20 5 1 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 18 8 -1.</_>
+        <_>
+          0 4 18 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 4 6 5 -1.</_>
+        <_>
+          12 4 2 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 10 14 2 -1.</_>
+        <_>
+          1 11 14 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -1167,135 +1208,148 @@
     <_>
       <rects>
         <_>
-          18 0 14 11 -1.</_>
+          10 5 4 4 -1.</_>
         <_>
-          25 0 7 11 2.</_></rects>
+          10 5 2 2 2.</_>
+        <_>
+          12 7 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 8 12 1 -1.</_>
+          17 8 12 2 -1.</_>
         <_>
-          7 8 4 1 3.</_></rects>
+          21 8 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 4 6 8 -1.</_>
+          11 0 11 2 -1.</_>
         <_>
-          11 4 3 8 2.</_></rects>
+          11 1 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 6 6 5 -1.</_>
+          30 0 2 12 -1.</_>
         <_>
-          9 6 2 5 3.</_></rects>
+          30 4 2 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          29 10 2 2 -1.</_>
+          10 10 20 2 -1.</_>
         <_>
-          29 11 2 1 2.</_></rects>
+          10 11 20 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 6 15 5 -1.</_>
+          7 0 24 1 -1.</_>
         <_>
-          7 6 5 5 3.</_></rects>
+          19 0 12 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 0 8 2 -1.</_>
+          29 7 2 2 -1.</_>
         <_>
-          12 1 8 1 2.</_></rects>
+          29 8 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 3 6 2 -1.</_>
+          5 1 9 10 -1.</_>
         <_>
-          12 4 6 1 2.</_></rects>
+          8 1 3 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 2 9 6 -1.</_>
+          14 8 18 1 -1.</_>
         <_>
-          17 2 3 6 3.</_></rects>
+          20 8 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 9 21 3 -1.</_>
+          10 5 2 4 -1.</_>
         <_>
-          10 10 21 1 3.</_></rects>
+          10 7 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          26 6 6 6 -1.</_>
+          9 0 20 4 -1.</_>
         <_>
-          26 9 6 3 2.</_></rects>
+          9 2 20 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          29 8 3 2 -1.</_>
+          13 6 6 3 -1.</_>
         <_>
-          29 9 3 1 2.</_></rects>
+          13 7 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 2 4 9 -1.</_>
+          0 6 3 2 -1.</_>
         <_>
-          9 5 4 3 3.</_></rects>
+          0 7 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 7 12 3 -1.</_>
+          10 1 3 11 -1.</_>
         <_>
-          14 7 4 3 3.</_></rects>
+          11 1 1 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 18 8 -1.</_>
+          13 2 2 4 -1.</_>
         <_>
-          0 4 18 4 2.</_></rects>
+          13 4 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 2 10 2 -1.</_>
+          15 4 8 6 -1.</_>
         <_>
-          7 2 5 2 2.</_></rects>
+          15 4 4 3 2.</_>
+        <_>
+          19 7 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 10 28 2 -1.</_>
+          5 0 9 12 -1.</_>
         <_>
-          3 11 28 1 2.</_></rects>
+          8 0 3 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 5 1 6 -1.</_>
+          1 8 15 1 -1.</_>
         <_>
-          17 8 1 3 2.</_></rects>
+          6 8 5 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 0 17 8 -1.</_>
+          15 4 10 6 -1.</_>
         <_>
-          14 4 17 4 2.</_></rects>
+          15 4 5 3 2.</_>
+        <_>
+          20 7 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 2 14 10 -1.</_>
+        <_>
+          25 2 7 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -1307,67 +1361,81 @@
     <_>
       <rects>
         <_>
-          14 4 9 5 -1.</_>
+          13 4 9 2 -1.</_>
         <_>
-          17 4 3 5 3.</_></rects>
+          16 4 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 0 2 4 -1.</_>
+          15 0 1 4 -1.</_>
         <_>
-          16 2 2 2 2.</_></rects>
+          15 2 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 8 15 2 -1.</_>
+          21 10 11 2 -1.</_>
         <_>
-          21 8 5 2 3.</_></rects>
+          21 11 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 4 6 6 -1.</_>
+          13 3 6 2 -1.</_>
         <_>
-          9 4 3 3 2.</_>
-        <_>
-          12 7 3 3 2.</_></rects>
+          15 3 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 8 2 -1.</_>
+          7 5 12 2 -1.</_>
         <_>
-          4 1 4 2 2.</_></rects>
+          13 5 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          25 8 7 4 -1.</_>
+          8 4 6 8 -1.</_>
         <_>
-          25 10 7 2 2.</_></rects>
+          10 4 2 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 0 8 12 -1.</_>
+          18 7 6 3 -1.</_>
         <_>
-          23 0 4 12 2.</_></rects>
+          20 7 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 0 8 2 -1.</_>
+          8 0 24 2 -1.</_>
         <_>
-          10 0 4 2 2.</_></rects>
+          8 1 24 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 2 3 2 -1.</_>
+          13 6 7 3 -1.</_>
         <_>
-          13 2 1 2 3.</_></rects>
+          13 7 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 10 6 -1.</_>
+        <_>
+          7 4 5 3 2.</_>
+        <_>
+          12 7 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 6 6 4 -1.</_>
+        <_>
+          18 6 2 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -1379,489 +1447,666 @@
     <_>
       <rects>
         <_>
-          10 7 2 3 -1.</_>
+          0 0 12 10 -1.</_>
         <_>
-          10 8 2 1 3.</_></rects>
+          6 0 6 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 2 6 7 -1.</_>
+          0 4 18 3 -1.</_>
         <_>
-          18 2 2 7 3.</_></rects>
+          6 4 6 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 9 15 3 -1.</_>
+          10 9 12 3 -1.</_>
         <_>
-          13 9 5 3 3.</_></rects>
+          10 10 12 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 4 8 1 -1.</_>
+          5 3 11 6 -1.</_>
         <_>
-          6 4 4 1 2.</_></rects>
+          5 6 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 9 11 3 -1.</_>
+          7 7 18 3 -1.</_>
         <_>
-          6 10 11 1 3.</_></rects>
+          13 7 6 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          31 0 1 8 -1.</_>
+          16 5 6 6 -1.</_>
         <_>
-          31 4 1 4 2.</_></rects>
+          18 5 2 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 7 4 2 -1.</_>
+          15 3 9 6 -1.</_>
         <_>
-          20 7 2 2 2.</_></rects>
+          18 3 3 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 4 3 8 -1.</_>
+          18 8 10 4 -1.</_>
         <_>
-          11 4 1 8 3.</_></rects>
+          18 10 10 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 6 5 3 -1.</_>
+          16 0 1 4 -1.</_>
         <_>
-          14 7 5 1 3.</_></rects>
+          16 2 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 0 10 4 -1.</_>
+          29 2 3 8 -1.</_>
         <_>
-          16 2 10 2 2.</_></rects>
+          29 6 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 6 6 3 -1.</_>
+          17 9 13 3 -1.</_>
         <_>
-          12 6 2 3 3.</_></rects>
+          17 10 13 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 5 9 7 -1.</_>
+          29 0 3 4 -1.</_>
         <_>
-          12 5 3 7 3.</_></rects>
+          29 2 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 18 1 -1.</_>
+          10 5 3 7 -1.</_>
         <_>
-          13 0 6 1 3.</_></rects>
+          11 5 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 8 15 2 -1.</_>
+          15 2 2 3 -1.</_>
         <_>
-          6 8 5 2 3.</_></rects>
+          15 3 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 6 8 6 -1.</_>
+          21 5 1 4 -1.</_>
         <_>
-          19 8 8 2 3.</_></rects>
+          21 7 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 9 21 1 -1.</_>
+          0 1 14 1 -1.</_>
         <_>
-          7 9 7 1 3.</_></rects>
+          7 1 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 0 7 2 -1.</_>
+          0 8 21 3 -1.</_>
         <_>
-          13 1 7 1 2.</_></rects>
+          7 8 7 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 3 12 -1.</_>
+          15 1 17 8 -1.</_>
         <_>
-          0 4 3 4 3.</_></rects>
+          15 5 17 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 0 6 4 -1.</_>
+          17 1 14 3 -1.</_>
         <_>
-          14 0 2 4 3.</_></rects>
+          24 1 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 5 22 6 -1.</_>
+          0 0 4 8 -1.</_>
         <_>
-          6 5 11 3 2.</_>
+          0 4 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 1 9 8 -1.</_>
+        <_>
+          12 1 3 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 2 10 10 -1.</_>
+        <_>
+          14 2 5 5 2.</_>
+        <_>
+          19 7 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          31 2 1 9 -1.</_>
+        <_>
+          31 5 1 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          30 1 1 6 -1.</_>
+        <_>
+          30 4 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 2 3 2 -1.</_>
+        <_>
+          17 2 1 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 0 1 4 -1.</_>
+        <_>
+          17 2 1 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 6 12 5 -1.</_>
+        <_>
+          7 6 4 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          29 0 1 10 -1.</_>
+        <_>
+          29 5 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 2 10 -1.</_>
+        <_>
+          0 5 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 9 2 -1.</_>
+        <_>
+          11 1 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 10 12 1 -1.</_>
+        <_>
+          15 10 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 13 3 -1.</_>
+        <_>
+          8 10 13 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          30 6 2 3 -1.</_>
+        <_>
+          31 6 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 1 3 2 -1.</_>
+        <_>
+          15 1 1 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          29 2 2 1 -1.</_>
+        <_>
+          30 2 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 18 1 -1.</_>
+        <_>
+          13 11 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          25 5 1 6 -1.</_>
+        <_>
+          25 8 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 16 2 -1.</_>
+        <_>
+          11 1 16 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          17 8 11 3 2.</_></rects>
+          5 0 13 8 -1.</_>
+        <_>
+          5 4 13 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 3 1 2 -1.</_>
+        <_>
+          16 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          22 4 10 2 -1.</_>
+          16 2 1 4 -1.</_>
         <_>
-          27 4 5 2 2.</_></rects>
+          16 4 1 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 2 4 2 -1.</_>
+          0 10 10 2 -1.</_>
         <_>
-          14 2 2 2 2.</_></rects>
+          0 11 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 5 9 4 -1.</_>
+          21 9 6 2 -1.</_>
         <_>
-          17 7 9 2 2.</_></rects>
+          21 10 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 6 4 -1.</_>
+          2 4 2 8 -1.</_>
         <_>
-          6 0 3 4 2.</_></rects>
+          3 4 1 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 10 15 1 -1.</_>
+          1 0 8 3 -1.</_>
         <_>
-          14 10 5 1 3.</_></rects>
+          5 0 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 10 20 2 -1.</_>
+          3 1 6 2 -1.</_>
         <_>
-          4 11 20 1 2.</_></rects>
+          6 1 3 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 4 1 6 -1.</_>
+          17 7 12 4 -1.</_>
         <_>
-          13 7 1 3 2.</_></rects>
+          21 7 4 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 2 7 8 -1.</_>
+          19 3 12 1 -1.</_>
         <_>
-          9 6 7 4 2.</_></rects>
+          25 3 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 2 8 -1.</_>
+          20 1 2 9 -1.</_>
+        <_>
+          20 4 2 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          1 0 1 4 2.</_>
+          9 4 3 5 -1.</_>
         <_>
-          2 4 1 4 2.</_></rects>
+          10 4 1 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 0 22 2 -1.</_>
+          7 5 12 6 -1.</_>
         <_>
-          6 1 22 1 2.</_></rects>
+          7 5 6 3 2.</_>
+        <_>
+          13 8 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 1 3 2 -1.</_>
+          0 0 16 2 -1.</_>
         <_>
-          16 1 1 2 3.</_></rects>
+          8 0 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>
+          15 3 1 2 -1.</_>
         <_>
-          8 4 10 6 -1.</_>
+          15 4 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          8 4 5 3 2.</_>
+          2 1 2 4 -1.</_>
         <_>
-          13 7 5 3 2.</_></rects>
+          2 3 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          30 4 2 3 -1.</_>
+          8 2 3 9 -1.</_>
         <_>
-          31 4 1 3 2.</_></rects>
+          8 5 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 2 5 4 -1.</_>
+          0 4 11 6 -1.</_>
         <_>
-          13 4 5 2 2.</_></rects>
+          0 6 11 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 11 6 1 -1.</_>
+          10 6 1 6 -1.</_>
         <_>
-          10 11 3 1 2.</_></rects>
+          10 8 1 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 5 1 6 -1.</_>
+          18 0 9 12 -1.</_>
         <_>
-          15 8 1 3 2.</_></rects>
+          21 0 3 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 3 6 2 -1.</_>
+          0 3 4 6 -1.</_>
         <_>
-          18 3 3 2 2.</_></rects>
+          2 3 2 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 0 23 2 -1.</_>
+          18 4 1 3 -1.</_>
         <_>
-          6 1 23 1 2.</_></rects>
+          18 5 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 3 7 6 -1.</_>
+          17 3 1 2 -1.</_>
         <_>
-          17 6 7 3 2.</_></rects>
+          17 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 5 1 4 -1.</_>
+          5 6 21 1 -1.</_>
         <_>
-          17 7 1 2 2.</_></rects>
+          12 6 7 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 6 12 2 -1.</_>
+          18 5 1 2 -1.</_>
         <_>
-          7 7 12 1 2.</_></rects>
+          18 6 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 7 6 1 -1.</_>
+          7 5 12 1 -1.</_>
         <_>
-          19 7 2 1 3.</_></rects>
+          11 5 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 0 4 2 -1.</_>
+          7 9 18 3 -1.</_>
         <_>
-          8 0 2 2 2.</_></rects>
+          7 10 18 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>
+          16 10 1 2 -1.</_>
         <_>
-          11 10 6 2 -1.</_>
+          16 11 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          11 10 3 1 2.</_>
+          13 5 12 6 -1.</_>
         <_>
-          14 11 3 1 2.</_></rects>
+          13 7 12 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 9 18 1 -1.</_>
+          14 3 5 2 -1.</_>
         <_>
-          7 9 6 1 3.</_></rects>
+          14 4 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 10 21 1 -1.</_>
+          19 5 1 2 -1.</_>
         <_>
-          17 10 7 1 3.</_></rects>
+          19 6 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          30 0 1 12 -1.</_>
+          14 2 9 6 -1.</_>
         <_>
-          30 6 1 6 2.</_></rects>
+          14 5 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 10 4 -1.</_>
+          14 3 6 1 -1.</_>
         <_>
-          7 2 10 2 2.</_></rects>
+          17 3 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>
+          19 8 10 2 -1.</_>
         <_>
-          10 8 6 2 -1.</_>
+          19 8 5 1 2.</_>
         <_>
-          12 8 2 2 3.</_></rects>
+          24 9 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 6 3 6 -1.</_>
+          30 6 2 6 -1.</_>
         <_>
-          20 6 1 6 3.</_></rects>
+          30 6 1 3 2.</_>
+        <_>
+          31 9 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 4 1 6 -1.</_>
+          15 9 3 3 -1.</_>
         <_>
-          10 6 1 2 3.</_></rects>
+          16 9 1 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 2 3 1 -1.</_>
+          13 3 9 8 -1.</_>
         <_>
-          16 2 1 1 3.</_></rects>
+          16 3 3 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 4 2 -1.</_>
+          17 0 3 3 -1.</_>
         <_>
-          2 0 2 2 2.</_></rects>
+          17 1 3 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 9 10 3 -1.</_>
+          14 1 4 9 -1.</_>
         <_>
-          12 10 10 1 3.</_></rects>
+          14 4 4 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 5 2 1 -1.</_>
+          1 7 15 4 -1.</_>
         <_>
-          18 5 1 1 2.</_></rects>
+          6 7 5 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 8 15 3 -1.</_>
+          1 9 12 2 -1.</_>
         <_>
-          8 8 5 3 3.</_></rects>
+          5 9 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>
+          16 2 4 4 -1.</_>
         <_>
-          3 0 8 5 -1.</_>
+          16 2 2 2 2.</_>
         <_>
-          7 0 4 5 2.</_></rects>
+          18 4 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 2 17 6 -1.</_>
+          17 6 2 3 -1.</_>
         <_>
-          7 5 17 3 2.</_></rects>
+          17 7 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 20 1 -1.</_>
+          17 0 3 2 -1.</_>
         <_>
-          10 2 10 1 2.</_></rects>
+          17 1 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 0 15 8 -1.</_>
+          18 0 2 3 -1.</_>
         <_>
-          11 0 5 8 3.</_></rects>
+          18 1 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 4 9 3 -1.</_>
+          6 4 22 8 -1.</_>
         <_>
-          18 4 3 3 3.</_></rects>
+          6 4 11 4 2.</_>
+        <_>
+          17 8 11 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 0 2 4 -1.</_>
+          8 3 7 6 -1.</_>
         <_>
-          13 2 2 2 2.</_></rects>
+          8 6 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 8 8 4 -1.</_>
+          25 8 4 4 -1.</_>
         <_>
-          19 8 4 4 2.</_></rects>
+          25 10 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 9 9 3 -1.</_>
+          12 6 10 2 -1.</_>
         <_>
-          6 10 9 1 3.</_></rects>
+          12 7 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 0 9 3 -1.</_>
+          19 9 13 3 -1.</_>
         <_>
-          15 0 3 3 3.</_></rects>
+          19 10 13 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          26 2 4 4 -1.</_>
+          22 3 1 2 -1.</_>
         <_>
-          26 4 4 2 2.</_></rects>
+          22 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>
+          14 6 9 6 -1.</_>
         <_>
-          6 3 12 6 -1.</_>
+          17 6 3 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          6 3 6 3 2.</_>
+          0 3 1 2 -1.</_>
         <_>
-          12 6 6 3 2.</_></rects>
+          0 4 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>
+          14 6 10 6 -1.</_>
         <_>
-          26 5 1 6 -1.</_>
+          14 6 5 3 2.</_>
         <_>
-          26 7 1 2 3.</_></rects>
+          19 9 5 3 2.</_></rects>
       <tilted>0</tilted></_>
-  </features>
-</cascade>
+    <_>
+      <rects>
+        <_>
+          10 10 12 1 -1.</_>
+        <_>
+          14 10 4 1 3.</_></rects>
+      <tilted>0</tilted></_></features></cascade>
 </opencv_storage>
