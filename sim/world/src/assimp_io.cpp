@@ -1,6 +1,9 @@
 // Foreign meshes (OBJ, DAE, FBX, ...) through assimp, flattened into W.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
@@ -77,9 +80,50 @@ class ConfinedIOSystem : public Assimp::DefaultIOSystem {
   mutable std::string refused_;  // the first refused file that exists, with why
 };
 
+// An OBJ's face, line and point elements (`f`, `l`, `p`) checked before assimp reads it:
+// every index a non-zero integer naming a vertex, texture coordinate or normal defined above
+// it (OBJ indices count from 1; negative ones count back from the latest). assimp throws on an
+// index out of range halfway through building its mesh and leaks what it built (found by
+// fuzz_world, LeakSanitizer), and its message names no line.
+void CheckObjIndices(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  long counts[3] = {0, 0, 0};  // v, vt, vn
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string kind;
+    words >> kind;
+    if (kind == "v") ++counts[0];
+    if (kind == "vt") ++counts[1];
+    if (kind == "vn") ++counts[2];
+    if (kind != "f" && kind != "l" && kind != "p") continue;
+    for (std::string token; words >> token;) {
+      if (token[0] == '#') break;
+      size_t start = 0;
+      for (int slot = 0; slot < 3 && start <= token.size(); ++slot) {
+        const size_t slash = token.find('/', start);
+        const std::string part = token.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+        start = slash == std::string::npos ? token.size() + 1 : slash + 1;
+        if (part.empty() && slot > 0) continue;  // "1//3": no texture coordinate
+        char* end = nullptr;
+        const long index = std::strtol(part.c_str(), &end, 10);
+        const bool integer = !part.empty() && end && *end == '\0';
+        if (!integer || index == 0 || index > counts[slot] || -index > counts[slot]) {
+          static const char* kWhat[3] = {"vertex", "texture coordinate", "normal"};
+          Fail(path + ":" + std::to_string(number), kind,
+               std::string("not a ") + kWhat[slot] + " index of the " + std::to_string(counts[slot]) +
+                   " defined above",
+               Printable(token));
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void ReadAssimp(const std::string& path, bool y_up, const WorldLoadLimits& limits, World* world) {
+  if (fs::path(path).extension() == ".obj" || fs::path(path).extension() == ".OBJ") CheckObjIndices(path);
   Assimp::Importer importer;
   const std::string dir = fs::path(path).parent_path().empty() ? "." : fs::path(path).parent_path().string();
   auto* io = new ConfinedIOSystem(path, dir);  // owned by the importer

@@ -459,3 +459,23 @@ TEST_CASE("OBJ: a material library that names a directory is not opened (assimp 
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("OBJ: face indices that name no vertex are refused with the line, before assimp", "[world][io][hostile]") {
+  // assimp threw on them halfway through its mesh and leaked it (fuzz_world, LeakSanitizer).
+  const fs::path dir = TempDir("obj_index");
+  const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n";
+  for (const auto& [face, token] : std::vector<std::pair<std::string, std::string>>{
+           {"f 1 2 5", "5"}, {"f 1 2 0", "0"}, {"f 1 2 -4", "-4"}, {"f 1/2 2/1 3/1", "1/2"},
+           {"f 1//2 2//1 3//1", "1//2"}, {"f 1 2 x", "x"}, {"f 1 2 3.5", "3.5"}}) {
+    INFO(face);
+    std::ofstream(dir / "m.obj") << head << face << "\n";
+    const common::InputError e = LoadInputError((dir / "m.obj").string());
+    CHECK(e.file() == (dir / "m.obj").string() + ":6");
+    CHECK(e.field() == "f");
+    CHECK(e.value() == token);
+  }
+  // Valid forms load: plain, v/vt, v//vn, v/vt/vn and negative (relative) indices.
+  std::ofstream(dir / "m.obj") << head << "f 1 2 3\nf 1/1 2/1 3/1\nf 1//1 2//1 3//1\nf 1/1/1 2/1/1 3/1/1\nf -3 -2 -1\n";
+  CHECK(sim::TriangleCount(sim::LoadWorld((dir / "m.obj").string())) == 5);
+  fs::remove_all(dir);
+}
