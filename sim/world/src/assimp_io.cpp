@@ -85,7 +85,11 @@ class ConfinedIOSystem : public Assimp::DefaultIOSystem {
 // it (OBJ indices count from 1; negative ones count back from the latest). assimp throws on an
 // index out of range halfway through building its mesh and leaks what it built (found by
 // fuzz_world, LeakSanitizer), and its message names no line.
-void CheckObjIndices(const std::string& path) {
+//
+// And each material library (`mtllib`) must be a regular file inside the mesh's directory:
+// assimp mangles some names on its own (a URL-like "wor://" made it erase a negative length,
+// found by fuzz_world), and a world without its materials is not the world the plan meant.
+void CheckObjText(const std::string& path, const std::string& dir) {
   std::ifstream in(path, std::ios::binary);
   long counts[3] = {0, 0, 0};  // v, vt, vn
   std::string line;
@@ -93,6 +97,18 @@ void CheckObjIndices(const std::string& path) {
     std::istringstream words(line);
     std::string kind;
     words >> kind;
+    if (kind == "mtllib") {
+      std::string name;
+      std::getline(words, name);
+      const size_t a = name.find_first_not_of(" \t"), b = name.find_last_not_of(" \t\r");
+      name = a == std::string::npos ? "" : name.substr(a, b - a + 1);
+      const fs::path file = fs::path(dir) / name;
+      std::string why = name.empty() ? "names no file" : OutsideDirectory(dir, file.string(), name);
+      std::error_code ec;
+      if (why.empty() && !fs::is_regular_file(file, ec)) why = "no such material library in the mesh's directory";
+      if (!why.empty()) Fail(path + ":" + std::to_string(number), "mtllib", why, Printable(name));
+      continue;
+    }
     if (kind == "v") ++counts[0];
     if (kind == "vt") ++counts[1];
     if (kind == "vn") ++counts[2];
@@ -123,9 +139,9 @@ void CheckObjIndices(const std::string& path) {
 }  // namespace
 
 void ReadAssimp(const std::string& path, bool y_up, const WorldLoadLimits& limits, World* world) {
-  if (fs::path(path).extension() == ".obj" || fs::path(path).extension() == ".OBJ") CheckObjIndices(path);
-  Assimp::Importer importer;
   const std::string dir = fs::path(path).parent_path().empty() ? "." : fs::path(path).parent_path().string();
+  if (fs::path(path).extension() == ".obj" || fs::path(path).extension() == ".OBJ") CheckObjText(path, dir);
+  Assimp::Importer importer;
   auto* io = new ConfinedIOSystem(path, dir);  // owned by the importer
   importer.SetIOHandler(io);
   const aiScene* scene = importer.ReadFile(

@@ -445,18 +445,26 @@ corridors:
   fs::remove_all(root);
 }
 
-TEST_CASE("OBJ: a material library that names a directory is not opened (assimp leaked the stream)",
+TEST_CASE("OBJ: a material library that is a directory, missing or URL-like is refused before assimp",
           "[world][io][hostile]") {
-  // fopen succeeds on a directory; assimp's OBJ importer then threw while reading the
-  // "library" and never closed it (fuzz_world, LeakSanitizer). Only regular files are opened:
-  // the library is missing, the mesh loads with assimp's default material.
+  // fopen succeeds on a directory, and assimp's OBJ importer then threw while reading the
+  // "library" and never closed it; a URL-like "wor://" made it erase a negative length (both
+  // fuzz_world, under ASan). The library must be a regular file in the mesh's directory.
   const fs::path dir = TempDir("mtl_dir");
   fs::create_directories(dir / "lib");
-  for (const std::string& lib : {std::string("lib"), std::string("."), std::string("world://.")}) {
+  for (const std::string& lib : {std::string("lib"), std::string("."), std::string("world://."), std::string("wor://"),
+                                 std::string("missing.mtl")}) {
     INFO(lib);
-    std::ofstream(dir / "m.obj") << "mtllib " << lib << "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    CHECK(sim::TriangleCount(sim::LoadWorld((dir / "m.obj").string())) == 1);
+    std::ofstream(dir / "m.obj") << "v 0 0 0\nmtllib " << lib << "\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const common::InputError e = LoadInputError((dir / "m.obj").string());
+    CHECK(e.file() == (dir / "m.obj").string() + ":2");
+    CHECK(e.field() == "mtllib");
+    CHECK(e.value() == lib);
   }
+  // A library beside the mesh loads.
+  std::ofstream(dir / "ok.mtl") << "newmtl m\nKd 1 0 0\n";
+  std::ofstream(dir / "m.obj") << "mtllib ok.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m\nf 1 2 3\n";
+  CHECK(sim::TriangleCount(sim::LoadWorld((dir / "m.obj").string())) == 1);
   fs::remove_all(dir);
 }
 
