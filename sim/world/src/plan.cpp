@@ -210,7 +210,7 @@ const std::vector<const char*>& PlanProp::KindNames() {
   static const std::vector<const char*> names = {"poster",          "logo",      "bulletin_board",
                                                  "exit_sign",       "sign",      "elevator_door",
                                                  "emergency_light", "fire_extinguisher", "water_fountain",
-                                                 "model"};
+                                                 "model",           "fire_door"};
   return names;
 }
 
@@ -222,15 +222,15 @@ const std::vector<const char*>& PlanProp::TextSourceNames() {
 void PlanProp::Visit(common::OptionsVisitor& v) {
   common::VisitEnum(v, "kind", &kind, KindNames(), "what it is");
   v.Field("corridor", &corridor, "corridor name");
-  common::VisitEnum(v, "side", &side, WallSideNames(), "wall, walking first -> last point");
+  common::VisitEnum(v, "side", &side, WallSideNames(), "wall, walking first -> last point (not for fire_door)");
   v.Field("at", &at, "centre along the corridor, m, >= 0");
   v.Field("name", &name, "Prop::name; \"\" = \"<kind> <index>\"");
   v.Field("title", &title, "large text (posters, logos, signs)");
   v.Field("text", &text, "small text, '|' between lines (posters)");
   v.Field("z", &z, "centre height, m, [0, corridor height]; -1 = the kind's default (flat props)");
   v.Field("width", &width, "m, [0.02, 10]; 0 = the kind's default (flat props)");
-  v.Field("height", &height, "m, [0.02, 10]; 0 = the kind's default (flat props)");
-  v.Field("color", &color, "sign background or elevator door colour; [] = the kind's default");
+  v.Field("height", &height, "m, [0.02, 10]; 0 = the kind's default (flat props; a fire door's opening)");
+  v.Field("color", &color, "sign background, elevator door or fire door leaf colour; [] = the kind's default");
   v.Field("photo", &photo, "poster photograph (a python3-skimage sample) or \"auto\"; \"\" = the procedural logo");
   common::VisitEnum(v, "text_source", &text_source, TextSourceNames(),
                     "poster body text: the text key or a fortunes-min corpus; flyers' corpus");
@@ -296,6 +296,10 @@ std::string PlanProp::Validate() const {
        OnlyFor("scale", scale != d.scale, furniture, num(scale), "model"),
        OnlyFor("offset", offset != d.offset, furniture, num(offset), "model"),
        OnlyFor("elevation", elevation != d.elevation, furniture, num(elevation), "model"),
+       kind == Kind::kFireDoor && (width != 0 || z != -1)
+           ? std::string(width != 0 ? "width" : "z") + " = " + num(width != 0 ? width : z) +
+                 ": a fire door spans its corridor from the floor (height sets its opening)"
+           : "",
        furniture && (width != 0 || height != 0 || z != -1)
            ? std::string(width != 0 ? "width" : height != 0 ? "height" : "z") +
                  " = " + num(width != 0 ? width : height != 0 ? height : z) +
@@ -423,7 +427,17 @@ Plan PlanFromYaml(YAML::Node root, const std::string& source, const PlanLimits& 
     common::RequireKeys(plan.lines, source, Item("doors", i), {"corridor", "side", "at", "number"});
   }
   for (size_t i = 0; i < plan.props.size(); ++i) {
-    common::RequireKeys(plan.lines, source, Item("props", i), {"kind", "corridor", "side", "at"});
+    const std::string item = Item("props", i);
+    if (plan.props[i].kind == PlanProp::Kind::kFireDoor) {
+      // It spans the corridor, wall to wall: a side would mean nothing.
+      common::RequireKeys(plan.lines, source, item, {"kind", "corridor", "at"});
+      if (plan.lines.count(item + ".side"))
+        throw common::InputError(source + ":" + std::to_string(plan.lines.at(item + ".side")), item + ".side",
+                                 WallSideNames()[static_cast<size_t>(plan.props[i].side)],
+                                 "a fire door spans both walls (leave side out)");
+    } else {
+      common::RequireKeys(plan.lines, source, item, {"kind", "corridor", "side", "at"});
+    }
     if (plan.props[i].kind == PlanProp::Kind::kModel)
       common::RequireKeys(plan.lines, source, Item("props", i), {"catalog", "model"});
   }
@@ -897,6 +911,10 @@ class PlanBuilder {
       const std::string& title = p.title;
       const std::string& text = p.text;
       const uint64_t pseed = internal::Fnv1a(name, b_.seed);
+      if (kind == "fire_door") {  // spans the corridor: its own wall space on both sides
+        AddFireDoor(p, f, name, ci, an);
+        continue;
+      }
       // Flat props: the kind's centre height and size unless the plan gives them.
       auto zsize = [&](float z, float w, float h) {
         if (p.z != -1 && p.z > s.height) Bad(f + ".z", common::FormatShortest(p.z), "above the corridor's ceiling");
@@ -1054,6 +1072,130 @@ class PlanBuilder {
     if (prop.p_W.z + prop.size.y / 2 > s.height + 1e-4f)
       Bad(f + ".scale", common::FormatShortest(p.scale),
           "the model's top (" + common::FormatShortest(prop.p_W.z + prop.size.y / 2) + " m) is above the ceiling");
+  }
+
+  // A cross-corridor fire (smoke-barrier) door: a hollow-metal frame across the corridor
+  // with the barrier's partition above it to the ceiling, and a pair of leaves swung open
+  // toward the corridor's end (increasing `at`) and held flat against the side walls by
+  // wall-mounted electromagnetic holders. NFPA 101 7.2.1.8 lets a door in a smoke barrier
+  // stand open only on such a holder, released by the fire alarm or a smoke detector; the
+  // holders are what a corridor shows of it. Sizes: a 7 ft (2.13 m) opening, a 1 3/4 in
+  // (45 mm) leaf, a 5 3/4 in (0.146 m) deep frame with a 2 in (0.05 m) face, a 4 x 25 in
+  // (100 in^2) wired-glass lite per leaf (the traditional size limit of wired glass in
+  // 90-minute doors; our reading of NFPA 80), a holder 3.5 in square standing 2.4 in off the
+  // wall (the size of common surface holders) at 1.83 m, 0.1 m from the leaf's free edge
+  // (our estimate of the usual mounting). The leaves, frame and pull handles carry the prop's
+  // label; the holders are ground-truth fixtures ("fire_door_holder").
+  void AddFireDoor(const PlanProp& p, const std::string& f, const std::string& name, int ci, const Anchor& an) {
+    constexpr float kFD = 0.146f, kFace = 0.05f, kLeafT = 0.045f, kHold = 0.061f, kHoldW = 0.089f;
+    const Segment& s = segs_[an.seg];
+    const float H = p.height == 0 ? 2.13f : static_cast<float>(p.height);
+    if (H + kFace > s.height)
+      Bad(f + ".height", common::FormatShortest(H), "the opening and its frame (" + common::FormatShortest(H + kFace) +
+                                                       " m) do not fit under the corridor's " +
+                                                       common::FormatShortest(s.height) + " m ceiling");
+    if (H < 1.98f) Bad(f + ".height", common::FormatShortest(H), "below the 6 ft 6 in (1.98 m) a door opening needs");
+    const float leaf = (s.width - 2 * kFace) / 2;  // each leaf of the pair
+    if (leaf > 1.22f)
+      Bad(f + ".corridor", p.corridor, "the corridor (" + common::FormatShortest(s.width) +
+                                           " m) is wider than a pair of 4 ft fire door leaves and their frame");
+    if (leaf < 0.6f)
+      Bad(f + ".corridor", p.corridor, "the corridor (" + common::FormatShortest(s.width) + " m) is too narrow for a pair of leaves");
+    const float tc = an.t_local + s.width * 0.5f;  // wall-line parameter of the frame's centre
+    const float hinge_t = tc + kFD / 2, free_t = hinge_t + leaf + kLeafT;
+    // The wall space the open leaves cover: on the segment, clear of doors.
+    for (int side = 0; side < 2; ++side) {
+      const WallLine wl = Line(s, side);
+      // On one kept piece of the wall (not across a junction where another corridor cut it).
+      std::vector<std::pair<float, float>> keep{{0.0f, wl.length}};
+      for (size_t sj = 0; sj < segs_.size(); ++sj)
+        if (static_cast<int>(sj) != an.seg)
+          if (auto iv = InsideInterval(segs_[sj], wl.o, wl.e, 1e-4f)) Subtract(keep, iv->first, iv->second);
+      bool fits = false;
+      for (auto [k0, k1] : keep) fits |= k0 <= tc - kFD / 2 && free_t + 0.1f <= k1;
+      if (!fits)
+        Bad(f + ".at", common::FormatShortest(p.at),
+            std::string("the open fire door does not fit on the ") + (side == 0 ? "left" : "right") +
+                " wall (it would reach past the wall's end or into a junction)");
+      const auto it = openings_.find({an.seg, side});
+      if (it != openings_.end())
+        for (const Opening& o : it->second)
+          if (o.t0 - 0.06f < free_t + 0.1f && o.t1 + 0.06f > tc - kFD / 2)
+            Bad(f + ".at", common::FormatShortest(p.at),
+                std::string("the open fire door would cover a door on the ") + (side == 0 ? "left" : "right") + " wall");
+    }
+    const int label = static_cast<int>(b_.world.truth.props.size()) + 1;
+    const cv::Vec3f rgb = ColourOr(p.color, {0.55f, 0.56f, 0.53f});  // factory-primed grey
+    const int leaf_mat = b_.Material(cv::format("fire_door_leaf_%02x%02x%02x", int(rgb[0] * 255), int(rgb[1] * 255),
+                                                int(rgb[2] * 255)), {}, Lin(rgb), 0);
+    const int frame_mat = b_.Material("fire_door_frame", {}, {0.42f, 0.43f, 0.42f}, 0);
+    const int steel = b_.Material("fire_door_hardware", {}, {0.7f, 0.71f, 0.72f}, 0);
+    const int holder_mat = b_.Material("fire_door_holder", {}, {0.86f, 0.86f, 0.84f}, 0);
+    const int glass = b_.Material("fire_door_glass", {}, {0.6f, 0.66f, 0.64f}, 0);
+    b_.world.materials[glass].blend = Material::Blend::kMultiply;
+    const std::string wall = plan_.corridors[static_cast<size_t>(ci)].left;
+    const auto wall_it = mat_defs_.find(wall);
+    const cv::Vec3f wall_rgb = wall_it == mat_defs_.end() ? cv::Vec3f(0.8f, 0.8f, 0.8f) : wall_it->second.second;
+    const int transom = b_.Material("smoke_barrier_" + wall, {}, Lin(wall_rgb), 0);
+    const glm::vec3 d(s.d, 0), l(s.left, 0), z(0, 0, 1);
+    const glm::vec3 c(an.p, 0);  // the frame's centre on the floor
+    const float hw = s.width / 2;
+    // Frame: jambs against each wall, the head across, the partition above to the ceiling.
+    Mesh& fm = b_.MeshFor(frame_mat, label, true, -1, name, SurfaceClass::kDoor);
+    for (const float k : {1.0f, -1.0f})
+      AddBox(fm, c + l * (k * (hw - kFace / 2)) + z * ((H + kFace) / 2), d, l, z, {kFD / 2, kFace / 2, (H + kFace) / 2});
+    AddBox(fm, c + z * (H + kFace / 2), d, l, z, {kFD / 2, hw - kFace, kFace / 2});
+    if (s.height - (H + kFace) > 1e-3f)
+      AddBox(b_.MeshFor(transom, 0, false, -1, "", SurfaceClass::kWall), c + z * ((H + kFace + s.height) / 2), d, l, z,
+             {kFD / 2 - 0.01f, hw - 0.001f, (s.height - H - kFace) / 2});
+    // The leaves, open against the walls: boxes around the lite, glass, a pull, the holder.
+    Mesh& lm = b_.MeshFor(leaf_mat, label, true, -1, name, SurfaceClass::kDoor);
+    Mesh& hm = b_.MeshFor(steel, label, false, -1, name, SurfaceClass::kDoor);
+    Mesh& gm = b_.MeshFor(glass, label, false, -1, name, SurfaceClass::kDoor);
+    Mesh& om = b_.MeshFor(holder_mat, 0, false, -1, "", SurfaceClass::kFixture);
+    const float lite_w = 0.1016f, lite_h = 0.635f, lite_sill = 1.09f;
+    for (int side = 0; side < 2; ++side) {
+      const glm::vec3 n = side == 0 ? -l : l;       // inward normal of this wall
+      const glm::vec3 wall_pt = c + (side == 0 ? l : -l) * hw;
+      auto at = [&](float along, float off, float zz) { return wall_pt + d * along + n * off + z * zz; };
+      const float a0 = kFD / 2 + 0.003f, a1 = kFD / 2 + leaf;  // along, from the frame's centre
+      const float y0 = kHold, y1 = kHold + kLeafT;            // off the wall
+      const float la0 = a1 - 0.15f - lite_w, la1 = a1 - 0.15f;  // the lite, near the free edge
+      const std::vector<std::array<float, 4>> parts = {{a0, a1, 0.0f, lite_sill}, {a0, a1, lite_sill + lite_h, H - 0.01f},
+                                                       {a0, la0, lite_sill, lite_sill + lite_h},
+                                                       {la1, a1, lite_sill, lite_sill + lite_h}};
+      for (const auto& q : parts)
+        AddBox(lm, at((q[0] + q[1]) / 2, (y0 + y1) / 2, (q[2] + q[3]) / 2), d, n, z,
+               {(q[1] - q[0]) / 2, kLeafT / 2, (q[3] - q[2]) / 2});
+      AddQuad(gm, at(la0, y1 - 0.02f, lite_sill + lite_h), at(la1, y1 - 0.02f, lite_sill + lite_h), at(la0, y1 - 0.02f, lite_sill),
+              at(la1, y1 - 0.02f, lite_sill), n, {0, 0}, {1, 0}, {0, 1}, {1, 1});
+      // A vertical pull on the corridor face near the free edge, 0.9-1.2 m.
+      AddBox(hm, at(a1 - 0.07f, y1 + 0.035f, 1.05f), d, n, z, {0.0125f, 0.0125f, 0.15f});
+      for (const float zz : {0.92f, 1.18f}) AddBox(hm, at(a1 - 0.07f, y1 + 0.0175f, zz), d, n, z, {0.01f, 0.0175f, 0.01f});
+      // The holder on the wall behind the leaf's free edge, its armature plate on the leaf.
+      const float hz = std::min(1.83f, H - 0.15f), ha = a1 - 0.1f;
+      AddBox(om, at(ha, kHold / 2, hz), d, n, z, {kHoldW / 2, kHold / 2, kHoldW / 2});
+      AddCylinder(hm, at(ha, kHold - 0.001f, hz - 0.035f), 0.035f, 0.07f, 12);  // (a disc seen edge-on from the corridor)
+      Fixture fx;
+      fx.kind = "fire_door_holder";
+      fx.p_W = at(ha, kHold / 2, hz);
+      fx.yaw = std::atan2(n.y, n.x);
+      fx.size = {kHoldW, kHoldW, kHold};
+      fx.corridor = corridors_[static_cast<size_t>(ci)].name;
+      b_.world.truth.fixtures.push_back(fx);
+      if (Dressed(ci)) {
+        const float t0 = tc - kFD / 2 - 0.02f, t1 = free_t + 0.1f;
+        dresser_->Occupy(an.seg, side, t0, t1, 0.0f, s.height, "fire_door");
+      }
+    }
+    Prop pr;
+    pr.label = label;
+    pr.name = name;
+    pr.kind = "fire_door";
+    pr.p_W = glm::vec3(an.p, (H + kFace) / 2);
+    pr.yaw = std::atan2(s.d.y, s.d.x);
+    pr.size = {s.width, H + kFace};
+    b_.world.truth.props.push_back(pr);
   }
 
   // Solid props built from boxes and cylinders, labelled as one prop.

@@ -7,7 +7,9 @@
 
 #include <catch2/catch.hpp>
 
+#include "../../support/dressed_plan.h"
 #include "sim/robot_create/behaviours.h"
+#include "sim/world/build.h"
 #include "sim/world/load.h"
 
 namespace sim {
@@ -93,6 +95,47 @@ TEST_CASE("world: the dressed dressing_demo corridors stay drivable along and be
     CHECK_FALSE(bumped);
     CHECK(std::hypot(end.x - lane.start.x, end.y - lane.start.y) > 0.9 * lane.length_m);
   }
+}
+
+
+// Drives east along y = lane_y from x = 0.4 for 2.6 m; whether the bumper fired, the x where it
+// first did (in *bump_x) and where the robot ended (in *end_x).
+bool BumpsEast(const World& world, double lane_y, double* end_x, double* bump_x = nullptr) {
+  CreateSim robot(StaticCollision(world, {}), CreateOptions{}, OdometryOptions{}, Pose2{0.4, lane_y, 0.0}, 5);
+  robot.Drive(0.4, 0.0);
+  bool bumped = false;
+  for (int i = 0; i < static_cast<int>(2.6 / 0.4 * 60); ++i) {
+    robot.Step();
+    if (!bumped && robot.Bump().any() && bump_x) *bump_x = robot.TruePose_W().x;
+    bumped = bumped || robot.Bump().any();
+  }
+  *end_x = robot.TruePose_W().x;
+  return bumped;
+}
+
+TEST_CASE("world: the Create drives through an open fire door and bumps into a leaf held against the wall",
+          "[integration]") {
+  // tests/support/dressed_plan.h's `block` (2 m wide, left wall at y = +1) with a fire door at
+  // 1.2 m: its leaves lie 61-106 mm off the walls from x = 1.27 to 2.27 m.
+  std::string plan = splintr::testing::DressedPlan();
+  plan.insert(plan.find("props:\n") + 7, "  - {kind: fire_door, corridor: block, at: 1.2}\n");
+  const World with = BuildWorldFromPlanText(plan, "fire_door.yaml");
+  const World without = BuildWorldFromPlanText(splintr::testing::DressedPlan(), "plain.yaml");
+  double end_x = 0;
+  for (const double y : {0.0, 0.4, -0.4}) {
+    INFO("lane y = " << y);
+    CHECK_FALSE(BumpsEast(with, y, &end_x));
+    CHECK(end_x > 2.8);
+  }
+  // A lane whose edge passes 0.08 m from the left wall: clear of the wall, not of the leaf.
+  const double hug = 1.0 - 0.08 - CreateOptions{}.body_radius_m;
+  CHECK_FALSE(BumpsEast(without, hug, &end_x));
+  double bump_x = 0;
+  CHECK(BumpsEast(with, hug, &end_x, &bump_x));
+  // First contact at the leaf's hinge edge (the Create's front reaches it a radius early; it
+  // then glances off the 26 mm it overlapped).
+  CHECK(bump_x + CreateOptions{}.body_radius_m > 1.27 - 0.05);
+  CHECK(bump_x + CreateOptions{}.body_radius_m < 1.27 + 0.1);
 }
 
 }  // namespace

@@ -133,16 +133,18 @@ struct PlanProp {
   enum class Kind {
     kPoster, kLogo, kBulletinBoard, kExitSign, kSign, kElevatorDoor,  // flat, on the wall
     kEmergencyLight, kFireExtinguisher, kWaterFountain,               // solid
-    kModel                                                            // a furniture catalog model
+    kModel,                                                           // a furniture catalog model
+    kFireDoor                                                         // a cross-corridor door pair
+                                                                      // held open by magnets
   };
-  static const std::vector<const char*>& KindNames();  // poster, logo, bulletin_board, ..., model
+  static const std::vector<const char*>& KindNames();  // poster, logo, bulletin_board, ..., model, fire_door
   // Where a poster's body text comes from: the `text` key, or a seeded entry of a fortune-mod
   // corpus (Debian fortunes-min: /usr/share/games/fortunes/NAME).
   enum class TextSource { kPlan, kFortunes, kLiterature, kRiddles };
   static const std::vector<const char*>& TextSourceNames();  // plan, fortunes, literature, riddles
   Kind kind = Kind::kPoster;                  // required
   std::string corridor;                       // corridor name; required
-  WallSide side = WallSide::kLeft;            // required
+  WallSide side = WallSide::kLeft;            // required (not for fire_door)
   double at = 0.0;                            // centre along the corridor, m, >= 0; required
   std::string name;                           // Prop::name; empty = "<kind> <index>"
   std::string title;                          // large text (posters, logos, signs)
