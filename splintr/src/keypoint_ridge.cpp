@@ -1,8 +1,12 @@
 #include "splintr/keypoint_ridge.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <list>
+#include <mutex>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
@@ -65,6 +69,8 @@ void KeypointRidgeOptions::Visit(common::OptionsVisitor& v) {
   v.Section("verification", "similarity: verified: RANSAC homography per view pair (ours, issue 13)",
             [this](common::OptionsVisitor& s) { verification.Visit(s); });
   v.Section("kdtree", "FLANN k-d tree of the descriptors", [this](common::OptionsVisitor& s) { kdtree.Visit(s); });
+  v.Field("match_cache_mb", &match_cache_mb,
+          "memo of the 2-NN queries between two fingerprints' keypoints, MB, [0, 65536]; 0 = off (results are the same)");
 }
 
 std::string KeypointRidgeOptions::Validate() const {
@@ -73,7 +79,8 @@ std::string KeypointRidgeOptions::Validate() const {
                                common::CheckRange("orientation_tolerance_deg", orientation_tolerance_deg, 0, 180),
                                common::CheckRange("match_count_scale", match_count_scale, 1e-9, 100000),
                                common::Prefixed("verification", verification.Validate()),
-                               kdtree.Validate().empty() ? "" : "kdtree." + kdtree.Validate()}) {
+                               kdtree.Validate().empty() ? "" : "kdtree." + kdtree.Validate(),
+                               common::CheckRange("match_cache_mb", match_cache_mb, 0, 65536)}) {
     if (!m.empty()) return m;
   }
   return "";
@@ -85,9 +92,64 @@ double AngleDifferenceDeg(double a, double b) {
 }
 
 // ---- Data -------------------------------------------------------------------------------
+namespace {
+std::atomic<uint64_t> next_uid{1};
+
+// The match memo: (map uid, input uid) -> the input's 2-NN among the map's keypoints, least
+// recently used first out under a byte budget. A lookup that misses computes outside the lock
+// (two threads may compute the same pair; both get equal answers).
+class MatchMemo {
+ public:
+  using Value = std::shared_ptr<const std::vector<Neighbours2>>;
+  static MatchMemo& Get() {
+    static MatchMemo memo;
+    return memo;
+  }
+  Value Find(uint64_t map, uint64_t input) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = index_.find(Key{map, input});
+    if (it == index_.end()) return nullptr;
+    lru_.splice(lru_.begin(), lru_, it->second);
+    return it->second->value;
+  }
+  void Insert(uint64_t map, uint64_t input, Value value, size_t budget) {
+    const size_t bytes = value->size() * sizeof(Neighbours2) + kOverhead;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (bytes > budget || index_.count(Key{map, input})) return;
+    lru_.push_front({Key{map, input}, std::move(value), bytes});
+    index_[lru_.front().key] = lru_.begin();
+    bytes_ += bytes;
+    while (bytes_ > budget && !lru_.empty()) {
+      bytes_ -= lru_.back().bytes;
+      index_.erase(lru_.back().key);
+      lru_.pop_back();
+    }
+  }
+
+ private:
+  static constexpr size_t kOverhead = 96;  // list node, map node, vector header (about)
+  struct Key {
+    uint64_t map, input;
+    bool operator==(const Key& o) const { return map == o.map && input == o.input; }
+  };
+  struct Hash {
+    size_t operator()(const Key& k) const { return std::hash<uint64_t>()(k.map * 0x9e3779b97f4a7c15ull ^ k.input); }
+  };
+  struct Entry {
+    Key key;
+    Value value;
+    size_t bytes;
+  };
+  std::mutex mutex_;
+  std::list<Entry> lru_;
+  std::unordered_map<Key, std::list<Entry>::iterator, Hash> index_;
+  size_t bytes_ = 0;
+};
+}  // namespace
+
 KeypointRidgeData::KeypointRidgeData(std::vector<cv::KeyPoint> keypoints, cv::Mat descriptors,
                                      KdTreeOptions kdtree)
-    : keypoints_(std::move(keypoints)), descriptors_(std::move(descriptors)), kdtree_(kdtree) {
+    : uid_(next_uid.fetch_add(1)), keypoints_(std::move(keypoints)), descriptors_(std::move(descriptors)), kdtree_(kdtree) {
   if (descriptors_.empty()) descriptors_ = cv::Mat(0, 128, CV_32F);
   CV_Assert(descriptors_.type() == CV_32F && descriptors_.rows == static_cast<int>(keypoints_.size()));
 }
@@ -162,10 +224,21 @@ std::shared_ptr<const RidgeData> KeypointRidge::Extract(const FusedScene& scene)
   return std::make_shared<KeypointRidgeData>(f->keypoints, f->descriptors, options_.kdtree);
 }
 
+std::shared_ptr<const std::vector<Neighbours2>> KeypointRidge::Forward(const KeypointRidgeData& input,
+                                                                       const KeypointRidgeData& map) const {
+  if (options_.match_cache_mb <= 0) return std::make_shared<const std::vector<Neighbours2>>(map.Index().Knn2(input.descriptors()));
+  MatchMemo& memo = MatchMemo::Get();
+  if (auto hit = memo.Find(map.uid(), input.uid())) return hit;
+  auto value = std::make_shared<const std::vector<Neighbours2>>(map.Index().Knn2(input.descriptors()));
+  memo.Insert(map.uid(), input.uid(), value, static_cast<size_t>(options_.match_cache_mb) << 20);
+  return value;
+}
+
 KeypointMatchCounts KeypointRidge::Match(const KeypointRidgeData& input, const KeypointRidgeData& map) const {
   // For every input keypoint, its nearest neighbour in the map's tree (§4.1.1).
   KeypointMatchCounts c;
-  const std::vector<Neighbours2> nn = map.Index().Knn2(input.descriptors());
+  const auto forward = Forward(input, map);
+  const std::vector<Neighbours2>& nn = *forward;
   for (size_t i = 0; i < nn.size(); ++i) {
     if (!PassesRatioTest(nn[i], options_.ratio)) continue;
     ++c.total;
@@ -177,7 +250,8 @@ KeypointMatchCounts KeypointRidge::Match(const KeypointRidgeData& input, const K
 
 std::vector<KeypointMatch> KeypointRidge::MutualMatches(const KeypointRidgeData& input, const KeypointRidgeData& map) const {
   // Forward: each input keypoint's nearest map neighbour, ratio-tested (§4.1.1).
-  const std::vector<Neighbours2> forward = map.Index().Knn2(input.descriptors());
+  const auto forward_memo = Forward(input, map);
+  const std::vector<Neighbours2>& forward = *forward_memo;
   std::vector<int> candidates;  // map keypoints some input keypoint chose, in first-chosen order
   std::vector<int> slot(map.keypoints().size(), -1);
   for (size_t i = 0; i < forward.size(); ++i) {

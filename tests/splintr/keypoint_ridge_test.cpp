@@ -84,6 +84,44 @@ TEST_CASE("A revisited place scores far higher than a different place") {
   CHECK(cv::norm(k1.descriptors(), k2.descriptors(), cv::NORM_INF) == 0.0);
 }
 
+TEST_CASE("The match memo changes no comparison: every similarity, repeated, with and without it") {
+  const cv::Mat place = synthetic::Place({640, 480}, 1);
+  const cv::Mat again = synthetic::Revisit(place, 12, -6, 3.0, 1.03, 3.0, 99);
+  const cv::Mat other = synthetic::Place({640, 480}, 2);
+  KeypointRidge extractor;
+  const auto a = extractor.Extract(FusedOf(place)), b = extractor.Extract(FusedOf(again)),
+             c = extractor.Extract(FusedOf(other));
+  for (const KeypointSimilarity sim :
+       {KeypointSimilarity::kGoodRatio, KeypointSimilarity::kMatchCount, KeypointSimilarity::kVerified}) {
+    KeypointRidge memo(KeypointRidgeOptions{.similarity = sim});
+    KeypointRidge plain(KeypointRidgeOptions{.similarity = sim, .match_cache_mb = 0});
+    REQUIRE(memo.options().match_cache_mb > 0);
+    for (int round = 0; round < 2; ++round)  // the second round answers from the memo
+      for (const auto* pair : {&b, &c}) {
+        INFO("similarity " << static_cast<int>(sim) << ", round " << round);
+        const double with = memo.Compare(**pair, *a).value, without = plain.Compare(**pair, *a).value;
+        CHECK(with == without);  // exactly: the same neighbours
+      }
+    // The memo is keyed by both sides: the reverse direction is its own query.
+    CHECK(memo.Compare(*a, *b).value == plain.Compare(*a, *b).value);
+  }
+  // And the memo's answer is the tree's.
+  KeypointRidge memo;
+  const auto& ka = static_cast<const KeypointRidgeData&>(*a);
+  const auto& kb = static_cast<const KeypointRidgeData&>(*b);
+  const std::vector<Neighbours2> direct = ka.Index().Knn2(kb.descriptors());
+  for (int round = 0; round < 2; ++round) {
+    const auto memoised = memo.Forward(kb, ka);
+    REQUIRE(memoised->size() == direct.size());
+    for (size_t i = 0; i < direct.size(); ++i) {
+      CHECK(memoised->at(i).first == direct[i].first);
+      CHECK(memoised->at(i).dist1_sq == direct[i].dist1_sq);
+      CHECK(memoised->at(i).dist2_sq == direct[i].dist2_sq);
+    }
+  }
+  CHECK(ka.uid() != kb.uid());
+}
+
 TEST_CASE("A blank image has no keypoints") {
   KeypointRidge ridge;
   CHECK(ridge.Extract(FusedOf(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128))))->FeatureCount() == 0);
@@ -96,6 +134,7 @@ TEST_CASE("Keypoint options reject out-of-range values") {
         std::string::npos);
   CHECK(KeypointRidgeOptions{.sift = {.sigma = 0}}.Validate().find("sift.sigma") != std::string::npos);
   CHECK(KeypointRidgeOptions{.match_count_scale = 0}.Validate().find("match_count_scale") != std::string::npos);
+  CHECK(KeypointRidgeOptions{.match_cache_mb = -1}.Validate().find("match_cache_mb") != std::string::npos);
 }
 
 TEST_CASE("The match_count similarity is the ratio-test matches over the scale, capped at 1 (Fig. 4.8)") {

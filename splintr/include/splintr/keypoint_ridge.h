@@ -6,6 +6,8 @@
 // homography per view pair, and a count-aware similarity from the inliers.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -75,6 +77,12 @@ struct KeypointRidgeOptions {
                                     // ours: 70 matches reach the 0.7 threshold
   KeypointVerificationOptions verification{};  // similarity: verified
   KdTreeOptions kdtree{};
+  // A memo of the 2-nearest-neighbour queries between two fingerprints' keypoints, MB,
+  // [0, 65536]; 0 = off. The same pair is compared many times in a run (retrieval, the SLAM
+  // step, the baselines, the other profiles, the image-level protocol); a query's answer
+  // depends only on the two descriptor sets, so the memo changes no result, only the time.
+  // Process-wide, least recently used first out; ours (a 68-step run holds about 30 MB).
+  int match_cache_mb = 256;
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -92,8 +100,11 @@ class KeypointRidgeData : public RidgeData {
   const cv::Mat& descriptors() const { return descriptors_; }  // CV_32F, N x 128
   // The k-d tree over the descriptors, built on first use (thread-safe).
   const DescriptorIndex& Index() const;
+  // Unique in the process (never reused), the key of the match memo.
+  uint64_t uid() const { return uid_; }
 
  private:
+  uint64_t uid_;
   std::vector<cv::KeyPoint> keypoints_;
   cv::Mat descriptors_;
   KdTreeOptions kdtree_;
@@ -143,6 +154,10 @@ class KeypointRidge : public Ridge {
   static void DetectSift(const cv::Mat& gray, const SiftOptions& options,
                          std::vector<cv::KeyPoint>* keypoints, cv::Mat* descriptors);
   KeypointMatchCounts Match(const KeypointRidgeData& input, const KeypointRidgeData& map) const;
+  // Each input keypoint's two nearest neighbours among the map's (its k-d tree), through the
+  // match memo (options().match_cache_mb).
+  std::shared_ptr<const std::vector<Neighbours2>> Forward(const KeypointRidgeData& input,
+                                                          const KeypointRidgeData& map) const;
   // Ratio-tested mutual matches: the input keypoint's nearest map neighbour passes the ratio
   // test and has the input keypoint as its own nearest neighbour among the input's. In input
   // order; each map keypoint at most once.
