@@ -8,5 +8,5 @@ splintr_add_test(splintr_slam_e2e_tests integration
   LIBS splintr_slam splintr_synthetic)
 # The visual vocabulary and the bag-of-words index (issue 15), on synthetic descriptors.
 splintr_add_test(splintr_bow_tests unit
-  SOURCES vocabulary_test.cpp
+  SOURCES vocabulary_test.cpp bow_index_test.cpp
   LIBS splintr_slam)
