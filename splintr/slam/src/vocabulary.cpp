@@ -569,11 +569,16 @@ Vocabulary Vocabulary::Decode(const std::string& bytes, const std::string& sourc
   } catch (const FormatError& e) {
     Bad(source, "", "", std::string("malformed vocabulary: ") + e.what());
   }
-  v.id_ = Crc32(bytes);
+  v.id_ = Crc32(body);  // the file's own checksum
   return v;
 }
 
-void Vocabulary::Finish() { id_ = Crc32(Encode()); }
+void Vocabulary::Finish() {
+  // The checksum of everything before the file's CRC (not of the whole file: a message followed
+  // by its own CRC-32 always checks to the same constant).
+  const std::string bytes = Encode();
+  id_ = Crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
+}
 
 void Vocabulary::Save(const std::string& path) const { common::WriteFileAtomic(path, Encode()); }
 

@@ -185,6 +185,14 @@ TEST_CASE("vocabulary save/load round trip") {
   CHECK(w.options().depth == 3);
   CHECK(w.provenance().sift.contrast_threshold == 0.03);
   for (const cv::Mat& m : images) CHECK(w.Transform(m) == v.Transform(m));
+
+  // The id is the file's checksum: another training set gives another id.
+  const Vocabulary other = Vocabulary::Train(Images(12, 20, 9), Small(), sift);
+  CHECK(other.Encode() != v.Encode());
+  CHECK(other.id() != v.id());
+  const std::string encoded = v.Encode();
+  ByteReader tail(std::string_view(encoded).substr(encoded.size() - 4));
+  CHECK(tail.U32() == v.id());
 }
 
 TEST_CASE("vocabulary load refuses corrupt, truncated and foreign files, naming the file") {

@@ -116,7 +116,7 @@ class Vocabulary {
   const std::vector<Node>& nodes() const { return nodes_; }
   const VocabularyOptions& options() const { return options_; }
   const VocabularyProvenance& provenance() const { return provenance_; }
-  // CRC-32 of the encoded vocabulary: names it in BoW records, so a record is never read
+  // The file's CRC-32 (of everything before it): names the vocabulary in BoW records, so a record is never read
   // against another vocabulary's words.
   uint32_t id() const { return id_; }
 
