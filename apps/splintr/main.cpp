@@ -13,6 +13,7 @@
 #include "app_main.h"
 #include "cmd_cascade.h"
 #include "cmd_slam.h"
+#include "cmd_vocabulary.h"
 #include "common/errors.h"
 #include "common/file.h"
 #include "common/lock.h"
@@ -147,6 +148,9 @@ int Run(int argc, char** argv) {
   // splintr train-cascade, splintr eval-cascade
   splintr::cli::CascadeCommands cascade_cmds(&app);
 
+  // splintr train-vocabulary
+  splintr::cli::VocabularyCommand vocabulary_cmd(&app);
+
   // splintr fit-weights
   CLI::App* fit = app.add_subcommand("fit-weights", "fit learned ridge weights (L2 logistic regression) on labelled pairs");
   std::string pairs_path, weights_out;
@@ -233,6 +237,7 @@ int Run(int argc, char** argv) {
     return splintr::cli::RunSlam(slam_args, slam_cfg.Root());
   }
   if (cascade_cmds.Parsed()) return cascade_cmds.Run();
+  if (vocabulary_cmd.Parsed()) return vocabulary_cmd.Run();
   return 2;
   });
 }
