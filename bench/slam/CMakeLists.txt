@@ -1,2 +1,4 @@
 add_executable(bench_slam bench_slam.cpp)
 target_link_libraries(bench_slam PRIVATE splintr_slam splintr_synthetic)
+add_executable(bench_bow bench_bow.cpp)
+target_link_libraries(bench_bow PRIVATE splintr_slam)
