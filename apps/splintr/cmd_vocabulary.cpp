@@ -130,6 +130,10 @@ int VocabularyCommand::Run() {
     throw common::InputError(I.out, "--out", out_dir.string(), "no such folder to write the vocabulary into");
   }
   const std::vector<std::string> paths = ExpandInputs(I.inputs);
+  if (paths.size() < 2) {
+    throw common::InputError("<arguments>", "images", std::to_string(paths.size()),
+                             "need at least two images (the idf, log(N/n_i), is 0 for every word of one image)");
+  }
 
   // SIFT on each image's grey version, as the keypoint ridge extracts a fused scene's.
   std::vector<cv::Mat> descriptors;

@@ -15,3 +15,9 @@ splintr_add_test(splintr_sim_cli_tests integration
   LIBS sim_world nlohmann_json::nlohmann_json)
 target_compile_definitions(splintr_sim_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(splintr_sim_cli_tests splintr-sim)
+# train-vocabulary (issue 15): a deterministic file, and bad input as one line, exit 2.
+splintr_add_test(splintr_vocabulary_cli_tests integration
+  SOURCES splintr_vocabulary_cli_test.cpp
+  LIBS splintr_synthetic ${OpenCV_LIBS})
+target_compile_definitions(splintr_vocabulary_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(splintr_vocabulary_cli_tests splintr)
