@@ -25,8 +25,8 @@ constexpr int kTopK = 10;                 // results asked for per query
 constexpr int kCounted = 20;              // queries whose scored nodes are counted
 
 // Word ids of one node: `n` draws by inverse CDF over the cumulative rank probabilities.
-std::vector<int> NodeWords(common::SplitMix64* rng, const std::vector<double>& cdf, const std::vector<int>& rank_to_word,
-                           int n) {
+std::vector<int> NodeWords(common::SplitMix64* rng, const std::vector<double>& cdf,
+                           const std::vector<int>& rank_to_word, int n) {
   std::vector<int> w(n);
   for (int& x : w) {
     const double u = rng->Uniform() * cdf.back();
@@ -81,8 +81,10 @@ int main(int argc, char** argv) {
 
   std::printf("BoW index: %d-word vocabulary, %d words per node, Zipf s = %.2f, %d queries per size\n\n",
               kVocabularyWords, words, s, queries);
-  std::printf("| nodes | add us/node | query ms median | query ms p95 | nodes scored per query | entries per node | bytes per node |\n"
-              "|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf(
+      "| nodes | add us/node | query ms median | query ms p95 | nodes scored per query | entries per node | bytes per "
+      "node |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|\n");
   splintr::slam::BowIndex index(idf, 0);
   common::SplitMix64 node_rng(1), query_rng(2);
   double entries = 0;

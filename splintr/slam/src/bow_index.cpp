@@ -166,9 +166,9 @@ BowVector DecodeBowVector(const std::string& bytes, uint32_t vocabulary_id, int 
     }
     const uint32_t count = r.U32();
     if (count != r.remaining() / 8 || r.remaining() % 8 != 0) {
-      throw common::InputError(source, "count", std::to_string(count),
-                               "BoW record length does not match its count (" + std::to_string(r.remaining()) +
-                                   " bytes of entries)");
+      throw common::InputError(
+          source, "count", std::to_string(count),
+          "BoW record length does not match its count (" + std::to_string(r.remaining()) + " bytes of entries)");
     }
     v.entries.reserve(count);
     double sum = 0;

@@ -29,12 +29,12 @@ void VocabularyOptions::Visit(common::OptionsVisitor& v) {
 }
 
 std::string VocabularyOptions::Validate() const {
-  const std::string m = common::FirstError({common::CheckRange("branching", branching, 2, 100),
-                                            common::CheckRange("depth", depth, 1, 10),
-                                            common::CheckRange("kmeans_iterations", kmeans_iterations, 1, 1000),
-                                            common::CheckRange("seed", seed, 0, std::numeric_limits<int>::max()),
-                                            common::CheckRange("max_descriptors", max_descriptors, 0, 100000000),
-                                            common::CheckRange("threads", threads, 0, 256)});
+  const std::string m =
+      common::FirstError({common::CheckRange("branching", branching, 2, 100), common::CheckRange("depth", depth, 1, 10),
+                          common::CheckRange("kmeans_iterations", kmeans_iterations, 1, 1000),
+                          common::CheckRange("seed", seed, 0, std::numeric_limits<int>::max()),
+                          common::CheckRange("max_descriptors", max_descriptors, 0, 100000000),
+                          common::CheckRange("threads", threads, 0, 256)});
   if (!m.empty()) return m;
   if (std::pow(double(branching), double(depth)) > 1e7) {
     return "depth = " + std::to_string(depth) + ": branching^depth must be at most 10^7 words (branching " +
@@ -48,7 +48,7 @@ namespace {
 constexpr char kMagic[] = "SPLVOCAB";  // 8 bytes, no terminator written
 constexpr size_t kMagicSize = 8;
 constexpr size_t kHeaderSize = kMagicSize + 4 + 8;  // magic, version, payload bytes
-constexpr uint32_t kMaxNodes = 20000000;             // > 10^7 words and their inner nodes
+constexpr uint32_t kMaxNodes = 20000000;            // > 10^7 words and their inner nodes
 
 using Centre = std::array<uint8_t, kVocabularyDims>;
 
@@ -255,8 +255,8 @@ std::vector<Centre> DistinctPoints(const Points& pts, const std::vector<uint32_t
 Vocabulary Vocabulary::Train(const std::vector<cv::Mat>& images, const VocabularyOptions& options,
                              const SiftOptions& sift, const Progress& progress) {
   common::ThrowIfInvalid(options.Validate(), "<training>", "vocabulary");
-  const int threads = options.threads > 0 ? options.threads
-                                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads =
+      options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   auto say = [&](const std::string& line) {
     if (progress) progress(line);
   };
@@ -330,7 +330,8 @@ Vocabulary Vocabulary::Train(const std::vector<cv::Mat>& images, const Vocabular
       for (uint32_t i : p.points) {
         Centre c;
         std::copy_n(pts.row(i), kVocabularyDims, c.begin());
-        s.members.push_back(static_cast<uint32_t>(std::find(s.centres.begin(), s.centres.end(), c) - s.centres.begin()));
+        s.members.push_back(
+            static_cast<uint32_t>(std::find(s.centres.begin(), s.centres.end(), c) - s.centres.begin()));
       }
     } else {
       s = KMeans(pts, p.points, options.branching, options.kmeans_iterations,
@@ -469,9 +470,9 @@ Vocabulary Vocabulary::Decode(const std::string& bytes, const std::string& sourc
   const uint64_t have = bytes.size();
   if (payload > have || have < kHeaderSize + payload + 4) {
     Bad(source, "", std::to_string(have) + " bytes",
-        payload > have ? "truncated vocabulary (the header promises a payload of " + std::to_string(payload) + " bytes)"
-                       : "truncated vocabulary (the header promises " + std::to_string(kHeaderSize + payload + 4) +
-                             " bytes)");
+        payload > have
+            ? "truncated vocabulary (the header promises a payload of " + std::to_string(payload) + " bytes)"
+            : "truncated vocabulary (the header promises " + std::to_string(kHeaderSize + payload + 4) + " bytes)");
   }
   if (have > kHeaderSize + payload + 4) {
     Bad(source, "", std::to_string(have) + " bytes",

@@ -64,10 +64,10 @@ struct VocabularyOptions {
 
 // What a trained vocabulary was trained from (recorded in the file, reported by the CLI).
 struct VocabularyProvenance {
-  SiftOptions sift;                 // the SIFT settings the descriptors were extracted with
-  int64_t training_images = 0;      // N of the idf
-  int64_t training_descriptors = 0; // every descriptor of every image
-  int64_t sampled_descriptors = 0;  // of those, given to k-means
+  SiftOptions sift;                  // the SIFT settings the descriptors were extracted with
+  int64_t training_images = 0;       // N of the idf
+  int64_t training_descriptors = 0;  // every descriptor of every image
+  int64_t sampled_descriptors = 0;   // of those, given to k-means
 };
 
 class Vocabulary {
