@@ -89,6 +89,9 @@ struct InFlight {
   std::string thumbnail;  // the first view's frame, relative to the run folder
   std::future<splintr::Fingerprint> fingerprint;
   std::shared_ptr<std::vector<std::pair<std::string, double>>> ridge_ms;  // written by the task
+  std::shared_ptr<double> extract_ms;     // written by the task: its wall time
+  double render_ms = 0;
+  std::shared_ptr<const splintr::Scene> scene;  // kept for RunOptions::on_step only
 };
 
 // One run of a scenario: its state and its stages, in the order RunScenario calls them.
@@ -261,7 +264,9 @@ class ScenarioRun {
                               static_cast<uint64_t>(view);
         const auto t = Clock::now();
         views[k] = renderer_->CaptureAt(r.X_WR(), world_state_, seed, r.CameraMotion());
-        clock_.Add("render", MsSince(t));
+        const double ms = MsSince(t);
+        clock_.Add("render", ms);
+        render_acc_ms_ += ms;
       }
     };
     sim::CaptureOptions at_stop = s_.sim.capture;
@@ -310,8 +315,16 @@ class ScenarioRun {
       }
     }
     next.ridge_ms = std::make_shared<std::vector<std::pair<std::string, double>>>();
-    next.fingerprint = std::async(std::launch::async, [this, scene = std::move(scene), timings = next.ridge_ms] {
-      return s_.splintr.core.Extract(scene, timings.get());
+    next.extract_ms = std::make_shared<double>(0.0);
+    next.render_ms = render_acc_ms_;
+    render_acc_ms_ = 0;
+    auto shared = std::make_shared<const splintr::Scene>(std::move(scene));
+    if (o_.on_step) next.scene = shared;
+    next.fingerprint = std::async(std::launch::async, [this, shared, timings = next.ridge_ms, wall = next.extract_ms] {
+      const auto t = Clock::now();
+      splintr::Fingerprint fp = s_.splintr.core.Extract(*shared, timings.get());
+      *wall = MsSince(t);
+      return fp;
     });
     return next;
   }
@@ -323,7 +336,8 @@ class ScenarioRun {
     for (const auto& [stage, ms] : *f.ridge_ms) clock_.Add(stage, ms);
     auto t = Clock::now();
     const Retrieval r = Retrieve(splintr_, fp, f.step, s_.score.exclude_recent_steps);
-    clock_.Add("retrieval", MsSince(t));
+    const double retrieval_ms = MsSince(t);
+    clock_.Add("retrieval", retrieval_ms);
     t = Clock::now();
     const splintr::slam::Event e =
         splintr::slam::Step(s_.splintr.slam, *splintr_.similarity, &splintr_.state, fp, f.thumbnail);
@@ -331,7 +345,19 @@ class ScenarioRun {
                    {{"fingerprint", splintr::EncodeFingerprint(fp)},
                     {"truth", nlohmann::json(f.truth).dump()},
                     {"retrieval", nlohmann::json(r).dump()}});
-    clock_.Add("slam", MsSince(t));
+    const double slam_ms = MsSince(t);
+    clock_.Add("slam", slam_ms);
+    if (o_.on_step) {
+      StepCost cost;
+      cost.step = f.step;
+      cost.render_ms = f.render_ms;
+      cost.extract_ms = *f.extract_ms;
+      cost.retrieval_ms = retrieval_ms;
+      cost.slam_ms = slam_ms;
+      cost.extract_stages_ms = *f.ridge_ms;
+      cost.scene = f.scene.get();
+      o_.on_step(cost);
+    }
     splintr_.retrievals.push_back(r);
     splintr_.events.push_back(e);
     truth_.push_back(f.truth);
@@ -508,6 +534,7 @@ class ScenarioRun {
   std::optional<InFlight> in_flight_;
   int done_ = 0;                              // steps resumed from the store
   int committed_ = 0;
+  double render_acc_ms_ = 0;                  // render time of the views captured since the last fingerprint
   StageClock clock_;
   mutable double image_ms_ = 0;               // the image-level protocol, every pipeline
 };

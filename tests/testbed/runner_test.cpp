@@ -56,9 +56,29 @@ TEST_CASE("A short boyd_floor1 run writes its results and repeats byte for byte"
   CHECK(score["steps"] == 4);
   CHECK(score["nodes"].get<int>() >= 1);
   CHECK(score["nodes"].get<int>() + score["matches"].get<int>() == 4);  // every step is a node or a visit
-  // The expanded scenario replays to the same events and score.
+  // The expanded scenario replays to the same events and score, with the per-step cost hook
+  // (bench_step's) on: called once per step, in order, with the step's two views.
   o.out_dir = dir / "b";
+  std::vector<int> steps;
+  std::vector<size_t> views;
+  std::vector<std::vector<std::string>> extract_stages;
+  double render_ms = 0;
+  o.on_step = [&](const StepCost& c) {
+    steps.push_back(c.step);
+    views.push_back(c.scene ? c.scene->views.size() : 0);
+    std::vector<std::string> names;
+    for (const auto& [stage, ms] : c.extract_stages_ms) names.push_back(stage);
+    extract_stages.push_back(names);
+    render_ms += c.render_ms;
+    CHECK(c.extract_ms >= 0);
+    CHECK(c.slam_ms >= 0);
+  };
   RunScenario(LoadScenario(dir / "a/scenario.yaml"), o);
+  CHECK(steps == std::vector<int>{0, 1, 2, 3});
+  CHECK(views == std::vector<size_t>{2, 2, 2, 2});
+  for (const auto& names : extract_stages)
+    CHECK(names == std::vector<std::string>{"fuse", "keypoint", "object", "lines", "color", "text"});
+  CHECK(render_ms > 0);
   CHECK(Slurp(dir / "b/events.jsonl") == Slurp(dir / "a/events.jsonl"));
   CHECK(Slurp(dir / "b/score.json") == Slurp(dir / "a/score.json"));
   CHECK(Slurp(dir / "b/truth.jsonl") == Slurp(dir / "a/truth.jsonl"));

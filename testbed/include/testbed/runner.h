@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "splintr/scene.h"
 #include "testbed/scenario.h"
 #include "testbed/scorer.h"
 
@@ -28,6 +29,18 @@ struct RunOptions {
   // Called after every committed step (the library prints nothing itself; the app shows a
   // bar or lines). May be empty.
   std::function<void(const struct RunProgress&)> on_progress;
+  // Called after every committed step with that step's own costs and the scene SPLINTR saw
+  // (bench_step). May be empty; when set, the runner keeps each step's scene until then.
+  std::function<void(const struct StepCost&)> on_step;
+};
+
+// One step's costs, ms: its render (all views), fingerprint extraction (wall, and each
+// ridge's own wall time in parallel with the others), retrieval query and SLAM step.
+struct StepCost {
+  int step = 0;
+  double render_ms = 0, extract_ms = 0, retrieval_ms = 0, slam_ms = 0;
+  std::vector<std::pair<std::string, double>> extract_stages_ms;  // "fuse", then each ridge
+  const splintr::Scene* scene = nullptr;  // valid during the call only
 };
 
 // Where a run stands after a committed step.

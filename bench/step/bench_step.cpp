@@ -1,0 +1,127 @@
+// bench_step (issue 18): the cost of a whole two-view step of a scenario against its floor,
+// one SIFT pass over the same fused views, measured in the same run. Runs the scenario's
+// first N stops with the thesis profile only (no baselines, no other profile, no image-level
+// protocol, no frames) and prints, per stage, the median and 95th percentile over the stops,
+// then the ratio the issue asks for: median whole step / median SIFT pass.
+//
+//   bench_step [SCENARIO] [STOPS]     (defaults: scenarios/boyd_floor1.yaml, 10)
+//
+// "Whole step" = render (every view and companion) + fingerprint extraction (wall; its ridges
+// run in parallel) + retrieval query + SLAM step (with the map store's commit): the step's
+// cost without the overlap of the next step's render. The SIFT pass is
+// KeypointRidge::DetectSift on the fused grey image with the scenario's SIFT options, timed
+// after the run on the scenes the runner kept (the machine then does nothing else).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "common/errors.h"
+#include "common/threads.h"
+#include "splintr/keypoint_ridge.h"
+#include "splintr/scene.h"
+#include "testbed/runner.h"
+#include "testbed/scenario.h"
+
+namespace {
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(pos), hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  common::LimitOpenMpThreads();
+  const std::string path = argc > 1 ? argv[1] : std::string(SPLINTR_SOURCE_DIR) + "/scenarios/boyd_floor1.yaml";
+  int stops = 10;
+  if (argc > 2) {
+    try {
+      stops = std::stoi(argv[2]);
+    } catch (const std::exception&) {
+      stops = 0;
+    }
+    if (stops < 1 || stops > 1000) {
+      std::fprintf(stderr, "bench_step: STOPS = %s: must be an integer in [1, 1000]\n", argv[2]);
+      return 2;
+    }
+  }
+  try {
+    testbed::Scenario s = testbed::LoadScenario(
+        path, {"max_stops=" + std::to_string(stops), "baselines=[]", "profiles=[thesis]", "score.image_level=false",
+               "frames=false", "goals=[]"});
+    const auto dir = std::filesystem::temp_directory_path() / ("bench_step_" + std::to_string(::getpid()));
+    std::map<std::string, std::vector<double>> ms;
+    std::vector<splintr::Scene> scenes;
+    std::vector<std::string> ridges;  // the extraction's stages, first-seen order
+    testbed::RunOptions o;
+    o.out_dir = dir.string();
+    o.frames = false;
+    o.on_step = [&](const testbed::StepCost& c) {
+      ms["render"].push_back(c.render_ms);
+      ms["extract"].push_back(c.extract_ms);
+      for (const auto& [stage, t] : c.extract_stages_ms) {
+        const std::string key = "  " + stage;
+        if (!ms.count(key)) ridges.push_back(key);
+        ms[key].push_back(t);
+      }
+      ms["retrieval"].push_back(c.retrieval_ms);
+      ms["slam"].push_back(c.slam_ms);
+      ms["whole step"].push_back(c.render_ms + c.extract_ms + c.retrieval_ms + c.slam_ms);
+      if (c.scene) scenes.push_back(*c.scene);
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    (void)testbed::RunScenario(s, o);
+    const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::filesystem::remove_all(dir);
+    // The floor: one SIFT pass over each fused scene, the keypoint ridge's options.
+    splintr::SiftOptions sift;
+    if (const splintr::Ridge* ridge = s.splintr.core.FindRidge("keypoint"))
+      sift = static_cast<const splintr::KeypointRidge&>(*ridge).options().sift;
+    for (const splintr::Scene& scene : scenes) {
+      const splintr::FusedScene fused = splintr::Fuse(scene, s.splintr.core.images);
+      std::vector<cv::KeyPoint> kps;
+      cv::Mat desc;
+      const auto t = std::chrono::steady_clock::now();
+      splintr::KeypointRidge::DetectSift(fused.gray, sift, &kps, &desc);
+      ms["SIFT pass"].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+    }
+    // Each ridge alone on the same scenes, one after the other (the keypoint ridge computes the
+    // scene's SIFT, which the object ridge then reuses from the scene's cache).
+    std::vector<std::string> alone;
+    for (const splintr::Scene& scene : scenes) {
+      const splintr::FusedScene fused = splintr::Fuse(scene, s.splintr.core.images);
+      for (const splintr::RidgeSlot& slot : s.splintr.core.ridges) {
+        if (!slot.enabled || !slot.ridge) continue;
+        const std::string key = "  " + slot.name + " alone";
+        if (!ms.count(key)) alone.push_back(key);
+        const auto t = std::chrono::steady_clock::now();
+        (void)slot.ridge->Extract(fused);
+        ms[key].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+      }
+    }
+    std::vector<std::string> order = {"render", "extract"};
+    order.insert(order.end(), ridges.begin(), ridges.end());
+    for (const char* k : {"retrieval", "slam", "whole step", "SIFT pass"}) order.push_back(k);
+    order.insert(order.end(), alone.begin(), alone.end());
+    std::printf("bench_step: %s, %d stops, thesis profile; %.1f s wall\n\n", path.c_str(), stops, run_s);
+    std::printf("| stage | median ms | p95 ms |\n|---|---:|---:|\n");
+    for (const std::string& k : order)
+      if (ms.count(k)) std::printf("| %s | %.1f | %.1f |\n", k.c_str(), Quantile(ms[k], 0.5), Quantile(ms[k], 0.95));
+    const double ratio = Quantile(ms["whole step"], 0.5) / std::max(1e-9, Quantile(ms["SIFT pass"], 0.5));
+    std::printf("\nwhole step / SIFT pass (medians): %.2f (goal <= 1.5)\n", ratio);
+  } catch (const common::InputError& e) {
+    std::fprintf(stderr, "bench_step: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
