@@ -24,7 +24,11 @@
 #include "common/errors.h"
 #include "common/threads.h"
 #include "splintr/keypoint_ridge.h"
+#include "splintr/object_ridge.h"
 #include "splintr/scene.h"
+#include "splintr/text/pipeline.h"
+#include "splintr/text/validation.h"
+#include "splintr/text_ridge.h"
 #include "testbed/runner.h"
 #include "testbed/scenario.h"
 
@@ -109,6 +113,41 @@ int main(int argc, char** argv) {
         ms[key].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
       }
     }
+    // The text ridge's own stages on the same scenes: blobs, OCR calls' time.
+    std::vector<double> blobs, detect, focus, ocr, sentences;
+    if (const splintr::Ridge* ridge = s.splintr.core.FindRidge("text")) {
+      const splintr::TextRidgeOptions& to = static_cast<const splintr::TextRidge&>(*ridge).options();
+      const auto dictionary = splintr::text::Dictionary::Load(to.validation.dictionary, to.validation.user_words);
+      for (const splintr::Scene& scene : scenes) {
+        const splintr::FusedScene fused = splintr::Fuse(scene, s.splintr.core.images);
+        const auto r = splintr::text::RunTextPipeline(fused.bgr, fused.bgr_hi, static_cast<int>(scene.views.size()), to,
+                                                      *dictionary);
+        blobs.push_back(r.blobs);
+        detect.push_back(r.detect_ms);
+        focus.push_back(r.focus_ms);
+        ocr.push_back(r.ocr_ms);
+        sentences.push_back(static_cast<double>(r.sentences.size()));
+      }
+    }
+    // The object ridge's two halves alone: recognition against the database (on the scene's
+    // SIFT, computed first and not counted) and the cascades.
+    std::vector<double> recognition, cascades;
+    if (const splintr::Ridge* ridge = s.splintr.core.FindRidge("object")) {
+      splintr::ObjectRidgeOptions only_db = static_cast<const splintr::ObjectRidge&>(*ridge).options(), only_cascades = only_db;
+      only_db.cascades.clear();
+      only_cascades.objects.clear();
+      const splintr::ObjectRidge db(only_db), cc(only_cascades);
+      for (const splintr::Scene& scene : scenes) {
+        const splintr::FusedScene fused = splintr::Fuse(scene, s.splintr.core.images);
+        (void)splintr::KeypointRidge::SceneSift(fused, only_db.sift);
+        auto t = std::chrono::steady_clock::now();
+        (void)db.Extract(fused);
+        recognition.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+        t = std::chrono::steady_clock::now();
+        (void)cc.Extract(fused);
+        cascades.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+      }
+    }
     std::vector<std::string> order = {"render", "extract"};
     order.insert(order.end(), ridges.begin(), ridges.end());
     for (const char* k : {"retrieval", "slam", "whole step", "SIFT pass"}) order.push_back(k);
@@ -117,6 +156,19 @@ int main(int argc, char** argv) {
     std::printf("| stage | median ms | p95 ms |\n|---|---:|---:|\n");
     for (const std::string& k : order)
       if (ms.count(k)) std::printf("| %s | %.1f | %.1f |\n", k.c_str(), Quantile(ms[k], 0.5), Quantile(ms[k], 0.95));
+    if (!blobs.empty())
+      std::printf("\ntext pipeline per scene (median / p95): blobs %.0f / %.0f, detection %.1f / %.1f ms, focus %.1f / %.1f ms, "
+                  "OCR + validation %.1f / %.1f ms, sentences %.0f / %.0f\n",
+                  Quantile(blobs, 0.5), Quantile(blobs, 0.95), Quantile(detect, 0.5), Quantile(detect, 0.95),
+                  Quantile(focus, 0.5), Quantile(focus, 0.95), Quantile(ocr, 0.5), Quantile(ocr, 0.95),
+                  Quantile(sentences, 0.5), Quantile(sentences, 0.95));
+    if (!recognition.empty())
+      std::printf("object ridge per scene (median / p95): recognition (%zu objects, SIFT not counted) %.1f / %.1f ms, "
+                  "cascades (%zu) %.1f / %.1f ms\n",
+                  static_cast<const splintr::ObjectRidge&>(*s.splintr.core.FindRidge("object")).options().objects.size(),
+                  Quantile(recognition, 0.5), Quantile(recognition, 0.95),
+                  static_cast<const splintr::ObjectRidge&>(*s.splintr.core.FindRidge("object")).options().cascades.size(),
+                  Quantile(cascades, 0.5), Quantile(cascades, 0.95));
     const double ratio = Quantile(ms["whole step"], 0.5) / std::max(1e-9, Quantile(ms["SIFT pass"], 0.5));
     std::printf("\nwhole step / SIFT pass (medians): %.2f (goal <= 1.5)\n", ratio);
   } catch (const common::InputError& e) {

@@ -97,6 +97,7 @@ class ObjectRidge : public Ridge {
   std::shared_ptr<const RidgeData> Rearranged(const std::shared_ptr<const RidgeData>& data, const ViewLayout& layout,
                                               const ViewOrder& order) const override;
   std::shared_ptr<const RidgeData> Deserialize(ByteReader& in) const override;
+  const ObjectRidgeOptions& options() const { return options_; }
   void DescribeOptions(common::OptionsVisitor& v) const override;
 
   // Recognition of database object `index` among scene keypoints.
