@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"splintr-sim: the SPLINTR testbed's simulator (hallway worlds, OSMesa rendering, iRobot Create)"};
   app.require_subcommand(1);
   AddBuildWorldCommand(app);
+  AddGenerateWorldCommand(app);
   AddRenderCommand(app);
   AddDriveCommand(app);
   AddRunCommand(app);

@@ -16,6 +16,7 @@ add_library(sim_world STATIC
   src/dressing_plan.cpp
   src/dressing.cpp
   src/dressing_textures.cpp
+  src/generate.cpp
 )
 target_include_directories(sim_world PUBLIC include PRIVATE src)
 target_link_libraries(sim_world

@@ -10,3 +10,4 @@ splintr_add_test(sim_furniture_tests integration SOURCES furniture_test.cpp flye
 target_include_directories(sim_furniture_tests PRIVATE ${CMAKE_SOURCE_DIR}/sim/world/src)
 splintr_add_test(sim_dressing_plan_tests unit SOURCES dressing_plan_test.cpp LIBS sim_world)
 splintr_add_test(sim_dressing_tests integration SOURCES dressing_test.cpp fire_door_test.cpp LIBS sim_world)
+splintr_add_test(sim_generate_tests integration SOURCES generate_test.cpp LIBS sim_world)
