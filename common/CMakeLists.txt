@@ -9,6 +9,7 @@ add_library(splintr_common
   src/lock.cpp
   src/log.cpp
   src/options.cpp
+  src/process.cpp
   src/stderr_capture.cpp
   src/threads.cpp
 )

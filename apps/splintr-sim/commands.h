@@ -16,3 +16,5 @@ void AddCascadeDataCommand(CLI::App& app);  // apps/splintr-sim/cmd_cascade_data
 void AddConfigCommand(CLI::App& app);  // apps/splintr-sim/cmd_config.cpp (sim/config)
 void AddFidelityCommand(CLI::App& app);  // apps/splintr-sim/cmd_fidelity.cpp (testbed)
 void AddPairsCommand(CLI::App& app);     // apps/splintr-sim/cmd_pairs.cpp (testbed)
+void AddSweepCommand(CLI::App& app);     // apps/splintr-sim/cmd_sweep.cpp (testbed sweeps)
+void AddAggregateCommand(CLI::App& app); // apps/splintr-sim/cmd_sweep.cpp (testbed sweeps)

@@ -17,5 +17,7 @@ int main(int argc, char** argv) {
   AddConfigCommand(app);
   AddFidelityCommand(app);
   AddPairsCommand(app);
+  AddSweepCommand(app);
+  AddAggregateCommand(app);
   return apps::RunApp("splintr-sim", app, argc, argv, [] { return g_command_status; });
 }

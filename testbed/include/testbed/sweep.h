@@ -1,0 +1,171 @@
+// Scenario sweeps (issue 16): a sweep file lists scenarios, seeds and a grid of scenario
+// overrides; it expands into tasks, each one `splintr-sim run SCENARIO --out DIR/tasks/ID
+// --set seed=S --set KEY=VALUE... --quiet --no-frames`, run locally (N child processes) or
+// as a Slurm job array. A task is finished when DIR/tasks/ID/score.json exists and parses;
+// finished tasks are skipped, so a killed sweep resumes by running the same command again.
+//
+//   scenarios: [../scenarios/aliasing_corridor.yaml]    # relative to the sweep file
+//   seeds: {from: 1, to: 5}                              # or a list: [1, 2, 7]
+//   grid:                                                # Cartesian product, --set key=value
+//     splintr.compare.threshold: [0.6, 0.7]
+//     profiles: [[thesis], [thesis, verified]]
+//   local: {jobs: 2}
+//   slurm: {partition: debug, cpus_per_task: 1, time_limit: "00:30:00", retries: 1}
+//
+// DIR holds tasks.jsonl (one task per line: id, scenario, seed, overrides, config),
+// tasks/ID/ (the run's files and log.txt), slurm/ (the job script, the pending lists, each
+// array task's output) and, after `splintr-sim aggregate`, sweep.json.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "common/options.h"
+#include "common/process.h"
+
+namespace testbed {
+
+// The local backend.
+struct LocalBackendOptions {
+  int jobs = 0;               // tasks run at a time, 0 = the machine's core count, [0, 1024]
+  void Visit(common::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+// The Slurm backend: one job array per submission, one array task per sweep task.
+struct SlurmBackendOptions {
+  std::string partition;      // #SBATCH --partition, "" = the cluster's default
+  std::string account;        // #SBATCH --account, "" = the user's default
+  int cpus_per_task = 1;      // #SBATCH --cpus-per-task, [1, 1024] (a run uses about one core)
+  int mem_per_cpu_mb = 4096;  // #SBATCH --mem-per-cpu in MB, [1, 10^7] (a short run peaks
+                              // near 1 GB; boyd_floor1 with its 1600x1200 views near 3 GB)
+  std::string time_limit = "02:00:00";  // #SBATCH --time: minutes, MM:SS, HH:MM:SS, D-HH,
+                                        // D-HH:MM or D-HH:MM:SS
+  int max_parallel = 0;       // array tasks running at once (--array=0-M%P), 0 = no limit,
+                              // [0, 100000]
+  int retries = 1;            // resubmissions of the tasks that ended without a complete
+                              // score.json, [0, 100]
+  double poll_interval_s = 10;  // seconds between squeue polls, (0, 3600]
+  std::vector<std::string> extra_sbatch_lines;  // more "#SBATCH ..." lines, as written
+  std::vector<std::string> setup_lines;         // shell lines run before the task, e.g.
+                                                // "module load gcc" (one command each)
+  void Visit(common::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+// One grid axis: a scenario key and the values it takes (each YAML text for --set).
+struct GridAxis {
+  std::string key;            // dotted scenario key, e.g. "splintr.compare.threshold"
+  std::vector<std::string> values;  // flow YAML, e.g. "0.6", "[thesis, verified]"
+  int line = 0;               // in the sweep file
+};
+
+struct SweepSpec {
+  std::vector<std::string> scenarios;  // as written in the sweep file (relative to it)
+  std::vector<std::string> scenario_paths;  // the same, resolved (filled by LoadSweep)
+  std::vector<int> seeds;     // each >= 0, no repeats; default: {1}
+  std::vector<GridAxis> grid;  // in the file's order; the first axis varies slowest
+  LocalBackendOptions local;
+  SlurmBackendOptions slurm;
+  std::string source;         // the sweep file
+
+  // scenarios, local and slurm (seeds and grid are read by LoadSweep).
+  void Visit(common::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+// Loads a sweep file: unknown keys, wrong types, out-of-range values, a missing scenario, a
+// grid key that is no scenario key or a value it refuses throw common::InputError naming
+// the file, line, key and value. Every scenario is loaded with each grid combination once.
+SweepSpec LoadSweep(const std::string& path);
+
+// One run of a sweep.
+struct SweepTask {
+  std::string id;             // "<scenario stem>-s<seed>-<8 hex>": a hash of the content below,
+                              // stable across expansions of the same sweep
+  std::string scenario;       // the scenario file, resolved
+  std::string scenario_entry; // as the sweep file wrote it
+  int seed = 1;
+  std::vector<std::string> overrides;  // "key=value" for --set, in grid order (seed not included)
+  std::string config;         // hash of scenario + its content + overrides (everything but
+                              // the seed): the tasks of one configuration share it
+};
+
+// Expands the sweep: scenarios x grid product x seeds, in that nesting. Throws
+// common::InputError when two tasks come out the same (a scenario or seed listed twice).
+std::vector<SweepTask> ExpandSweep(const SweepSpec& spec);
+
+// A 64-bit FNV-1a hash of `text`, mixed by SplitMix64's finaliser, as 16 hex digits (task ids
+// and config hashes).
+std::string HashHex(const std::string& text);
+
+nlohmann::json TaskToJson(const SweepTask& t);
+SweepTask TaskFromJson(const nlohmann::json& j, const std::string& file, int line);
+
+// DIR/tasks.jsonl, written atomically / read back (InputError naming the file and line).
+void WriteTasks(const std::string& dir, const std::vector<SweepTask>& tasks);
+std::vector<SweepTask> ReadTasks(const std::string& dir);
+
+// DIR/tasks/ID, DIR/tasks/ID/score.json, DIR/tasks/ID/log.txt.
+std::string TaskDir(const std::string& dir, const SweepTask& t);
+std::string TaskScorePath(const std::string& dir, const SweepTask& t);
+std::string TaskLogPath(const std::string& dir, const SweepTask& t);
+// Finished: its score.json exists and parses as a score (testbed::Score).
+bool TaskFinished(const std::string& dir, const SweepTask& t);
+// The tasks that are not finished, in order.
+std::vector<SweepTask> PendingTasks(const std::string& dir, const std::vector<SweepTask>& tasks);
+
+// The command of a task: `binary run SCENARIO --out DIR/tasks/ID --set seed=S --set ...
+// --quiet --no-frames`.
+std::vector<std::string> TaskCommand(const std::string& binary, const std::string& dir, const SweepTask& t);
+
+// What a backend did.
+struct FailedTask {
+  std::string id;
+  std::string log;            // the task's log.txt
+  std::string detail;         // exit status / Slurm state and the log's tail
+};
+struct SweepOutcome {
+  int tasks = 0;              // in the sweep
+  int skipped = 0;            // finished before this invocation
+  int ran = 0;                // runs started (retries counted)
+  int finished = 0;           // finished at the end, skipped ones included
+  std::vector<FailedTask> failed;  // not finished at the end
+  double wall_seconds = 0;
+};
+
+// Messages for the user (one line each, no newline); may be empty.
+using SweepLog = std::function<void(const std::string&)>;
+
+// Runs the pending tasks `jobs` at a time (0: the core count) as child processes of `binary`
+// (this process's own executable, normally), each with OMP_THREAD_LIMIT=1 and its output
+// appended to its log.txt; waits for all.
+SweepOutcome RunSweepLocal(const std::string& dir, const std::vector<SweepTask>& tasks, const std::string& binary,
+                           int jobs, const SweepLog& log = {});
+
+// A command runner (common::RunProcess by default; tests substitute fake Slurm tools).
+using CommandRunner = std::function<common::ProcessResult(const std::vector<std::string>&)>;
+
+// The job-array script for `count` pending tasks listed in `list_file` (one line per task:
+// its id, a tab, its shell-quoted command). Array task i runs line i + 1, its output
+// appended to the task's log.txt.
+std::string SbatchScript(const SlurmBackendOptions& o, const std::string& dir, const std::string& list_file,
+                         int count);
+// `s` quoted for a POSIX shell ('...' with embedded quotes escaped).
+std::string ShellQuote(const std::string& s);
+// The job id of `sbatch --parsable` output ("123" or "123;cluster"), or "" when there is none.
+std::string ParseSbatchJobId(const std::string& output);
+
+// Submits the pending tasks as job arrays through sbatch, follows them with squeue until
+// none is queued or running, resubmits the ones without a complete score.json up to
+// `o.retries` times. Job ids are kept in DIR/slurm/jobs.txt: a resumed sweep first waits for
+// the jobs of an earlier invocation still in the queue. Throws common::InputError (exit 2)
+// when sbatch or squeue is missing or sbatch refuses the job.
+SweepOutcome RunSweepSlurm(const std::string& dir, const std::vector<SweepTask>& tasks, const std::string& binary,
+                           const SlurmBackendOptions& o, const SweepLog& log = {},
+                           const CommandRunner& run = {});
+
+}  // namespace testbed

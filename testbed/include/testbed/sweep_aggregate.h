@@ -1,0 +1,76 @@
+// Aggregation of a sweep (issue 16): the finished tasks' scores grouped by configuration
+// (everything but the seed), each measure's mean, standard deviation and worst value per
+// configuration and method. The scores are read through the scorer's own types (from_json of
+// testbed::Score): no measure is computed here, only summarised.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "testbed/scorer.h"
+#include "testbed/sweep.h"
+
+namespace testbed {
+
+// One measure over the tasks of a configuration.
+struct MeasureStats {
+  std::string name;             // score.json's key, e.g. "recall_at_100p", "image.pr_auc"
+  bool higher_is_better = true; // which way "worst" points
+  int n = 0;                    // tasks that gave a value (a run without kidnaps gives no
+                                // relocalization value)
+  double mean = 0;
+  double stddev = 0;            // sample standard deviation (n - 1 in the denominator), 0 for n < 2
+  double worst = 0;             // the minimum when higher is better, else the maximum
+};
+
+// Mean, sample standard deviation and worst of `values` (n = 0: all zero).
+MeasureStats Summarize(const std::string& name, const std::vector<double>& values, bool higher_is_better);
+
+// The measures a sweep summarises: name, direction and how to read them from a Score
+// (false: the score has no value for it, e.g. no kidnap).
+struct MeasureDef {
+  const char* name;
+  bool higher_is_better;
+  bool (*get)(const Score&, double*);
+};
+const std::vector<MeasureDef>& SweepMeasures();
+
+// One method of a configuration: "thesis" (the run's score.json), each further profile
+// (profiles/NAME/score.json) and each baseline (baselines/NAME/score.json).
+struct MethodAggregate {
+  std::string method;
+  std::vector<MeasureStats> measures;  // SweepMeasures() order
+};
+
+struct ConfigAggregate {
+  std::string config;           // SweepTask::config
+  std::string scenario;         // as the sweep file wrote it
+  std::vector<std::string> overrides;
+  int tasks = 0, finished = 0;
+  std::vector<int> seeds;       // of the finished tasks
+  std::vector<std::string> unfinished;  // task ids without a score
+  std::vector<MeasureStats> run;  // per task, from timing.json: wall_seconds, seconds_per_step
+  std::vector<MethodAggregate> methods;
+};
+
+struct SweepAggregate {
+  int tasks = 0, finished = 0;
+  std::vector<ConfigAggregate> configs;  // in the order of tasks.jsonl
+};
+
+// Reads DIR/tasks.jsonl and every finished task's scores (score.json and those of its
+// profiles and baselines) and timing.json. Throws common::InputError on a malformed file.
+SweepAggregate AggregateSweep(const std::string& dir);
+
+// A Markdown table: one row per configuration and method, mean ± std (worst) of the main
+// measures and the number of tasks.
+std::string AggregateTable(const SweepAggregate& a);
+
+void to_json(nlohmann::json& j, const MeasureStats& m);
+void to_json(nlohmann::json& j, const MethodAggregate& m);
+void to_json(nlohmann::json& j, const ConfigAggregate& c);
+void to_json(nlohmann::json& j, const SweepAggregate& a);
+
+}  // namespace testbed
