@@ -209,6 +209,11 @@ SweepSpec LoadSweep(const std::string& path) {
     const std::string field = "scenarios[" + std::to_string(i) + "]";
     std::error_code ec;
     if (!fs::is_regular_file(resolved, ec)) throw common::InputError(where, field, s.scenarios[i], "no such file");
+    for (size_t k = 0; k < s.scenario_paths.size(); ++k) {
+      if (fs::equivalent(s.scenario_paths[k], resolved, ec)) {
+        throw common::InputError(where, field, s.scenarios[i], "the same file as scenarios[" + std::to_string(k) + "]");
+      }
+    }
     s.scenario_paths.push_back(resolved);
     try {
       LoadScenario(resolved);

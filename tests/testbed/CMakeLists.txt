@@ -41,3 +41,20 @@ endforeach()
 splintr_add_test(testbed_scenario_input_tests unit
   SOURCES scenario_input_test.cpp
   LIBS splintr_testbed)
+# Sweeps (issue 16): sweep files, expansion, task list, job script, the Slurm backend against
+# fake tools, aggregation on hand-made scores.
+splintr_add_test(testbed_sweep_tests unit
+  SOURCES sweep_test.cpp sweep_aggregate_test.cpp
+  LIBS splintr_testbed nlohmann_json::nlohmann_json)
+# A real 4-task local sweep of tests/data/sweep/tiny.yaml, SIGKILL and resume, a failing task.
+splintr_add_test(testbed_sweep_run_tests integration
+  SOURCES sweep_run_test.cpp
+  LIBS splintr_testbed nlohmann_json::nlohmann_json)
+target_compile_definitions(testbed_sweep_run_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(testbed_sweep_run_tests splintr-sim)
+# The same sweep through a real single-node Slurm cluster (scripts/slurm-local; root, the
+# slurm-wlm and munge packages): every task finished, each score.json equal to the local
+# backend's byte for byte, the cluster's daemons gone after stop.
+add_test(NAME testbed_sweep_slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(testbed_sweep_slurm PROPERTIES LABELS slurm TIMEOUT 900)

@@ -1,0 +1,180 @@
+// `splintr-sim sweep` and `aggregate` end to end (issue 16): a real 4-task local sweep of the
+// tiny scenario (tests/data/sweep/tiny.yaml: 4 stops, seconds per task), a sweep killed with
+// SIGKILL and run again, a failing task, and bad input (one stderr line, exit 2).
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/run_tool.h"
+#include "../support/temp_dir.h"
+#include "common/json.h"
+#include "common/process.h"
+#include "testbed/sweep.h"
+#include "testbed/sweep_aggregate.h"
+
+namespace testbed {
+namespace {
+
+namespace fs = std::filesystem;
+using splintr::testing::RunTool;
+using splintr::testing::Slurp;
+using splintr::testing::TempDir;
+
+const std::string kSim = std::string(SPLINTR_BIN_DIR) + "/splintr-sim";
+const std::string kSweep = std::string(SPLINTR_SOURCE_DIR) + "/tests/data/sweep/tiny_sweep.yaml";
+
+// How often `needle` occurs in `text`.
+int Count(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
+  return n;
+}
+
+// The line a finished `splintr-sim run` prints last (a run that printed it ran to completion).
+constexpr const char* kRunCompleted = "report: ";
+
+TEST_CASE("a local sweep runs every task once, skips them when run again, and aggregates", "[sweep][integration]") {
+  TempDir dir;
+  const std::string out = dir / "sweep";
+  const auto r = RunTool(kSim + " sweep " + kSweep + " --out " + out + " --backend local --jobs 2", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const std::vector<SweepTask> tasks = ReadTasks(out);
+  REQUIRE(tasks.size() == 4);
+  for (const SweepTask& t : tasks) {
+    INFO(t.id);
+    CHECK(TaskFinished(out, t));
+    const std::string log = Slurp(TaskLogPath(out, t));
+    CHECK(Count(log, "=== splintr-sim sweep: local") == 1);
+    CHECK(Count(log, kRunCompleted) == 1);
+    // The task ran with its seed and override: the expanded scenario says so.
+    const std::string expanded = Slurp(TaskDir(out, t) + "/scenario.yaml");
+    CHECK(expanded.find("seed: " + std::to_string(t.seed)) != std::string::npos);
+    CHECK(!fs::exists(TaskDir(out, t) + "/frames"));  // --no-frames
+  }
+  CHECK(r.out.find("4 tasks, 4 finished (0 before this run), 4 runs started, 0 failed") != std::string::npos);
+
+  // Again: nothing runs.
+  const auto again = RunTool(kSim + " sweep " + kSweep + " --out " + out + " --backend local", dir);
+  CHECK(again.code == 0);
+  CHECK(again.out.find("4 tasks, 4 finished (4 before this run), 0 runs started") != std::string::npos);
+  for (const SweepTask& t : tasks) CHECK(Count(Slurp(TaskLogPath(out, t)), kRunCompleted) == 1);
+
+  // Aggregate: two configurations of two seeds each, the values those scores hold.
+  const auto agg = RunTool(kSim + " aggregate " + out, dir);
+  INFO(agg.err);
+  REQUIRE(agg.code == 0);
+  const nlohmann::json j = common::ReadJsonFile(out + "/sweep.json");
+  CHECK(j["tasks"] == 4);
+  CHECK(j["finished"] == 4);
+  REQUIRE(j["configs"].size() == 2);
+  for (const nlohmann::json& c : j["configs"]) {
+    CHECK(c["finished"] == 2);
+    std::vector<double> values;
+    for (const SweepTask& t : tasks) {
+      if (t.config == c["config"]) values.push_back(common::ReadJsonFile(TaskScorePath(out, t))["places_per_node"]);
+    }
+    REQUIRE(values.size() == 2);
+    const nlohmann::json& m = c["methods"][0]["measures"];
+    for (const nlohmann::json& x : m) {
+      if (x["name"] == "places_per_node") {
+        CHECK(x["mean"].get<double>() == Approx((values[0] + values[1]) / 2));
+        CHECK(x["worst"].get<double>() == Approx(std::max(values[0], values[1])));
+      }
+    }
+  }
+  CHECK(agg.out.find("splintr.compare.threshold=0.6") != std::string::npos);
+  CHECK(agg.out.find("splintr.compare.threshold=0.7") != std::string::npos);
+}
+
+TEST_CASE("a sweep killed with SIGKILL resumes by running the same command again", "[sweep][integration]") {
+  TempDir dir;
+  const std::string out = dir / "sweep";
+  fs::create_directories(out);
+  // One task at a time, so the kill after the first score leaves three to do.
+  const pid_t pid = common::SpawnLogged({kSim, "sweep", kSweep, "--out", out, "--backend", "local", "--jobs", "1"},
+                                        dir / "first.log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  auto finished = [&] {
+    int n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out + "/tasks", ec)) n += fs::exists(e.path() / "score.json");
+    return n;
+  };
+  while (finished() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  REQUIRE(finished() >= 1);
+  REQUIRE(::kill(pid, SIGKILL) == 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CHECK(WIFSIGNALED(status));
+  // Its child dies with it (PR_SET_PDEATHSIG); give the kernel a moment to release its lock.
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const std::vector<SweepTask> tasks = ReadTasks(out);
+  REQUIRE(tasks.size() == 4);
+  std::vector<std::string> done_before;
+  for (const SweepTask& t : tasks) {
+    if (TaskFinished(out, t)) done_before.push_back(t.id);
+  }
+  REQUIRE(done_before.size() < tasks.size());  // the kill came mid-way
+
+  const auto r = RunTool(kSim + " sweep " + kSweep + " --out " + out + " --backend local --jobs 2", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("(" + std::to_string(done_before.size()) + " before this run)") != std::string::npos);
+  for (const SweepTask& t : tasks) {
+    INFO(t.id);
+    CHECK(TaskFinished(out, t));
+    const std::string log = Slurp(TaskLogPath(out, t));
+    // No task ran twice to completion; the ones finished before the kill were not started again.
+    CHECK(Count(log, kRunCompleted) <= 1);
+    if (std::find(done_before.begin(), done_before.end(), t.id) != done_before.end()) {
+      CHECK(Count(log, "=== splintr-sim sweep: local") == 1);
+    }
+  }
+}
+
+TEST_CASE("a failing task is reported with its log and the sweep exits 1", "[sweep][integration]") {
+  TempDir dir;
+  const std::string sweep =
+      dir.Write("bad_world.yaml", "scenarios: [" + std::string(SPLINTR_SOURCE_DIR) +
+                                      "/tests/data/sweep/tiny.yaml]\nseeds: [1]\ngrid: {world: [no_such_world_x]}\n");
+  const auto r = RunTool(kSim + " sweep " + sweep + " --out " + dir / "out" + " --backend local", dir);
+  CHECK(r.code == 1);
+  CHECK(r.err.find("sweep task tiny-s1-") != std::string::npos);
+  CHECK(r.err.find("no_such_world_x") != std::string::npos);  // the log's tail, shown
+  CHECK(r.out.find("1 failed") != std::string::npos);
+}
+
+TEST_CASE("bad sweep input is one stderr line and exit 2", "[sweep][integration]") {
+  TempDir dir;
+  const std::string bad = dir.Write("bad.yaml", "scenarios: [" + std::string(SPLINTR_SOURCE_DIR) +
+                                                    "/tests/data/sweep/tiny.yaml]\nseeds: [1, 1]\n");
+  const auto r = RunTool(kSim + " sweep " + bad + " --out " + dir / "out", dir);
+  CHECK(r.code == 2);
+  CHECK(Count(r.err, "\n") == 1);
+  CHECK(r.err.find("bad.yaml:2") != std::string::npos);
+  CHECK(r.err.find("seeds") != std::string::npos);
+  // The Slurm backend without sbatch on PATH.
+  const auto s = RunTool("env PATH=/nonexistent " + kSim + " sweep " + kSweep + " --out " + dir / "s" + " --backend slurm",
+                         dir);
+  CHECK(s.code == 2);
+  CHECK(Count(s.err, "\n") == 1);
+  CHECK(s.err.find("sbatch") != std::string::npos);
+  // aggregate of a directory that is no sweep.
+  const auto a = RunTool(kSim + " aggregate " + dir / "nothing", dir);
+  CHECK(a.code == 2);
+  CHECK(a.err.find("tasks.jsonl") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace testbed

@@ -1,0 +1,412 @@
+// Sweeps (issue 16) without running a scenario: sweep files and their errors, the expansion
+// into tasks (grid product, stable ids), the task list, what "finished" means, the Slurm job
+// script, and the Slurm backend's submit/follow/retry logic against fake Slurm tools.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/temp_dir.h"
+#include "common/errors.h"
+#include "common/file.h"
+#include "common/json.h"
+#include "common/process.h"
+#include "testbed/scorer.h"
+#include "testbed/sweep.h"
+
+namespace testbed {
+namespace {
+
+namespace fs = std::filesystem;
+using splintr::testing::TempDir;
+
+// A scenario that loads (its route is only read by a run).
+constexpr const char* kScenario = "route: r.yaml\nseed: 1\nprofiles: [thesis]\nbaselines: []\n";
+
+// The InputError of loading `yaml` as a sweep file (beside a loadable scenario s.yaml).
+common::InputError SweepError(const TempDir& dir, const std::string& yaml) {
+  dir.Write("s.yaml", kScenario);
+  const std::string path = dir.Write("sweep.yaml", yaml);
+  try {
+    LoadSweep(path);
+  } catch (const common::InputError& e) {
+    return e;
+  } catch (const std::exception& e) {
+    FAIL("not an InputError: " << e.what());
+  }
+  FAIL("loaded: " << yaml);
+  return common::InputError("", "", "", "");
+}
+
+// Writes a score.json for task `t` of sweep dir `dir` (a default Score with `recall_at_100p`).
+void WriteScore(const std::string& dir, const SweepTask& t, double recall_at_100p = 0.5) {
+  fs::create_directories(TaskDir(dir, t));
+  Score s;
+  s.recall_at_100p = recall_at_100p;
+  common::WriteJsonFile(TaskScorePath(dir, t), nlohmann::json(s));
+}
+
+TEST_CASE("a sweep file expands into the Cartesian product of scenarios, grid values and seeds", "[sweep]") {
+  TempDir dir;
+  dir.Write("a.yaml", kScenario);
+  dir.Write("b.yaml", std::string(kScenario) + "max_stops: 3\n");
+  const std::string path = dir.Write("sweep.yaml", R"(
+scenarios: [a.yaml, b.yaml]
+seeds: {from: 3, to: 5}
+grid:
+  splintr.compare.threshold: [0.6, 0.7]
+  profiles: [[thesis], [thesis, verified]]
+local: {jobs: 3}
+slurm: {partition: short, retries: 2, max_parallel: 4}
+)");
+  const SweepSpec spec = LoadSweep(path);
+  CHECK(spec.seeds == std::vector<int>{3, 4, 5});
+  REQUIRE(spec.grid.size() == 2);
+  CHECK(spec.grid[0].key == "splintr.compare.threshold");
+  CHECK(spec.grid[1].values == std::vector<std::string>{"[thesis]", "[thesis, verified]"});
+  CHECK(spec.local.jobs == 3);
+  CHECK(spec.slurm.partition == "short");
+  CHECK(spec.slurm.retries == 2);
+  CHECK(spec.slurm.cpus_per_task == SlurmBackendOptions{}.cpus_per_task);  // default kept
+
+  const std::vector<SweepTask> tasks = ExpandSweep(spec);
+  REQUIRE(tasks.size() == 2u * 2u * 2u * 3u);
+  // Nesting: scenario, then the grid (first axis slowest), then the seed.
+  CHECK(tasks[0].scenario_entry == "a.yaml");
+  CHECK(tasks[0].seed == 3);
+  CHECK(tasks[1].seed == 4);
+  CHECK(tasks[0].overrides == std::vector<std::string>{"splintr.compare.threshold=0.6", "profiles=[thesis]"});
+  CHECK(tasks[3].overrides == std::vector<std::string>{"splintr.compare.threshold=0.6", "profiles=[thesis, verified]"});
+  CHECK(tasks[6].overrides[0] == "splintr.compare.threshold=0.7");
+  CHECK(tasks[12].scenario_entry == "b.yaml");
+  CHECK(tasks[12].scenario == (fs::path(dir.path()) / "b.yaml").string());
+  // Every (scenario, overrides, seed) once; ids unique; one config per (scenario, overrides).
+  std::set<std::string> ids, combos;
+  std::map<std::string, std::set<int>> seeds_of_config;
+  for (const SweepTask& t : tasks) {
+    ids.insert(t.id);
+    std::string combo = t.scenario_entry + "|" + std::to_string(t.seed);
+    for (const std::string& o : t.overrides) combo += "|" + o;
+    combos.insert(combo);
+    seeds_of_config[t.config].insert(t.seed);
+    CHECK(t.id.rfind(fs::path(t.scenario).stem().string() + "-s" + std::to_string(t.seed) + "-", 0) == 0);
+  }
+  CHECK(ids.size() == tasks.size());
+  CHECK(combos.size() == tasks.size());
+  CHECK(seeds_of_config.size() == 2u * 2u * 2u);
+  for (const auto& [config, seeds] : seeds_of_config) CHECK(seeds == std::set<int>{3, 4, 5});
+  // Each grid value reaches the scenario through --set as it was written.
+  const Scenario s = LoadScenario(tasks[3].scenario, tasks[3].overrides);
+  CHECK(s.splintr.core.compare.threshold == Approx(0.6));
+  CHECK(s.profiles == std::vector<std::string>{"thesis", "verified"});
+}
+
+TEST_CASE("task ids are stable across expansions and change with the task's content", "[sweep]") {
+  TempDir dir;
+  dir.Write("a.yaml", kScenario);
+  const std::string p1 = dir.Write("one.yaml", "scenarios: [a.yaml]\nseeds: [1, 2]\ngrid: {max_stops: [2, 3]}\n");
+  const std::vector<SweepTask> first = ExpandSweep(LoadSweep(p1));
+  const std::vector<SweepTask> again = ExpandSweep(LoadSweep(p1));
+  REQUIRE(first.size() == 4);
+  for (size_t i = 0; i < first.size(); ++i) CHECK(first[i].id == again[i].id);
+  // A wider sweep keeps the ids of the tasks it shares (so a grown sweep finds them finished)...
+  const std::string p2 = dir.Write("two.yaml", "scenarios: [a.yaml]\nseeds: [1, 2, 3]\ngrid: {max_stops: [2, 3, 4]}\n");
+  std::set<std::string> wider;
+  for (const SweepTask& t : ExpandSweep(LoadSweep(p2))) wider.insert(t.id);
+  CHECK(wider.size() == 9);
+  for (const SweepTask& t : first) CHECK(wider.count(t.id) == 1);
+  // ... and an edited scenario gives new ids (its old results are not taken for new ones).
+  dir.Write("a.yaml", std::string(kScenario) + "light_level: 0.9\n");
+  const std::vector<SweepTask> edited = ExpandSweep(LoadSweep(p1));
+  for (size_t i = 0; i < first.size(); ++i) {
+    CHECK(edited[i].id != first[i].id);
+    CHECK(edited[i].config != first[i].config);
+  }
+  // The hash spreads: ids of neighbouring seeds share no 8-digit suffix.
+  CHECK(first[0].id.substr(first[0].id.size() - 8) != first[1].id.substr(first[1].id.size() - 8));
+  CHECK(HashHex("a") != HashHex("b"));
+  CHECK(HashHex("a").size() == 16);
+}
+
+TEST_CASE("bad sweep files are one InputError naming file:line, key and value", "[sweep][hostile]") {
+  TempDir dir;
+  struct Case {
+    std::string yaml, where, field, value;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"scenarios: [s.yaml]\nsedes: [1]\n", "sweep.yaml:2", "sedes", ""},
+           {"scenarios: [s.yaml]\nseeds: [1, x]\n", "sweep.yaml:2", "seeds[1]", "x"},
+           {"scenarios: [s.yaml]\nseeds: [1, -4]\n", "sweep.yaml:2", "seeds[1]", "-4"},
+           {"scenarios: [s.yaml]\nseeds: [1, 1]\n", "sweep.yaml:2", "seeds", "1"},
+           {"scenarios: [s.yaml]\nseeds: {from: 5, to: 2}\n", "sweep.yaml:2", "seeds.to", "2"},
+           {"scenarios: [s.yaml]\nseeds: {from: 1, upto: 2}\n", "sweep.yaml:2", "seeds.upto", ""},
+           {"scenarios: [s.yaml]\nseeds: {from: 0, to: 1000000000}\n", "sweep.yaml:2", "seeds.to", "1000000000"},
+           {"scenarios: [s.yaml]\nseeds: 3\n", "sweep.yaml:2", "seeds", "3"},
+           {"scenarios: [s.yaml]\ngrid: {splintr.compare.threshold: 0.6}\n", "sweep.yaml:2",
+            "grid.splintr.compare.threshold", "0.6"},
+           {"scenarios: [s.yaml]\ngrid: {splintr.compare.threshold: []}\n", "sweep.yaml:2",
+            "grid.splintr.compare.threshold", ""},
+           {"scenarios: [s.yaml]\ngrid:\n  splintr.compare.threshold: [0.6, 0.6]\n", "sweep.yaml:3",
+            "grid.splintr.compare.threshold", "0.6"},
+           {"scenarios: [s.yaml]\ngrid:\n  seed: [1, 2]\n", "sweep.yaml:3", "grid.seed", ""},
+           {"scenarios: [s.yaml]\ngrid:\n  splintr.compare.thresold: [0.6]\n", "sweep.yaml:3",
+            "grid.splintr.compare.thresold", "0.6"},
+           {"scenarios: [s.yaml]\ngrid:\n  splintr.compare.threshold: [7]\n", "sweep.yaml:3",
+            "grid.splintr.compare.threshold", "7"},
+           {"scenarios: [s.yaml]\ngrid:\n  max_stops: [two]\n", "sweep.yaml:3", "grid.max_stops", "two"},
+           {"scenarios: [missing.yaml]\n", "sweep.yaml:1", "scenarios[0]", "missing.yaml"},
+           {"scenarios: [s.yaml, ./s.yaml]\n", "sweep.yaml:1", "scenarios[1]", "./s.yaml"},
+           {"scenarios: []\n", "sweep.yaml:1", "scenarios", ""},
+           {"seeds: [1]\n", "sweep.yaml", "scenarios", ""},
+           {"scenarios: [s.yaml]\nlocal: {jobs: -1}\n", "sweep.yaml:2", "local.jobs", ""},
+           {"scenarios: [s.yaml]\nlocal: {jobs: 2.5}\n", "sweep.yaml:2", "local.jobs", "2.5"},
+           {"scenarios: [s.yaml]\nslurm:\n  cpus_per_task: 0\n", "sweep.yaml:3", "slurm.cpus_per_task", ""},
+           {"scenarios: [s.yaml]\nslurm:\n  time_limit: soon\n", "sweep.yaml:3", "slurm.time_limit", "soon"},
+           {"scenarios: [s.yaml]\nslurm:\n  partition: \"a b\"\n", "sweep.yaml:3", "slurm.partition", "a b"},
+           {"scenarios: [s.yaml]\nslurm:\n  extra_sbatch_lines: [\"--exclusive\"]\n", "sweep.yaml:3",
+            "slurm.extra_sbatch_lines", "--exclusive"},
+           {"scenarios: [s.yaml]\nslurm:\n  poll_interval_s: 0\n", "sweep.yaml:3", "slurm.poll_interval_s", ""},
+           {"scenarios: [s.yaml]\nslurm:\n  retries: 101\n", "sweep.yaml:3", "slurm.retries", ""},
+           {"scenarios: [s.yaml]\nslurm:\n  qos: high\n", "sweep.yaml:3", "slurm.qos", ""},
+       }) {
+    INFO(c.yaml);
+    const common::InputError e = SweepError(dir, c.yaml);
+    INFO(e.what());
+    const std::string file = e.file();
+    // The file (and the line, when the case names one) ...
+    CHECK(file.rfind(dir / c.where, 0) == 0);
+    if (c.where.find(':') != std::string::npos) {
+      CHECK(file == dir / c.where);
+    }
+    // ... the dotted key and the value.
+    CHECK(std::string(e.what()).find(c.field) != std::string::npos);
+    if (!c.value.empty()) CHECK(std::string(e.what()).find(c.value) != std::string::npos);
+  }
+}
+
+TEST_CASE("tasks.jsonl round-trips and a task is finished only with a score.json that parses", "[sweep]") {
+  TempDir dir;
+  dir.Write("a.yaml", kScenario);
+  const std::vector<SweepTask> tasks =
+      ExpandSweep(LoadSweep(dir.Write("sw.yaml", "scenarios: [a.yaml]\nseeds: [1, 2, 3, 4]\n")));
+  const std::string out = dir / "out";
+  fs::create_directories(out);
+  WriteTasks(out, tasks);
+  const std::vector<SweepTask> back = ReadTasks(out);
+  REQUIRE(back.size() == tasks.size());
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    CHECK(nlohmann::json(TaskToJson(back[i])) == TaskToJson(tasks[i]));
+  }
+  // No files: every task pending.
+  CHECK(PendingTasks(out, tasks).size() == 4);
+  // Task 0: a score; task 1: a truncated score (a killed writer); task 2: a directory with a
+  // log only (a killed run); task 3: JSON that is no score.
+  WriteScore(out, tasks[0]);
+  fs::create_directories(TaskDir(out, tasks[1]));
+  const std::string whole = common::ReadFile(TaskScorePath(out, tasks[0]));
+  std::ofstream(TaskScorePath(out, tasks[1])) << whole.substr(0, whole.size() / 2);
+  fs::create_directories(TaskDir(out, tasks[2]));
+  std::ofstream(TaskLogPath(out, tasks[2])) << "step 3/4\n";
+  fs::create_directories(TaskDir(out, tasks[3]));
+  std::ofstream(TaskScorePath(out, tasks[3])) << "{\"steps\": \"many\"}\n";
+  CHECK(TaskFinished(out, tasks[0]));
+  CHECK_FALSE(TaskFinished(out, tasks[1]));
+  CHECK_FALSE(TaskFinished(out, tasks[2]));
+  CHECK_FALSE(TaskFinished(out, tasks[3]));
+  const std::vector<SweepTask> pending = PendingTasks(out, tasks);
+  REQUIRE(pending.size() == 3);
+  CHECK(pending[0].id == tasks[1].id);
+  // A corrupt tasks.jsonl names its file and line.
+  std::ofstream(out + "/tasks.jsonl", std::ios::app) << "{\"id\": \"../x\", \"scenario\": \"a\", \"scenario_entry\": "
+                                                        "\"a\", \"seed\": 1, \"overrides\": [], \"config\": \"c\"}\n";
+  try {
+    ReadTasks(out);
+    FAIL("read a task with id ../x");
+  } catch (const common::InputError& e) {
+    CHECK(e.file() == out + "/tasks.jsonl:5");
+  }
+}
+
+TEST_CASE("a task's command runs the scenario into its directory with its seed and overrides", "[sweep]") {
+  SweepTask t;
+  t.id = "tiny-s4-0123abcd";
+  t.scenario = "/x/tiny.yaml";
+  t.seed = 4;
+  t.overrides = {"splintr.compare.threshold=0.6", "profiles=[thesis, verified]"};
+  CHECK(TaskCommand("/bin/sim", "/d", t) ==
+        std::vector<std::string>{"/bin/sim", "run", "/x/tiny.yaml", "--out", "/d/tasks/tiny-s4-0123abcd", "--set",
+                                 "seed=4", "--set", "splintr.compare.threshold=0.6", "--set",
+                                 "profiles=[thesis, verified]", "--quiet", "--no-frames"});
+}
+
+TEST_CASE("the job-array script asks for what the options say and runs line i + 1 of the list", "[sweep][slurm]") {
+  SlurmBackendOptions o;
+  o.partition = "short";
+  o.account = "lab42";
+  o.cpus_per_task = 2;
+  o.mem_per_cpu_mb = 3000;
+  o.time_limit = "1-02:00:00";
+  o.max_parallel = 5;
+  o.extra_sbatch_lines = {"#SBATCH --qos=low"};
+  o.setup_lines = {"module load gcc/12"};
+  const std::string s = SbatchScript(o, "/shared/sw", "/shared/sw/slurm/pending-0.txt", 12);
+  auto has = [&s](const std::string& line) { return s.find("\n" + line + "\n") != std::string::npos; };
+  CHECK(s.rfind("#!/bin/bash\n", 0) == 0);
+  CHECK(has("#SBATCH --array=0-11%5"));
+  CHECK(has("#SBATCH --cpus-per-task=2"));
+  CHECK(has("#SBATCH --mem-per-cpu=3000"));
+  CHECK(has("#SBATCH --time=1-02:00:00"));
+  CHECK(has("#SBATCH --partition=short"));
+  CHECK(has("#SBATCH --account=lab42"));
+  CHECK(has("#SBATCH --output=/shared/sw/slurm/%A_%a.out"));
+  CHECK(has("#SBATCH --qos=low"));
+  CHECK(has("module load gcc/12"));
+  CHECK(has("export OMP_THREAD_LIMIT=1"));
+  // Every #SBATCH line comes before the first command (sbatch stops reading them there).
+  CHECK(s.rfind("#SBATCH") < s.find("set -euo pipefail"));
+  // The defaults: no partition or account line, no %P.
+  const std::string d = SbatchScript(SlurmBackendOptions{}, "/d", "/d/slurm/pending-0.txt", 1);
+  CHECK(d.find("--partition") == std::string::npos);
+  CHECK(d.find("--account") == std::string::npos);
+  CHECK(d.find("\n#SBATCH --array=0-0\n") != std::string::npos);
+
+  // The script body run by bash on a fake array task: it picks its line, logs and runs it.
+  TempDir dir;
+  const std::string list = dir / "list.txt";
+  std::ofstream(list) << "first\t" << ShellQuote("/bin/echo") << " " << ShellQuote("ran first") << "\n"
+                      << "second\t" << ShellQuote("/bin/sh") << " -c " << ShellQuote("echo \"it's $0\"; exit 3")
+                      << " " << ShellQuote("second's") << "\n";
+  const std::string script = dir.Write("job.sh", SbatchScript(SlurmBackendOptions{}, dir.path(), list, 2));
+  const common::ProcessResult r0 = common::RunProcess({"bash", script}, {"SLURM_ARRAY_TASK_ID=0", "SLURM_ARRAY_JOB_ID=9"});
+  CHECK(r0.exit_code == 0);
+  const std::string log0 = splintr::testing::Slurp(dir / "tasks/first/log.txt");
+  CHECK(log0.find("=== splintr-sim sweep: slurm job 9_0") != std::string::npos);
+  CHECK(log0.find("ran first\n") != std::string::npos);
+  const common::ProcessResult r1 = common::RunProcess({"bash", script}, {"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_JOB_ID=9"});
+  CHECK(r1.exit_code == 3);  // the task's exit status is the array task's
+  CHECK(splintr::testing::Slurp(dir / "tasks/second/log.txt").find("it's second's\n") != std::string::npos);
+  const common::ProcessResult r2 = common::RunProcess({"bash", script}, {"SLURM_ARRAY_TASK_ID=2", "SLURM_ARRAY_JOB_ID=9"});
+  CHECK(r2.exit_code == 2);
+}
+
+TEST_CASE("sbatch --parsable output gives the job id", "[sweep][slurm]") {
+  CHECK(ParseSbatchJobId("123\n") == "123");
+  CHECK(ParseSbatchJobId("4567;cluster1\n") == "4567");
+  CHECK(ParseSbatchJobId("sbatch: warning: x\n89\n") == "89");
+  CHECK(ParseSbatchJobId("sbatch: error: Batch job submission failed\n") == "");
+}
+
+// Fake Slurm tools: sbatch "runs" the array at once by writing a score for each listed task
+// except those in `fail_once` (the first time they are submitted); squeue reports an empty
+// queue; sacct fails (no accounting, as on slurm-local).
+struct FakeSlurm {
+  std::string dir;
+  std::set<std::string> fail_once, fail_always;
+  std::vector<std::vector<std::string>> calls;
+  std::vector<int> submitted_counts;
+  int next_job = 100;
+
+  common::ProcessResult operator()(const std::vector<std::string>& argv) {
+    calls.push_back(argv);
+    common::ProcessResult r;
+    r.started = true;
+    r.exit_code = 0;
+    if (argv[0] == "sbatch") {
+      const std::string script = splintr::testing::Slurp(argv.back());
+      const size_t q = script.find("list='") + 6;
+      const std::string list = script.substr(q, script.find('\'', q) - q);
+      std::ifstream in(list);
+      std::string line;
+      int n = 0;
+      while (std::getline(in, line)) {
+        ++n;
+        const std::string id = line.substr(0, line.find('\t'));
+        SweepTask t;
+        t.id = id;
+        if (fail_always.count(id) || fail_once.erase(id)) continue;
+        WriteScore(dir, t);
+      }
+      submitted_counts.push_back(n);
+      r.output = std::to_string(next_job++) + "\n";
+    } else if (argv[0] == "sacct") {
+      r.exit_code = 1;
+      r.output = "Slurm accounting storage is disabled\n";
+    }
+    return r;
+  }
+};
+
+TEST_CASE("the Slurm backend submits the pending tasks, resubmits the failed ones, reports the rest", "[sweep][slurm]") {
+  TempDir dir;
+  dir.Write("a.yaml", kScenario);
+  const std::vector<SweepTask> tasks =
+      ExpandSweep(LoadSweep(dir.Write("sw.yaml", "scenarios: [a.yaml]\nseeds: {from: 1, to: 5}\n")));
+  const std::string out = dir / "out";
+  WriteScore(out, tasks[0]);  // finished before: never submitted
+  FakeSlurm fake;
+  fake.dir = out;
+  fake.fail_once = {tasks[1].id};
+  fake.fail_always = {tasks[4].id};
+  SlurmBackendOptions o;
+  o.retries = 2;
+  o.poll_interval_s = 0.01;
+  std::vector<std::string> messages;
+  const SweepOutcome r = RunSweepSlurm(
+      out, tasks, "/bin/sim", o, [&](const std::string& m) { messages.push_back(m); },
+      [&](const std::vector<std::string>& argv) { return fake(argv); });
+  // 4 pending; task 1 fails once and task 4 always: 4, then 2, then 1 (retries = 2).
+  CHECK(fake.submitted_counts == std::vector<int>{4, 2, 1});
+  CHECK(r.tasks == 5);
+  CHECK(r.skipped == 1);
+  CHECK(r.ran == 7);
+  CHECK(r.finished == 4);
+  REQUIRE(r.failed.size() == 1);
+  CHECK(r.failed[0].id == tasks[4].id);
+  CHECK(r.failed[0].log == TaskLogPath(out, tasks[4]));
+  CHECK(r.failed[0].detail.find("slurm/102_0.out") != std::string::npos);  // its last array task
+  // Every job id recorded for a resumed sweep; the pending list of the last attempt names task 4 only.
+  CHECK(splintr::testing::Slurp(out + "/slurm/jobs.txt") == "100\n101\n102\n");
+  CHECK(splintr::testing::Slurp(out + "/slurm/pending-2.txt").rfind(tasks[4].id + "\t", 0) == 0);
+  CHECK(fs::exists(out + "/slurm/sweep.sbatch"));
+
+  // Run again: the finished tasks are skipped; the earlier jobs are asked about first.
+  FakeSlurm again;
+  again.dir = out;
+  again.next_job = 200;
+  const SweepOutcome r2 = RunSweepSlurm(out, tasks, "/bin/sim", o, {},
+                                        [&](const std::vector<std::string>& argv) { return again(argv); });
+  CHECK(r2.skipped == 4);
+  CHECK(again.submitted_counts == std::vector<int>{1});
+  CHECK(r2.failed.empty());
+  int squeue_of_old = 0;
+  for (const auto& c : again.calls) squeue_of_old += c[0] == "squeue" && c.size() > 4 && c[4] == "100";
+  CHECK(squeue_of_old == 1);
+}
+
+TEST_CASE("a refused submission is an InputError naming the job script", "[sweep][slurm]") {
+  TempDir dir;
+  SweepTask t;
+  t.id = "x-s1-00000000";
+  t.scenario = dir / "a.yaml";
+  auto refuse = [](const std::vector<std::string>& argv) {
+    common::ProcessResult r;
+    r.started = true;
+    r.exit_code = argv[0] == "sbatch" ? 1 : 0;
+    r.output = argv[0] == "sbatch" ? "sbatch: error: invalid partition specified: nope\n" : "";
+    return r;
+  };
+  try {
+    RunSweepSlurm(dir / "out", {t}, "/bin/sim", SlurmBackendOptions{}, {}, refuse);
+    FAIL("no error");
+  } catch (const common::InputError& e) {
+    CHECK(e.file() == dir / "out/slurm/sweep.sbatch");
+    CHECK(std::string(e.what()).find("invalid partition specified: nope") != std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace testbed
