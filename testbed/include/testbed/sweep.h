@@ -12,7 +12,8 @@
 //   local: {jobs: 2}
 //   slurm: {partition: debug, cpus_per_task: 1, time_limit: "00:30:00", retries: 1}
 //
-// DIR holds tasks.jsonl (one task per line: id, scenario, seed, overrides, config),
+// DIR holds sweep.yaml (a copy of the sweep file), tasks.jsonl (one task per line: id,
+// scenario, seed, overrides, config),
 // tasks/ID/ (the run's files and log.txt), slurm/ (the job script, the pending lists, each
 // array task's output) and, after `splintr-sim aggregate`, sweep.json.
 #pragma once
