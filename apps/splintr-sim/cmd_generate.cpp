@@ -10,7 +10,9 @@
 #include "common/file.h"
 #include "common/lock.h"
 #include "sim/world/build.h"
+#include "sim/robot_create/route_generate.h"
 #include "sim/world/generate.h"
+#include "sim/world/load.h"
 
 namespace {
 
@@ -66,5 +68,31 @@ void AddGenerateWorldCommand(CLI::App& app) {
     std::printf("generated %s: %zu meshes, %zu triangles, %zu doors, %zu props, %zu places, %zu edges -> %s\n",
                 world.name.c_str(), world.meshes.size(), sim::TriangleCount(world), world.doors.size(),
                 world.truth.props.size(), world.truth.places.size(), world.truth.edges.size(), args->out.c_str());
+  });
+}
+
+// `splintr-sim generate-route --world W --seed N [--revisit-share R] [--kidnaps K] -o FILE`.
+void AddGenerateRouteCommand(CLI::App& app) {
+  struct Args {
+    sim::RouteGenerateOptions o;
+    std::string world, out;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("generate-route", "Generate a route: a tour of a world's corridors with revisits and optional kidnaps");
+  cmd->add_option("--world", args->world, "world name (assets/hallways/NAME) or directory")->required();
+  cmd->add_option("--seed", args->o.seed, "start place, revisit targets, kidnaps, [0, 2147483647]");
+  cmd->add_option("--revisit-share", args->o.revisit_share, "places visited twice or more, at least this share, [0, 1] (default 0.3)");
+  cmd->add_option("--kidnaps", args->o.kidnaps, "teleports onto visited places in the second half, [0, 50] (default 0)");
+  cmd->add_option("--step", args->o.step_m, "capture stops every STEP metres, [0.05, 20] (default 1)");
+  cmd->add_option("-o,--out", args->out, "route YAML to write")->required();
+  cmd->callback([args] {
+    const std::string message = args->o.Validate();
+    if (!message.empty()) throw common::InputError("<argument>", "--" + message.substr(0, message.find(" = ")), "", message);
+    const sim::World world = sim::LoadWorld(args->world);
+    const sim::Route route = sim::GenerateRoute(world, args->o);
+    common::WriteFileAtomic(args->out, sim::RouteYaml(route));
+    const sim::RouteCoverage c = sim::CoverageOf(world, route);
+    std::printf("generated %s: %zu items, places passed %.2f, revisited %.2f (planned stops)\n", args->out.c_str(),
+                route.items.size(), c.visited, c.revisited);
   });
 }

@@ -17,5 +17,6 @@ void AddConfigCommand(CLI::App& app);  // apps/splintr-sim/cmd_config.cpp (sim/c
 void AddFidelityCommand(CLI::App& app);  // apps/splintr-sim/cmd_fidelity.cpp (testbed)
 void AddPairsCommand(CLI::App& app);     // apps/splintr-sim/cmd_pairs.cpp (testbed)
 void AddGenerateWorldCommand(CLI::App& app);  // apps/splintr-sim/cmd_generate.cpp (sim/world)
+void AddGenerateRouteCommand(CLI::App& app);  // apps/splintr-sim/cmd_generate.cpp (sim/robot_create)
 void AddSweepCommand(CLI::App& app);     // apps/splintr-sim/cmd_sweep.cpp (testbed sweeps)
 void AddAggregateCommand(CLI::App& app); // apps/splintr-sim/cmd_sweep.cpp (testbed sweeps)

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   AddBuildWorldCommand(app);
   AddGenerateWorldCommand(app);
+  AddGenerateRouteCommand(app);
   AddRenderCommand(app);
   AddDriveCommand(app);
   AddRunCommand(app);

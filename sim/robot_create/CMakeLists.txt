@@ -6,6 +6,7 @@ add_library(sim_robot_create
   src/behaviours.cpp
   src/explore.cpp
   src/route.cpp
+  src/route_generate.cpp
 )
 target_include_directories(sim_robot_create
   PUBLIC include

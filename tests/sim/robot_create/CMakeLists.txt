@@ -7,7 +7,7 @@ splintr_add_test(robot_create_physics_tests integration
   LIBS sim_robot_create)
 # The Create in the shipped worlds' own static collision (needs sim_world; no renderer).
 splintr_add_test(robot_create_world_tests integration
-    SOURCES create_world_test.cpp furniture_collision_test.cpp
+    SOURCES create_world_test.cpp furniture_collision_test.cpp route_generate_test.cpp
     LIBS sim_robot_create sim_world)
 # `splintr-sim drive` end to end (renders through OSMesa): outputs, determinism, bad input.
 splintr_add_test(robot_create_drive_cli_tests integration
