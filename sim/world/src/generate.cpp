@@ -107,7 +107,7 @@ const char* kTitles[] = {"COLLOQUIUM", "OPEN HOUSE", "WORKSHOP", "CAREER FAIR", 
 
 class Generator {
  public:
-  explicit Generator(const GenerateOptions& o) : o_(o), spec_(Spec(o.style)), r_(common::Mix(0x67656e77ull ^ o.seed)) {}
+  explicit Generator(const GenerateOptions& o) : o_(o), spec_(Spec(o.style)), r_(common::Mix(0x67656e77ull ^ static_cast<uint64_t>(o.seed) ^ (static_cast<uint64_t>(o.style) << 40))) {}
 
   std::string Yaml() {
     Layout();
