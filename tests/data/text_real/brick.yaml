@@ -1,0 +1,10 @@
+# Real-photo evaluation set of the text ridge (issue 17); see README.md.
+file: brick.jpg
+source_package: "python3-skimage 0.19.3-8"
+source_path: "/usr/lib/python3/dist-packages/skimage/data/brick.png"
+licence: "CC0 (CC0Textures); skimage docstring"
+description: "brick wall close up"
+class: no_text
+split: train
+modified: "re-encoded from PNG as JPEG quality 90 (OpenCV imwrite) to keep the set small; same pixel size"
+words: ""
