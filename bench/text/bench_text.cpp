@@ -3,14 +3,23 @@
 // low-resolution only) against Tesseract on the whole image, and ms per scene by stage.
 //   bench_text [--signs N] [--walls N] [--seed S] [--verbose] [--no-baseline] [--dump DIR]
 //              [--median-factor X] [--min-feature X] [--no-equalize]   (ablations)
+//   bench_text --classes [--split train|report|all] [--scales N] [--keep-large] [--deskew]
+//              [--verbose]
+//     issue 17: per image class (real photographs of tests/data/text_real, issue 5's signs
+//     at plate widths 5-90%, a notice board, the no-text sets), word recall, number recall,
+//     false words per image and ms, for the thesis defaults, the ridge with the options given
+//     and Tesseract on the whole (largest) image.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <algorithm>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "real_set.h"
 #include "sign_scenes.h"
 #include "splintr/text/pipeline.h"
 #include "splintr/text_ridge.h"
@@ -64,9 +73,132 @@ void DumpScene(const std::string& prefix, const SignScene& sc, const TextRidgeOp
   }
 }
 
+// ---- Per-class tables (issue 17) ---------------------------------------------------------
+struct ClassRow {
+  RecallCount recall;
+  int images = 0, false_words = 0;
+  double ms = 0;
+};
+
+struct Sample {
+  std::string klass;
+  SignScene scene;
+  TruthWords truth;
+  std::string label;
+};
+
+int ClassTables(int argc, char** argv) {
+  std::string split = "all";
+  bool verbose = false;
+  TextRidgeOptions ours;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--split") && i + 1 < argc) split = argv[++i];
+    else if (!std::strcmp(argv[i], "--scales") && i + 1 < argc) ours.detector.scales = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--keep-large")) ours.detector.keep_large_blobs = true;
+    else if (!std::strcmp(argv[i], "--deskew")) ours.focus.deskew = true;
+    else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
+  }
+  if (const std::string m = ours.Validate(); !m.empty()) {
+    std::fprintf(stderr, "bench_text: %s\n", m.c_str());
+    return 2;
+  }
+  const TextRidgeOptions thesis;
+  const auto dict = Dictionary::Load(thesis.validation.dictionary, thesis.validation.user_words);
+
+  // The samples, in a fixed order.
+  std::vector<Sample> samples;
+  for (const RealImage& im : LoadRealSet(RealSetDir())) {
+    if (split != "all" && im.split != split) continue;
+    const cv::Mat bgr = cv::imread(im.file, cv::IMREAD_COLOR);
+    if (bgr.empty()) {
+      std::fprintf(stderr, "%s: field 'file' = '%s': not a readable image\n", im.file.c_str(), im.file.c_str());
+      return 2;
+    }
+    samples.push_back({"real " + im.klass, AsScene(bgr), KeepableWordsOf(im.words, *dict), im.name});
+  }
+  if (split != "train") {
+    for (const SignSpec& s : TextSet(24, 5)) {
+      samples.push_back({"rendered small sign (issue 5 set, 5-25%)", RenderSign(s), KeepableWords(s, *dict), Join(s.lines)});
+    }
+    const std::vector<double> widths = {0.05, 0.1, 0.25, 0.5, 0.7, 0.9};
+    for (const SignSpec& s : ScaleSet(widths, 11)) {
+      char k[64];
+      std::snprintf(k, sizeof k, "rendered sign, width %2.0f%%", s.width_frac * 100);
+      samples.push_back({k, RenderSign(s), KeepableWords(s, *dict), Join(s.lines)});
+    }
+    for (uint64_t seed : {21, 22, 23}) {
+      std::vector<std::string> lines;
+      SignScene sc = RenderNoticeBoard(seed, &lines);
+      SignSpec spec;
+      spec.lines = lines;
+      samples.push_back({"rendered notice board (dense flyer)", sc, KeepableWords(spec, *dict), "board"});
+    }
+    for (const SignScene& sc : NoTextSet(6, 6)) samples.push_back({"rendered no text (walls)", sc, {}, "wall"});
+  } else {
+    // Training renders: other seeds than the reported ones.
+    for (const SignSpec& s : TextSet(24, 7)) {
+      samples.push_back({"rendered small sign (seed 7)", RenderSign(s), KeepableWords(s, *dict), Join(s.lines)});
+    }
+    for (const SignSpec& s : ScaleSet({0.35, 0.6, 0.8}, 12)) {
+      samples.push_back({"rendered large sign (seed 12)", RenderSign(s), KeepableWords(s, *dict), Join(s.lines)});
+    }
+    std::vector<std::string> lines;
+    SignScene sc = RenderNoticeBoard(31, &lines);
+    SignSpec spec;
+    spec.lines = lines;
+    samples.push_back({"rendered notice board (seed 31)", sc, KeepableWords(spec, *dict), "board"});
+    for (const SignScene& s : NoTextSet(3, 9)) samples.push_back({"rendered no text (seed 9)", s, {}, "wall"});
+  }
+
+  // Methods: the thesis defaults, the ridge with the options given, the baseline.
+  const char* names[3] = {"SPLINTR, thesis defaults", "SPLINTR, options given", "Tesseract whole image (baseline)"};
+  std::vector<std::string> classes;
+  std::map<std::string, ClassRow> rows[3];
+  for (const Sample& s : samples) {
+    if (std::find(classes.begin(), classes.end(), s.klass) == classes.end()) classes.push_back(s.klass);
+    for (int m = 0; m < 3; ++m) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<std::string> out;
+      if (m < 2) {
+        out = RunTextPipeline(s.scene.lo, s.scene.hi, 1, m == 0 ? thesis : ours, *dict).sentences;
+      } else {
+        out = WholeImageBaseline(s.scene.hi.empty() ? s.scene.lo : s.scene.hi, thesis, *dict);
+      }
+      ClassRow& r = rows[m][s.klass];
+      r.ms += Ms(t0);
+      r.images += 1;
+      r.recall.Add(s.truth, out);
+      r.false_words += FalseWords(s.truth, out);
+      if (verbose) std::printf("%-28.28s %-26.26s %-10.10s [%s]\n", s.klass.c_str(), s.label.c_str(), names[m], Join(out).c_str());
+    }
+  }
+  std::printf("\nsplit %s; options given: scales %d, keep_large_blobs %s, deskew %s\n\n", split.c_str(),
+              ours.detector.scales, ours.detector.keep_large_blobs ? "on" : "off", ours.focus.deskew ? "on" : "off");
+  std::printf("| class | images | method | word recall | number recall | false words / image | ms / image |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const std::string& k : classes) {
+    for (int m = 0; m < 3; ++m) {
+      const ClassRow& r = rows[m][k];
+      auto frac = [](int a, int b) {
+        char buf[48];
+        if (b == 0) std::snprintf(buf, sizeof buf, "-");
+        else std::snprintf(buf, sizeof buf, "%.2f (%d/%d)", double(a) / b, a, b);
+        return std::string(buf);
+      };
+      std::printf("| %s | %d | %s | %s | %s | %.2f | %.0f |\n", k.c_str(), r.images, names[m],
+                  frac(r.recall.words_found, r.recall.words).c_str(), frac(r.recall.numbers_found, r.recall.numbers).c_str(),
+                  double(r.false_words) / r.images, r.ms / r.images);
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--classes")) return ClassTables(argc, argv);
+  }
   int signs = 24, walls = 6;
   uint64_t seed = 5;
   bool verbose = false, baseline = true;

@@ -232,6 +232,65 @@ std::vector<SignSpec> TextSet(int count, uint64_t seed) {
   return set;
 }
 
+std::vector<SignSpec> ScaleSet(const std::vector<double>& widths, uint64_t seed) {
+  const std::vector<SignSpec> base = TextSet(8, seed);  // the eight texts, one font each
+  std::mt19937_64 rng(seed + 17);
+  std::vector<SignSpec> out;
+  for (double w : widths) {
+    for (SignSpec s : base) {
+      s.width_frac = w;
+      s.center_frac = {0.5, 0.5};
+      s.angle_deg = Uniform(rng, -5, 5);
+      s.perspective = Uniform(rng, 0, 0.03);
+      s.blur_sigma = Uniform(rng, 0, 1.0);
+      s.noise_sigma = Uniform(rng, 0, 4);
+      s.light = Uniform(rng, 0.8, 1.1);
+      s.light_gradient = Uniform(rng, -0.15, 0.15);
+      s.background = Background::kPaint;
+      s.seed = seed * 1000 + out.size();
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+SignScene RenderNoticeBoard(uint64_t seed, std::vector<std::string>* lines) {
+  std::mt19937_64 rng(seed);
+  // Cork: a brown mottled texture over the whole view.
+  cv::Mat tex = SmoothNoise(kHi, 1.2, rng) * 0.6 + SmoothNoise(kHi, 6.0, rng) * 0.6;
+  cv::Mat img = Tint(tex, cv::Scalar(70, 120, 170), 18);
+  // The flyer: white sheet, headline and a paragraph, rendered upright, then pinned askew.
+  const std::vector<std::string> text = {
+      "LOST CAT",        "Our grey cat Chelsea went missing last Tuesday",
+      "near the library", "building. She is friendly and wears a blue collar",
+      "with a small bell. If you have seen her, please", "call the number below or leave a note at the",
+      "front desk of the Computer Science department.", "Reward offered for any information.",
+      "Thank you for your help!", "Phone 5551234"};
+  auto head = Font("DejaVuSerif-Bold.ttf");
+  auto body = Font("DejaVuSerif.ttf");
+  const int hh = 70, bh = 30, gap = 14, pad = 40;
+  int baseline = 0;
+  int width = head->getTextSize(text[0], hh, -1, &baseline).width;
+  for (size_t i = 1; i < text.size(); ++i) width = std::max(width, body->getTextSize(text[i], bh, -1, &baseline).width);
+  const int height = hh + 2 * gap + static_cast<int>(text.size() - 1) * (bh + gap);
+  cv::Mat sheet(height + 2 * pad, width + 2 * pad, CV_8UC3, cv::Scalar(245, 248, 250));
+  head->putText(sheet, text[0], {pad + (width - head->getTextSize(text[0], hh, -1, &baseline).width) / 2, pad}, hh,
+                cv::Scalar(20, 20, 20), -1, cv::LINE_AA, false);
+  int y = pad + hh + 2 * gap;
+  for (size_t i = 1; i < text.size(); ++i, y += bh + gap) {
+    body->putText(sheet, text[i], {pad, y}, bh, cv::Scalar(30, 30, 30), -1, cv::LINE_AA, false);
+  }
+  const double angle = Uniform(rng, -4, 4), scale = 0.5 * kHi.width / sheet.cols;
+  cv::Mat r = cv::getRotationMatrix2D(cv::Point2f(sheet.cols / 2.0f, sheet.rows / 2.0f), angle, scale);
+  r.at<double>(0, 2) += kHi.width * 0.45 - sheet.cols / 2.0;
+  r.at<double>(1, 2) += kHi.height * 0.5 - sheet.rows / 2.0;
+  cv::Mat warped, mask;
+  cv::warpAffine(sheet, warped, r, kHi, cv::INTER_AREA);
+  cv::warpAffine(cv::Mat(sheet.size(), CV_8U, cv::Scalar(255)), mask, r, kHi, cv::INTER_LINEAR);
+  warped.copyTo(img, mask > 127);
+  if (lines) *lines = text;
+  return Finish(img, Uniform(rng, 0.8, 1.05), Uniform(rng, -0.2, 0.2), 0.8, 3.0, rng);
+}
 
 TruthWords KeepableWords(const SignSpec& spec, const Dictionary& dictionary) {
   TruthWords t;

@@ -46,6 +46,14 @@ SignScene RenderSign(const SignSpec& spec);
 // A scene with no text at all: background, lighting and noise only.
 SignScene RenderNoText(Background b, double light, double noise_sigma, uint64_t seed);
 
+// Issue 5's sign texts at each plate width of `widths` (fractions of the image width, up to
+// 0.9), on paint, with mild seeded rotation (+-5 deg), blur and noise (issue 17).
+std::vector<SignSpec> ScaleSet(const std::vector<double>& widths, uint64_t seed);
+
+// A notice board (cork) with a dense printed flyer pinned slightly askew: a headline and a
+// paragraph in DejaVu Serif; `lines` receives the text lines (issue 17).
+SignScene RenderNoticeBoard(uint64_t seed, std::vector<std::string>* lines);
+
 // The measurement sets: `count` seeded variations over the sign texts of the issue
 // (room plates 515 / 412B, name plates, posters) and all backgrounds.
 std::vector<SignSpec> TextSet(int count, uint64_t seed);
