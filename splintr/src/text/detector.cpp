@@ -1,5 +1,6 @@
 #include "splintr/text/detector.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -23,6 +24,10 @@ void TextDetectorOptions::Visit(common::OptionsVisitor& v) {
   v.Field("max_height_to_width", &max_height_to_width, "drop blobs taller than this x their width, > 0");
   v.Field("max_blob_fraction", &max_blob_fraction,
           "drop blobs larger than this fraction of one view (wall texture), (0, 1] (thesis 3.4.1: 1/3)");
+  v.Field("scales", &scales,
+          "ours (issue 17; thesis: 1): also detect on the image halved scales-1 times, so large letters are found, [1, 4]");
+  v.Field("keep_large_blobs", &keep_large_blobs,
+          "ours (issue 17; thesis: false): keep blobs above max_blob_fraction as text blocks (a page filling the view)");
 }
 
 std::string TextDetectorOptions::Validate() const {
@@ -39,7 +44,8 @@ std::string TextDetectorOptions::Validate() const {
                                common::CheckRange("min_blob_area", min_blob_area, 0, 1e6),
                                common::CheckRange("min_blob_height", min_blob_height, 1, 1000),
                                common::CheckPositive("max_height_to_width", max_height_to_width),
-                               common::CheckRange("max_blob_fraction", max_blob_fraction, 1e-9, 1.0)}) {
+                               common::CheckRange("max_blob_fraction", max_blob_fraction, 1e-9, 1.0),
+                               common::CheckRange("scales", scales, 1, 4)}) {
     if (!m.empty()) return m;
   }
   return "";
@@ -84,9 +90,19 @@ double OtsuOfFloat(const cv::Mat& f, double hi) {
   return t * hi / 255.0;
 }
 
-}  // namespace
+// Blob orientation from second-order central moments: 0.5 atan2(2 mu11, mu20 - mu02).
+void Orient(TextDetection* det) {
+  TextDetection& out = *det;
+  for (size_t b = 0; b < out.blobs.size(); ++b) {
+    const cv::Rect& box = out.blobs[b].box;
+    const cv::Mat m = out.labels(box) == static_cast<int>(b) + 1;
+    const cv::Moments mo = cv::moments(m, true);
+    out.blobs[b].orientation_deg = 0.5 * std::atan2(2 * mo.mu11, mo.mu20 - mo.mu02) * 180.0 / CV_PI;
+  }
+}
 
-TextDetection DetectText(const cv::Mat& gray, const TextDetectorOptions& o, double view_area) {
+// The thesis's detection at one scale (every step of the header's outline).
+TextDetection DetectOneScale(const cv::Mat& gray, const TextDetectorOptions& o, double view_area) {
   CV_Assert(gray.type() == CV_8UC1 && !gray.empty());
   const cv::Size size = gray.size();
 
@@ -170,7 +186,7 @@ TextDetection DetectText(const cv::Mat& gray, const TextDetectorOptions& o, doub
                        stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
     if (area < o.min_blob_area || box.height < o.min_blob_height) continue;
     if (box.height > o.max_height_to_width * box.width) continue;
-    if (area > o.max_blob_fraction * view_area) continue;
+    if (area > o.max_blob_fraction * view_area && !o.keep_large_blobs) continue;
     remap[i] = static_cast<int>(out.blobs.size()) + 1;
     out.blobs.push_back({box, area, 0.0});
   }
@@ -182,13 +198,68 @@ TextDetection DetectText(const cv::Mat& gray, const TextDetectorOptions& o, doub
   }
   out.mask = out.labels > 0;
 
-  // Blob orientation from second-order central moments: 0.5 atan2(2 mu11, mu20 - mu02).
+  Orient(&out);
+  return out;
+}
+
+}  // namespace
+
+TextDetection DetectText(const cv::Mat& gray, const TextDetectorOptions& o, double view_area) {
+  TextDetection out = DetectOneScale(gray, o, view_area);
+  if (o.scales <= 1) return out;
+
+  // Blobs of every scale as full-size masks, finest first.
+  struct Blob {
+    cv::Mat mask;  // CV_8U, full size
+    cv::Rect box;
+    int area;
+  };
+  std::vector<Blob> kept;
   for (size_t b = 0; b < out.blobs.size(); ++b) {
-    const cv::Rect& box = out.blobs[b].box;
-    const cv::Mat m = out.labels(box) == static_cast<int>(b) + 1;
-    const cv::Moments mo = cv::moments(m, true);
-    out.blobs[b].orientation_deg = 0.5 * std::atan2(2 * mo.mu11, mo.mu20 - mo.mu02) * 180.0 / CV_PI;
+    kept.push_back({out.labels == static_cast<int>(b) + 1, out.blobs[b].box, out.blobs[b].area});
   }
+  cv::Mat level = gray;
+  for (int s = 1; s < o.scales; ++s) {
+    if (level.cols < 32 || level.rows < 32) break;
+    cv::pyrDown(level, level);
+    const double k = static_cast<double>(gray.cols) / level.cols;
+    const TextDetection coarse = DetectOneScale(level, o, view_area / (k * k));
+    cv::Mat up;
+    cv::resize(coarse.labels, up, gray.size(), 0, 0, cv::INTER_NEAREST);
+    for (size_t c = 0; c < coarse.blobs.size(); ++c) {
+      const cv::Mat m = up == static_cast<int>(c) + 1;
+      const int area = cv::countNonZero(m);
+      if (area == 0) continue;
+      // Coverage by the finer blobs, and how many of them it groups.
+      int covered = 0, grouped = 0;
+      for (const Blob& f : kept) {
+        const int inter = cv::countNonZero(f.mask & m);
+        covered += inter;
+        grouped += inter >= 0.8 * f.area ? 1 : 0;
+      }
+      if (covered >= 0.5 * area && grouped < 2) continue;
+      // The coarse blob replaces the finer blobs it contains.
+      kept.erase(std::remove_if(kept.begin(), kept.end(),
+                                [&](const Blob& f) { return cv::countNonZero(f.mask & m) >= 0.8 * f.area; }),
+                 kept.end());
+      kept.push_back({m, cv::boundingRect(m), area});
+    }
+  }
+
+  // Relabel: blobs in raster order of their boxes' top-left corners, later ones on top.
+  std::stable_sort(kept.begin(), kept.end(), [](const Blob& a, const Blob& b) {
+    return a.box.y != b.box.y ? a.box.y < b.box.y : a.box.x < b.box.x;
+  });
+  out.blobs.clear();
+  out.labels = cv::Mat::zeros(gray.size(), CV_32S);
+  for (size_t b = 0; b < kept.size(); ++b) {
+    out.labels.setTo(static_cast<int>(b) + 1, kept[b].mask);
+    out.blobs.push_back({kept[b].box, kept[b].area, 0.0});
+  }
+  // Recount areas (overlaps went to the later blob; an emptied blob reads nothing).
+  for (size_t b = 0; b < kept.size(); ++b) out.blobs[b].area = cv::countNonZero(out.labels == static_cast<int>(b) + 1);
+  out.mask = out.labels > 0;
+  Orient(&out);
   return out;
 }
 

@@ -19,6 +19,9 @@ void FocusOptions::Visit(common::OptionsVisitor& v) {
   v.Field("min_char_height", &min_char_height, "rescale so the median character is at least this tall, px [4, 400]");
   v.Field("max_char_height", &max_char_height, "... and at most this tall, px [min_char_height, 1000]");
   v.Field("margin_px", &margin_px, "white margin added around the sub-image, px [0, 200]");
+  v.Field("deskew", &deskew,
+          "ours (issue 17; thesis: false): rotate by the angle of the sharpest horizontal ink projection, not the blob's moments");
+  v.Field("deskew_max_deg", &deskew_max_deg, "deskew search range, degrees [0.5, 45]");
 }
 
 std::string FocusOptions::Validate() const {
@@ -29,7 +32,8 @@ std::string FocusOptions::Validate() const {
                                common::CheckRange("pad_low_res_px", pad_low_res_px, 0, 50),
                                common::CheckRange("min_char_height", min_char_height, 4, 400),
                                common::CheckRange("max_char_height", max_char_height, min_char_height, 1000),
-                               common::CheckRange("margin_px", margin_px, 0, 200)}) {
+                               common::CheckRange("margin_px", margin_px, 0, 200),
+                               common::CheckRange("deskew_max_deg", deskew_max_deg, 0.5, 45)}) {
     if (!m.empty()) return m;
   }
   return "";
@@ -144,6 +148,35 @@ int CountLines(std::vector<Component> comps) {
   return lines;
 }
 
+// The rotation (degrees, getRotationMatrix2D's sense) that best aligns the text lines of
+// the binary `ink` with the rows: the largest variance of the row sums (projection profile),
+// on a copy at most 320 px wide; the smaller angle on ties.
+double SkewAngle(const cv::Mat& ink, double max_deg) {
+  cv::Mat small = ink;
+  if (ink.cols > 320) cv::resize(ink, small, cv::Size(), 320.0 / ink.cols, 320.0 / ink.cols, cv::INTER_AREA);
+  const cv::Point2f c(small.cols / 2.0f, small.rows / 2.0f);
+  const int diag = cvCeil(std::hypot(small.cols, small.rows));
+  double best = -1, best_angle = 0;
+  const int steps = static_cast<int>(std::floor(max_deg / 0.5));
+  for (int k = 0; k <= 2 * steps; ++k) {
+    // 0, +0.5, -0.5, +1, ... so that ties keep the smaller angle.
+    const double a = (k % 2 == 1 ? 1 : -1) * 0.5 * ((k + 1) / 2);
+    cv::Mat r = cv::getRotationMatrix2D(c, a, 1.0), rot;
+    r.at<double>(0, 2) += diag / 2.0 - c.x;
+    r.at<double>(1, 2) += diag / 2.0 - c.y;
+    cv::warpAffine(small, rot, r, cv::Size(diag, diag), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    cv::Mat rows;
+    cv::reduce(rot, rows, 1, cv::REDUCE_SUM, CV_64F);
+    cv::Scalar mean, sd;
+    cv::meanStdDev(rows, mean, sd);
+    if (sd[0] > best * (1 + 1e-9)) {
+      best = sd[0];
+      best_angle = a;
+    }
+  }
+  return best_angle;
+}
+
 }  // namespace
 
 FocusImages FocusOfAttention(const cv::Mat& gray, cv::Size low_size, const TextDetection& detection, int index,
@@ -219,7 +252,7 @@ FocusImages FocusOfAttention(const cv::Mat& gray, cv::Size low_size, const TextD
   out.unrotated = Finish(clean, kept, o);
 
   // Rotated copy, correcting the blob's orientation (rotation about the centre, canvas grown).
-  const double angle = blob.orientation_deg;
+  const double angle = o.deskew ? SkewAngle(clean, o.deskew_max_deg) : blob.orientation_deg;
   if (std::fabs(angle) <= o.max_rotation_deg && std::fabs(angle) >= o.min_rotation_deg) {
     const cv::Point2f c(clean.cols / 2.0f, clean.rows / 2.0f);
     cv::Mat r = cv::getRotationMatrix2D(c, angle, 1.0);

@@ -51,7 +51,24 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
   // The image the focus of attention reads: the companion, or the low-resolution image.
   const cv::Mat focus_gray = (o.use_high_resolution && !bgr_hi.empty()) ? Gray(bgr_hi) : gray;
 
+  const double sx = static_cast<double>(focus_gray.cols) / gray.cols, sy = static_cast<double>(focus_gray.rows) / gray.rows;
   for (int b = 0; b < r.blobs; ++b) {
+    // A text block (kept by keep_large_blobs, issue 17): Tesseract's own layout analysis on
+    // the block's grey pixels, each line validated as a sentence, as the whole-image baseline
+    // does on the whole image.
+    if (det.blobs[b].area > o.detector.max_blob_fraction * view_area) {
+      t0 = std::chrono::steady_clock::now();
+      const cv::Rect& lo = det.blobs[b].box;
+      const cv::Rect hi = cv::Rect(cvRound(lo.x * sx), cvRound(lo.y * sy), cvRound(lo.width * sx), cvRound(lo.height * sy)) &
+                          cv::Rect(0, 0, focus_gray.cols, focus_gray.rows);
+      for (const std::string& line : RecognizeLines(focus_gray(hi).clone(), kPsmAuto, o.ocr)) {
+        r.raw.push_back(line);
+        std::string s = ValidateSentence(line, dictionary, o.validation);
+        if (!s.empty()) r.sentences.push_back(std::move(s));
+      }
+      r.ocr_ms += MsSince(t0);
+      continue;
+    }
     // Focus of attention (§3.4.2).
     t0 = std::chrono::steady_clock::now();
     const FocusImages f = FocusOfAttention(focus_gray, gray.size(), det, b, o.focus);

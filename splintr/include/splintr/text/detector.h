@@ -38,6 +38,18 @@ struct TextDetectorOptions {
   double max_height_to_width = 2.5;  // drop tall thin blobs (door frames, pipes), > 0
   double max_blob_fraction = 1.0 / 3.0;  // drop blobs larger than this fraction of one view
                                          // (thesis §3.4.1: 1/3 of 640x480), (0, 1]
+  // Detection at every scale (ours, issue 17; 1 = the thesis's single scale): the whole
+  // detection also runs on the image halved scales-1 times (its Gaussian pyramid), so
+  // letters too large for the 640x480 operators (a sign filling half the view) become
+  // text-sized. A coarser blob is added when finer blobs cover less than half of it, or
+  // when it groups two or more finer blobs (text lines into a block), which it replaces.
+  int scales = 1;                  // [1, 4]
+  // Large blocks (ours, issue 17; false = the thesis): blobs larger than max_blob_fraction
+  // of a view are kept as text blocks (a page, a flyer filling the view) instead of being
+  // dropped as wall texture; the pipeline reads such a block with Tesseract's own layout
+  // analysis (page segmentation mode 3) on its grey pixels, each line validated as a
+  // sentence; the validation rules then reject what texture reads as.
+  bool keep_large_blobs = false;
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };

@@ -28,6 +28,12 @@ struct FocusOptions {
   int min_char_height = 28;      // rescale so the median character is at least this tall, px, [4, 400]
   int max_char_height = 72;      // ... and at most this tall, px, [min_char_height, 1000]
   int margin_px = 12;            // white margin around the sub-image for the OCR, px, [0, 200]
+  // Deskew (ours, issue 17; false = the thesis's blob orientation): the rotated copy turns
+  // by the angle whose horizontal projection of the ink is sharpest (text lines aligned
+  // with the rows), searched in [-deskew_max_deg, deskew_max_deg] by 0.5 degree steps. The
+  // blob's moment orientation is unreliable for a block of several lines.
+  bool deskew = false;
+  double deskew_max_deg = 15;    // degrees, [0.5, 45]
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
