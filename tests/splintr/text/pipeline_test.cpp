@@ -58,6 +58,21 @@ TEST_CASE("Two fused views: blobs bounded by one view, sentences from both") {
   CHECK(std::find(s.begin(), s.end(), "CONFERENCE ROOM 210") != s.end());
 }
 
+TEST_CASE("Detection at every scale finds a sign filling most of the view that one scale misses") {
+  // Issue 17: "515" on a plate 80% of the image wide; its strokes are too wide for the
+  // 640x480 compass operators, so the thesis's single scale reads nothing.
+  const SignScene sc = testing::RenderSign(CleanPlate({"515"}, 0.8));
+  const Dictionary& d = Cmu();
+  TextRidgeOptions one, pyramid;
+  pyramid.detector.scales = 3;
+  const auto single = RunTextPipeline(sc.lo, sc.hi, 1, one, d);
+  const auto multi = RunTextPipeline(sc.lo, sc.hi, 1, pyramid, d);
+  INFO("single scale: " << single.sentences.size() << " sentences, " << single.blobs << " blobs; pyramid: "
+                        << multi.blobs << " blobs");
+  CHECK(std::find(single.sentences.begin(), single.sentences.end(), "515") == single.sentences.end());
+  CHECK(std::find(multi.sentences.begin(), multi.sentences.end(), "515") != multi.sentences.end());
+}
+
 // The measurement: the pipeline with the companion, without it, and the whole-image
 // baseline on the 1600x1200 image, over the same signs and no-text scenes.
 struct Measured {
