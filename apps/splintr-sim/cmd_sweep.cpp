@@ -107,7 +107,8 @@ void AddAggregateCommand(CLI::App& app) {
   cmd->callback([dir] {
     const testbed::SweepAggregate a = testbed::AggregateSweep(*dir);
     common::WriteJsonFile(*dir + "/sweep.json", nlohmann::json(a));
+    common::WriteFileAtomic(*dir + "/sweep.html", testbed::SweepHtml(a));
     std::printf("%s", testbed::AggregateTable(a).c_str());
-    std::printf("\nwritten: %s/sweep.json\n", dir->c_str());
+    std::printf("\nwritten: %s/sweep.json, %s/sweep.html\n", dir->c_str(), dir->c_str());
   });
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -83,6 +84,7 @@ MeasureStats Summarize(const std::string& name, const std::vector<double>& value
   m.name = name;
   m.higher_is_better = higher_is_better;
   m.n = static_cast<int>(values.size());
+  m.values = values;
   if (values.empty()) return m;
   double sum = 0;
   for (double v : values) sum += v;
@@ -129,6 +131,7 @@ SweepAggregate AggregateSweep(const std::string& dir) {
   struct Values {
     std::vector<std::string> methods;  // first-seen order
     std::map<std::string, std::vector<std::vector<double>>> by_method;
+    std::map<std::string, std::vector<std::vector<PrPoint>>> curves;
     std::vector<double> wall, per_step;
   };
   std::map<std::string, size_t> index;
@@ -164,6 +167,7 @@ SweepAggregate AggregateSweep(const std::string& dir) {
         double x = 0;
         if (defs[i].get(s, &x)) v.by_method[method][i].push_back(x);
       }
+      v.curves[method].push_back(s.pr_curve);
     }
     const std::string timing = TaskDir(dir, t) + "/timing.json";
     std::error_code ec;
@@ -180,7 +184,7 @@ SweepAggregate AggregateSweep(const std::string& dir) {
     const Values& v = values[k];
     c.run = {Summarize("wall_seconds", v.wall, false), Summarize("seconds_per_step", v.per_step, false)};
     for (const std::string& method : v.methods) {
-      MethodAggregate m{method, {}};
+      MethodAggregate m{method, {}, v.curves.count(method) ? v.curves.at(method) : std::vector<std::vector<PrPoint>>{}};
       for (size_t i = 0; i < defs.size(); ++i) {
         m.measures.push_back(Summarize(defs[i].name, v.by_method.at(method)[i], defs[i].higher_is_better));
       }
@@ -222,9 +226,208 @@ std::string AggregateTable(const SweepAggregate& a) {
   return out;
 }
 
+namespace {
+
+std::string Esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+std::string Num(double x, int decimals = 3) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", decimals, x);
+  return b;
+}
+
+const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+
+std::string ConfigLabel(const ConfigAggregate& c) {
+  std::string o;
+  for (const std::string& s : c.overrides) o += (o.empty() ? "" : ", ") + s;
+  return c.scenario + (o.empty() ? "" : " [" + o + "]");
+}
+
+// The threshold a configuration's overrides set (a key ending in "threshold"), if any.
+bool ThresholdOf(const ConfigAggregate& c, std::string* key, double* value, std::string* rest) {
+  bool found = false;
+  std::string others;
+  for (const std::string& o : c.overrides) {
+    const auto eq = o.find('=');
+    const std::string k = o.substr(0, eq);
+    if (!found && eq != std::string::npos && k.size() >= 9 && k.compare(k.size() - 9, 9, "threshold") == 0) {
+      try {
+        *value = std::stod(o.substr(eq + 1));
+        *key = k;
+        found = true;
+        continue;
+      } catch (const std::exception&) {
+      }
+    }
+    others += (others.empty() ? "" : ", ") + o;
+  }
+  *rest = c.scenario + (others.empty() ? "" : " [" + others + "]");
+  return found;
+}
+
+}  // namespace
+
+std::string SweepHtml(const SweepAggregate& a) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>sweep</title>\n<style>"
+       "body{font:14px sans-serif;margin:16px;color:#222}table{border-collapse:collapse}td,th{border:1px solid #ccc;"
+       "padding:2px 6px;text-align:right}td:first-child,td:nth-child(2),td:nth-child(3){text-align:left}"
+       "svg{background:#fff;border:1px solid #ddd;margin:4px}.legend span{margin-right:12px}</style></head><body>\n";
+  h << "<h1>Sweep: " << a.finished << " of " << a.tasks << " tasks finished</h1>\n";
+  // The table.
+  h << "<h2>Per configuration and method (mean ± std, worst)</h2>\n<table id=\"table\"><tr><th>scenario</th><th>overrides"
+       "</th><th>method</th><th>tasks</th><th>R@100P</th><th>PR AUC</th><th>edge precision</th><th>places/node</th>"
+       "<th>loop closures ok</th><th>false loop closures</th><th>relocalized</th></tr>\n";
+  for (const ConfigAggregate& c : a.configs) {
+    std::string overrides;
+    for (const std::string& o : c.overrides) overrides += (overrides.empty() ? "" : ", ") + o;
+    for (const MethodAggregate& m : c.methods) {
+      auto cell = [&](const char* name, int d) {
+        const MeasureStats* s = Find(m.measures, name);
+        return s ? Cell(*s, d) : std::string("-");
+      };
+      h << "<tr><td>" << Esc(c.scenario) << "</td><td>" << Esc(overrides.empty() ? "-" : overrides) << "</td><td>"
+        << Esc(m.method) << "</td><td>" << c.finished << "/" << c.tasks << "</td><td>" << Esc(cell("recall_at_100p", 3))
+        << "</td><td>" << Esc(cell("pr_auc", 3)) << "</td><td>" << Esc(cell("edge_precision", 3)) << "</td><td>"
+        << Esc(cell("places_per_node", 2)) << "</td><td>" << Esc(cell("loop_closures_correct", 1)) << "</td><td>"
+        << Esc(cell("false_loop_closures", 1)) << "</td><td>" << Esc(cell("kidnaps_relocalized", 2)) << "</td></tr>\n";
+    }
+  }
+  h << "</table>\n";
+  // Methods' colours, in first-seen order.
+  std::vector<std::string> methods;
+  for (const ConfigAggregate& c : a.configs)
+    for (const MethodAggregate& m : c.methods)
+      if (std::find(methods.begin(), methods.end(), m.method) == methods.end()) methods.push_back(m.method);
+  auto colour = [&](const std::string& m) {
+    const size_t i = static_cast<size_t>(std::find(methods.begin(), methods.end(), m) - methods.begin());
+    return kColours[i % 8];
+  };
+  h << "<p class=\"legend\" id=\"legend\">";
+  for (const std::string& m : methods)
+    h << "<span class=\"method\" data-method=\"" << Esc(m) << "\"><svg width=\"24\" height=\"10\"><rect width=\"24\" height=\"10\" fill=\""
+      << colour(m) << "\"/></svg> " << Esc(m) << "</span>";
+  h << "</p>\n";
+  // Distributions: one strip per configuration and method, x in [0, 1] (places per node on
+  // its own scale).
+  struct Plot { const char* name; const char* title; };
+  for (const Plot& p : {Plot{"recall_at_100p", "R@100P per task"}, Plot{"pr_auc", "PR AUC per task"},
+                        Plot{"edge_precision", "edge precision per task"}, Plot{"places_per_node", "places per node per task"}}) {
+    int rows = 0;
+    double hi = 1.0;
+    for (const ConfigAggregate& c : a.configs)
+      for (const MethodAggregate& m : c.methods) {
+        ++rows;
+        if (const MeasureStats* s = Find(m.measures, p.name))
+          for (double v : s->values) hi = std::max(hi, v);
+      }
+    const int W = 900, left = 330, rowh = 18, H = 40 + rows * rowh;
+    h << "<h2>" << p.title << "</h2>\n<svg class=\"strip\" data-measure=\"" << p.name << "\" width=\"" << W << "\" height=\"" << H
+      << "\" viewBox=\"0 0 " << W << " " << H << "\">";
+    auto X = [&](double v) { return left + (W - left - 20) * v / hi; };
+    for (int k = 0; k <= 4; ++k) {
+      const double v = hi * k / 4;
+      h << "<line x1=\"" << Num(X(v), 1) << "\" y1=\"20\" x2=\"" << Num(X(v), 1) << "\" y2=\"" << H - 20
+        << "\" stroke=\"#eee\"/><text x=\"" << Num(X(v), 1) << "\" y=\"" << H - 6 << "\" font-size=\"11\" text-anchor=\"middle\">"
+        << Num(v, 2) << "</text>";
+    }
+    int row = 0;
+    for (const ConfigAggregate& c : a.configs)
+      for (const MethodAggregate& m : c.methods) {
+        const double y = 28 + row * rowh;
+        h << "<text x=\"4\" y=\"" << Num(y + 4, 1) << "\" font-size=\"11\">" << Esc(ConfigLabel(c) + " · " + m.method).substr(0, 60)
+          << "</text>";
+        if (const MeasureStats* s = Find(m.measures, p.name)) {
+          for (double v : s->values)
+            h << "<circle class=\"task\" cx=\"" << Num(X(v), 1) << "\" cy=\"" << Num(y, 1) << "\" r=\"4\" fill=\"" << colour(m.method)
+              << "\" fill-opacity=\"0.6\"><title>" << Num(v) << "</title></circle>";
+          if (s->n > 0)
+            h << "<line class=\"mean\" x1=\"" << Num(X(s->mean), 1) << "\" y1=\"" << Num(y - 7, 1) << "\" x2=\"" << Num(X(s->mean), 1)
+              << "\" y2=\"" << Num(y + 7, 1) << "\" stroke=\"#000\" stroke-width=\"2\"/>";
+        }
+        ++row;
+      }
+    h << "</svg>\n";
+  }
+  // PR curves, every task overlaid, a plot per configuration.
+  h << "<h2>PR curves (every task)</h2>\n";
+  for (const ConfigAggregate& c : a.configs) {
+    const int S = 300, m0 = 36;
+    h << "<svg class=\"pr\" width=\"" << S + m0 + 10 << "\" height=\"" << S + m0 + 24 << "\"><text x=\"" << m0 << "\" y=\"14\" font-size=\"11\">"
+      << Esc(ConfigLabel(c)).substr(0, 70) << "</text>";
+    h << "<rect x=\"" << m0 << "\" y=\"20\" width=\"" << S << "\" height=\"" << S << "\" fill=\"none\" stroke=\"#999\"/>"
+      << "<text x=\"" << m0 + S / 2 << "\" y=\"" << S + 50 << "\" font-size=\"11\" text-anchor=\"middle\">recall</text>"
+      << "<text x=\"10\" y=\"" << 20 + S / 2 << "\" font-size=\"11\" transform=\"rotate(-90 10 " << 20 + S / 2
+      << ")\" text-anchor=\"middle\">precision</text>";
+    for (const MethodAggregate& m : c.methods)
+      for (const std::vector<PrPoint>& curve : m.pr_curves) {
+        if (curve.empty()) continue;
+        h << "<polyline class=\"curve\" data-method=\"" << Esc(m.method) << "\" fill=\"none\" stroke=\"" << colour(m.method)
+          << "\" stroke-opacity=\"0.7\" points=\"";
+        for (const PrPoint& q : curve)
+          h << Num(m0 + S * q.recall, 1) << "," << Num(20 + S * (1 - q.precision), 1) << " ";
+        h << "\"/>";
+      }
+    h << "</svg>\n";
+  }
+  // Measures against the threshold, when the grid varies one.
+  std::map<std::string, std::map<std::string, std::vector<std::pair<double, const MethodAggregate*>>>> series;  // group -> method
+  std::string key;
+  for (const ConfigAggregate& c : a.configs) {
+    double t = 0;
+    std::string k, rest;
+    if (!ThresholdOf(c, &k, &t, &rest)) continue;
+    key = k;
+    for (const MethodAggregate& m : c.methods) series[rest][m.method].push_back({t, &m});
+  }
+  if (!series.empty()) {
+    h << "<h2>Against " << Esc(key) << "</h2>\n";
+    for (const auto& [group, by_method] : series)
+      for (const char* measure : {"recall_at_100p", "pr_auc", "edge_precision"}) {
+        const int W = 300, H = 220, m0 = 40;
+        double lo = 1e9, hi = -1e9;
+        for (const auto& [method, pts] : by_method)
+          for (const auto& [t, m] : pts) lo = std::min(lo, t), hi = std::max(hi, t);
+        if (hi <= lo) hi = lo + 1;
+        auto X = [&](double t) { return m0 + (W - m0 - 10) * (t - lo) / (hi - lo); };
+        auto Y = [&](double v) { return 20 + (H - 50) * (1 - v); };
+        h << "<svg class=\"threshold\" data-measure=\"" << measure << "\" width=\"" << W << "\" height=\"" << H << "\"><text x=\"" << m0
+          << "\" y=\"14\" font-size=\"11\">" << measure << " · " << Esc(group).substr(0, 40) << "</text>";
+        for (const double t : {lo, hi})
+          h << "<text x=\"" << Num(X(t), 1) << "\" y=\"" << H - 12 << "\" font-size=\"11\" text-anchor=\"middle\">" << Num(t, 2) << "</text>";
+        for (const auto& [method, pts0] : by_method) {
+          auto pts = pts0;
+          std::sort(pts.begin(), pts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+          h << "<polyline class=\"series\" data-method=\"" << Esc(method) << "\" fill=\"none\" stroke=\"" << colour(method)
+            << "\" points=\"";
+          for (const auto& [t, m] : pts) {
+            const MeasureStats* s = Find(m->measures, measure);
+            h << Num(X(t), 1) << "," << Num(Y(s && s->n ? s->mean : 0), 1) << " ";
+          }
+          h << "\"/>";
+        }
+        h << "</svg>\n";
+      }
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
 void to_json(nlohmann::json& j, const MeasureStats& m) {
   j = nlohmann::json{{"name", m.name}, {"higher_is_better", m.higher_is_better}, {"n", m.n},
-                     {"mean", m.mean}, {"std", m.stddev},                        {"worst", m.worst}};
+                     {"mean", m.mean}, {"std", m.stddev},                        {"worst", m.worst},
+                     {"values", m.values}};
 }
 
 void to_json(nlohmann::json& j, const MethodAggregate& m) {

@@ -27,6 +27,14 @@ add_test(NAME testbed_report_browser
   COMMAND ${SPLINTR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
           ${CMAKE_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(testbed_report_browser PROPERTIES LABELS scenario TIMEOUT 600)
+# sweep.html in headless Chromium (issue 16): a hand-made finished sweep (testbed_sweep_fixture)
+# aggregated by splintr-sim aggregate; every task's dot, PR curve and the threshold plots drawn.
+add_executable(testbed_sweep_fixture sweep_fixture.cpp)
+target_link_libraries(testbed_sweep_fixture PRIVATE splintr_testbed)
+add_test(NAME testbed_sweep_browser
+  COMMAND ${SPLINTR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_browser_test.py
+          ${CMAKE_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(testbed_sweep_browser PROPERTIES LABELS integration TIMEOUT 300)
 # The scenario suite (issue 6): each scenario in scenarios/ runs whole through splintr-sim and
 # passes when every expectation in its `expect` section is met (exit 0; 1 lists the failures).
 # Goals are reported in the run's summary and report.html, never asserted.

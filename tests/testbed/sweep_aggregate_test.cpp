@@ -121,6 +121,8 @@ TEST_CASE("a sweep's scores are grouped by configuration and summarised per meth
   CHECK(m_r.mean == Approx(Mean(r0)));
   CHECK(m_r.stddev == Approx(SampleStd(r0)));
   CHECK(m_r.worst == Approx(*std::min_element(r0.begin(), r0.end())));
+  CHECK(m_r.values == r0);  // every task's value, in tasks.jsonl order (the page's dots)
+  CHECK(c0.methods[0].pr_curves.size() == 3);  // one PR sweep per finished task
   const MeasureStats& m_p = Get(c0.methods[0].measures, "places_per_node");
   CHECK(m_p.mean == Approx(Mean(p0)));
   CHECK(m_p.worst == Approx(*std::max_element(p0.begin(), p0.end())));  // lower is better

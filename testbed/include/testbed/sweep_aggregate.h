@@ -23,6 +23,7 @@ struct MeasureStats {
   double mean = 0;
   double stddev = 0;            // sample standard deviation (n - 1 in the denominator), 0 for n < 2
   double worst = 0;             // the minimum when higher is better, else the maximum
+  std::vector<double> values;   // the tasks' values, in tasks.jsonl order
 };
 
 // Mean, sample standard deviation and worst of `values` (n = 0: all zero).
@@ -42,6 +43,7 @@ const std::vector<MeasureDef>& SweepMeasures();
 struct MethodAggregate {
   std::string method;
   std::vector<MeasureStats> measures;  // SweepMeasures() order
+  std::vector<std::vector<PrPoint>> pr_curves;  // each finished task's PR sweep (score.json)
 };
 
 struct ConfigAggregate {
@@ -67,6 +69,13 @@ SweepAggregate AggregateSweep(const std::string& dir);
 // A Markdown table: one row per configuration and method, mean ± std (worst) of the main
 // measures and the number of tasks.
 std::string AggregateTable(const SweepAggregate& a);
+
+// The sweep's page (DIR/sweep.html), self-contained (inline SVG, no script from elsewhere):
+// the table; each main measure's per-task values, one row of dots per configuration and
+// method with its mean marked (the distribution); every task's PR curve overlaid, one plot per
+// configuration, a colour per method; and, when the grid varies a key ending in "threshold",
+// each method's mean R@100P, PR AUC and edge precision against it.
+std::string SweepHtml(const SweepAggregate& a);
 
 void to_json(nlohmann::json& j, const MeasureStats& m);
 void to_json(nlohmann::json& j, const MethodAggregate& m);
