@@ -43,6 +43,13 @@ cv::Mat HueSaturationHistogram(const cv::Mat& hsv, const cv::Mat& mask, int hue_
 ColorRidgeData::ColorRidgeData(cv::Mat histogram, int pixel_count)
     : histogram_(std::move(histogram)), pixel_count_(pixel_count) {}
 
+RetrievalKeys ColorRidgeData::Keys() const {
+  RetrievalKeys k;
+  const cv::Mat h = histogram_.isContinuous() ? histogram_ : histogram_.clone();
+  k.histogram.assign(h.ptr<float>(), h.ptr<float>() + h.total());
+  return k;
+}
+
 void ColorRidgeData::Serialize(ByteWriter& out) const {
   out.I32(pixel_count_);
   out.Mat(histogram_);

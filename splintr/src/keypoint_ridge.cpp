@@ -159,6 +159,20 @@ const DescriptorIndex& KeypointRidgeData::Index() const {
   return *index_;
 }
 
+RetrievalKeys KeypointRidgeData::Keys() const {
+  RetrievalKeys k;
+  k.descriptor_length = descriptors_.cols;
+  k.descriptors.resize(descriptors_.total());
+  for (int r = 0; r < descriptors_.rows; ++r) {
+    const float* row = descriptors_.ptr<float>(r);
+    for (int c = 0; c < descriptors_.cols; ++c) {
+      k.descriptors[static_cast<size_t>(r) * descriptors_.cols + c] =
+          static_cast<uint8_t>(std::clamp(std::lround(row[c]), 0l, 255l));
+    }
+  }
+  return k;
+}
+
 void KeypointRidgeData::Serialize(ByteWriter& out) const {
   out.U32(static_cast<uint32_t>(keypoints_.size()));
   for (const cv::KeyPoint& k : keypoints_) {

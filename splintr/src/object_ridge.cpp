@@ -102,6 +102,14 @@ ObjectRidgeData::ObjectRidgeData(std::vector<ObjectDetection> objects) : objects
   for (const ObjectDetection& o : objects_) acronym_ += o.name.empty() ? '?' : o.name[0];
 }
 
+RetrievalKeys ObjectRidgeData::Keys() const {
+  RetrievalKeys k;
+  for (const ObjectDetection& o : objects_) k.terms.push_back(o.name);
+  std::sort(k.terms.begin(), k.terms.end());
+  k.terms.erase(std::unique(k.terms.begin(), k.terms.end()), k.terms.end());
+  return k;
+}
+
 void ObjectRidgeData::Serialize(ByteWriter& out) const {
   out.U32(static_cast<uint32_t>(objects_.size()));
   for (const ObjectDetection& o : objects_) {

@@ -73,6 +73,12 @@ std::vector<std::string> TextRidgeData::Terms() const {
   return {words.begin(), words.end()};
 }
 
+RetrievalKeys TextRidgeData::Keys() const {
+  RetrievalKeys k;
+  k.terms = Terms();
+  return k;
+}
+
 void TextRidgeData::Describe(nlohmann::json* out) const {
   if (sentences_.empty()) {
     internal::SetDescription(out, "no text read", true);

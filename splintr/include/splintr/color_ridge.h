@@ -25,6 +25,8 @@ class ColorRidgeData : public RidgeData {
   // The pixel count and the histogram's hue and saturation marginals, in their colours.
   void Describe(nlohmann::json* out) const override;
   const cv::Mat& histogram() const { return histogram_; }  // CV_32F hue_bins x saturation_bins, sums to 1
+  // The histogram, row-major (compared by eq. 4.4's correlation).
+  RetrievalKeys Keys() const override;
 
  private:
   cv::Mat histogram_;

@@ -98,6 +98,8 @@ class KeypointRidgeData : public RidgeData {
 
   const std::vector<cv::KeyPoint>& keypoints() const { return keypoints_; }
   const cv::Mat& descriptors() const { return descriptors_; }  // CV_32F, N x 128
+  // The descriptors as uint8 (SIFT's values are integers in [0, 255], so without loss).
+  RetrievalKeys Keys() const override;
   // The k-d tree over the descriptors, built on first use (thread-safe).
   const DescriptorIndex& Index() const;
   // Unique in the process (never reused), the key of the match memo.

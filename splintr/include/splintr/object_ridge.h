@@ -67,6 +67,8 @@ class ObjectRidgeData : public RidgeData {
   void Describe(nlohmann::json* out) const override;
   const std::vector<ObjectDetection>& objects() const { return objects_; }
   const std::string& acronym() const { return acronym_; }
+  // The objects' names, sorted, each once.
+  RetrievalKeys Keys() const override;
 
  private:
   std::vector<ObjectDetection> objects_;

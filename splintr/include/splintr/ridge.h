@@ -5,6 +5,7 @@
 // files and one line of registry.cpp.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -24,6 +25,15 @@ struct FusedScene;
 
 // What a ridge extracted from one scene. Immutable once built and shared between copies
 // of a fingerprint.
+// What a map's candidate index (splintr/slam/candidate_index.h, issue 15) keys a ridge's data
+// by, so the index never needs to know the ridge. Any part may be empty.
+struct RetrievalKeys {
+  int descriptor_length = 0;          // bytes per local descriptor (SIFT: 128); 0 = none
+  std::vector<uint8_t> descriptors;   // row-major local descriptors, quantised into visual words
+  std::vector<std::string> terms;     // discrete terms matched exactly (words read, object names)
+  std::vector<float> histogram;       // a dense vector compared by correlation (colour)
+};
+
 class RidgeData {
  public:
   virtual ~RidgeData() = default;
@@ -46,6 +56,8 @@ class RidgeData {
   // Terms for document frequencies over a map (CompareContext::word_frequencies): the text
   // ridge's words, upper case, each once. Default: none.
   virtual std::vector<std::string> Terms() const { return {}; }
+  // The keys a candidate index retrieves this data by. Default: none.
+  virtual RetrievalKeys Keys() const { return {}; }
 };
 
 // A ridge similarity in [0, 1] with its named sub-similarities (e.g. lines: "ori", "color").

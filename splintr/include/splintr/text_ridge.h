@@ -50,6 +50,8 @@ class TextRidgeData : public RidgeData {
   const std::vector<std::string>& sentences() const { return sentences_; }
   // The words of every sentence (text::SplitWords), upper case, sorted, each once.
   std::vector<std::string> Terms() const override;
+  // Terms(): the words read.
+  RetrievalKeys Keys() const override;
 
  private:
   std::vector<std::string> sentences_;
