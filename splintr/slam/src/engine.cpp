@@ -23,6 +23,10 @@ void SlamOptions::Visit(common::OptionsVisitor& v) {
   v.Field("closure_consistency_steps", &closure_consistency_steps,
           "ours (thesis: 0 = off): a single-candidate loop closure needs this many consecutive agreeing steps, "
           "[0, 100] (ORB-SLAM: 3)");
+  common::VisitEnum(v, "candidates", &candidates, {"exhaustive", "index"},
+                    "whole-map searches: exhaustive (thesis 5.2.2, every node) or index (issue 15: the candidate "
+                    "index's top_k, then the full comparison)");
+  v.Section("index", "the candidate index (slam.candidates: index)", [this](common::OptionsVisitor& s) { index.Visit(s); });
 }
 
 std::string SlamOptions::Validate() const {
@@ -32,6 +36,7 @@ std::string SlamOptions::Validate() const {
                                common::CheckRange("closure_consistency_steps", closure_consistency_steps, 0, 100)}) {
     if (!m.empty()) return m;
   }
+  if (const std::string m = index.Validate(); !m.empty()) return "index." + m;
   return "";
 }
 
@@ -109,6 +114,18 @@ void Event::ToJson(nlohmann::json* out) const {
   j["compared"] = compared;
   j["warnings"] = warnings;
   if (!rejected_closure.empty()) j["rejected_closure"] = rejected_closure;
+  if (!index_searches.empty()) {
+    j["index_searches"] = nlohmann::json::array();
+    for (const IndexSearch& s : index_searches) {
+      nlohmann::json x = {{"candidates", s.candidates}};
+      if (s.measured) {
+        x["exhaustive"] = s.exhaustive;
+        x["missed"] = s.missed;
+        x["ranks"] = s.ranks;
+      }
+      j["index_searches"].push_back(std::move(x));
+    }
+  }
   j["scores"] = nlohmann::json::array();
   for (const NodeScore& s : scores) {
     nlohmann::json r = nlohmann::json::object();
@@ -230,8 +247,8 @@ namespace {
 class StepContext {
  public:
   StepContext(const SlamOptions& o, const NodeSimilarity& sim, SlamState* s, const Fingerprint& input,
-              const CompareContext& cc, Event* ev)
-      : options(o), similarity(sim), state(s), input_(input), compare_(cc), event(ev) {}
+              const CompareContext& cc, Event* ev, CandidateIndex* index)
+      : options(o), similarity(sim), state(s), index_(index), input_(input), compare_(cc), event(ev) {}
 
   // Scores of `nodes` (sorted, unique), computing only those not scored yet this step.
   std::vector<NodeScore> Scores(const std::vector<int>& nodes) {
@@ -239,11 +256,21 @@ class StepContext {
     for (int n : nodes) {
       if (!scored_.count(n)) todo.push_back(n);
     }
-    if (!todo.empty()) {
-      const std::vector<NodeScore> fresh = similarity.Score(state->map, todo, input_, state->belief.step, compare_);
-      for (const NodeScore& s : fresh) scored_[s.node] = s;
-      event->compared += static_cast<int>(todo.size());
+    // Scores the recall measurement computed already are taken from there (the same scores).
+    std::vector<int> compute;
+    for (int n : todo) {
+      const auto it = measured_.find(n);
+      if (it != measured_.end()) {
+        scored_[n] = it->second;
+      } else {
+        compute.push_back(n);
+      }
     }
+    if (!compute.empty()) {
+      const std::vector<NodeScore> fresh = similarity.Score(state->map, compute, input_, state->belief.step, compare_);
+      for (const NodeScore& s : fresh) scored_[s.node] = s;
+    }
+    event->compared += static_cast<int>(todo.size());
     std::vector<NodeScore> out;
     for (int n : nodes) out.push_back(scored_.at(n));
     return out;
@@ -279,11 +306,60 @@ class StepContext {
     for (int i = 0; i < state->map.size(); ++i) v[i] = i;
     return v;
   }
+  // The nodes a whole-map search compares: every node (exhaustive), or the candidate index's
+  // top K and the current node's look-ahead set (index mode; recorded in the event, with the
+  // exhaustive matches when measuring recall).
+  std::vector<int> SearchNodes() {
+    if (options.candidates == Candidates::kExhaustive) return AllNodes();
+    std::set<int> nodes;
+    const std::vector<RankedSource> ranked = index_->Rank(InputKeys());
+    const std::vector<int> fused = FuseRanks(ranked, options.index.top_k, options.index.rrf_k);
+    nodes.insert(fused.begin(), fused.end());
+    std::set<int> look_ahead;
+    if (state->belief.current >= 0) {
+      for (int n : state->map.LookAhead(state->belief.current)) look_ahead.insert(n);
+    }
+    nodes.insert(look_ahead.begin(), look_ahead.end());
+    IndexSearch search;
+    search.candidates = static_cast<int>(nodes.size());
+    if (options.index.measure_recall) {
+      // Every node scored (kept apart: the event records what the decisions used).
+      std::vector<int> rest;
+      for (int n = 0; n < state->map.size(); ++n) {
+        if (!scored_.count(n) && !measured_.count(n)) rest.push_back(n);
+      }
+      if (!rest.empty()) {
+        for (NodeScore& s : similarity.Score(state->map, rest, input_, state->belief.step, compare_)) {
+          measured_[s.node] = std::move(s);
+        }
+      }
+      search.measured = true;
+      const std::vector<int> all = FuseRanks(ranked, state->map.size(), options.index.rrf_k);
+      for (int n = 0; n < state->map.size(); ++n) {
+        const auto it = scored_.find(n);
+        const NodeScore& s = it != scored_.end() ? it->second : measured_.at(n);
+        if (!s.match) continue;
+        search.exhaustive.push_back(n);
+        if (!nodes.count(n)) search.missed.push_back(n);
+        const auto r = std::find(all.begin(), all.end(), n);
+        search.ranks.push_back(look_ahead.count(n) ? 0 : r == all.end() ? -1 : static_cast<int>(r - all.begin()) + 1);
+      }
+    }
+    event->index_searches.push_back(std::move(search));
+    return {nodes.begin(), nodes.end()};
+  }
+  // The input's index keys, computed once.
+  const NodeKeys& InputKeys() {
+    if (!input_keys_) input_keys_ = index_->KeysOf(input_);
+    return *input_keys_;
+  }
 
   // Map edits, suppressed in localize-only mode, recorded in the event.
   int NewNode(const Fingerprint& fp, int step, const std::string& thumb) {
     const int id = state->map.AddNode(fp, step, thumb);
     event->created.push_back(id);
+    // The candidate index follows the map (the input's keys reused when it is the input).
+    if (index_) index_->Add(id, &fp == &input_ ? InputKeys() : index_->KeysOf(fp));
     return id;
   }
   void EdgeOnce(int from, int to, EdgeKind kind) {
@@ -308,9 +384,12 @@ class StepContext {
   SlamState* state;
 
  private:
+  CandidateIndex* index_;  // not owned; null in exhaustive mode
   const Fingerprint& input_;
   const CompareContext& compare_;
   std::map<int, NodeScore> scored_;
+  std::map<int, NodeScore> measured_;  // measure_recall: the scores only the recall needed
+  std::optional<NodeKeys> input_keys_;
 
  public:
   Event* event;
@@ -438,7 +517,7 @@ bool ContinuePendingClosure(StepContext& c, const std::vector<NodeScore>& matche
 void LoopDetection(StepContext& c, const Fingerprint& input, const std::string& thumb) {
   Belief& b = c.state->belief;
   Event& e = *c.event;
-  const std::vector<NodeScore> matches = c.Matches(c.AllNodes());
+  const std::vector<NodeScore> matches = c.Matches(c.SearchNodes());
   if (ConsistencyOn(c.options) && !b.pending_closure.chain.empty() && ContinuePendingClosure(c, matches, input, thumb)) {
     return;
   }
@@ -499,7 +578,7 @@ void FollowPath(StepContext& c, const Fingerprint& input, const std::string& thu
   b.look_ahead.clear();
   b.most_likely = -1;
   if (c.options.kidnap_search) {
-    const std::vector<NodeScore> found = c.Matches(c.AllNodes());
+    const std::vector<NodeScore> found = c.Matches(c.SearchNodes());
     if (found.size() == 1) {
       // Relocalized: the robot is at a mapped place reached by no known edge.
       c.Absorb(found.front().node, b.step, input);
@@ -618,8 +697,25 @@ CompareContext CompareContextOf(const SlamState& state) {
   return cc;
 }
 
+std::unique_ptr<CandidateIndex> BuildCandidateIndex(const SlamOptions& options, const SlamMap& map,
+                                                    const std::map<int, std::string>& bow_records,
+                                                    const std::string& source) {
+  auto index = std::make_unique<CandidateIndex>(options.index);
+  std::vector<const Fingerprint*> creating;
+  for (const MapNode& n : map.nodes()) creating.push_back(&n.fingerprints.front());
+  index->Rebuild(creating, bow_records, source);
+  return index;
+}
+
 Event Step(const SlamOptions& options, const NodeSimilarity& similarity, SlamState* state, Fingerprint input,
-           std::string thumbnail) {
+           std::string thumbnail, CandidateIndex* index) {
+  if (options.candidates == Candidates::kIndex && !index) {
+    throw std::invalid_argument("slam::Step: slam.candidates is index but no candidate index was given");
+  }
+  if (options.candidates == Candidates::kExhaustive) index = nullptr;
+  if (index && index->size() != state->map.size()) {
+    throw std::invalid_argument("slam::Step: the candidate index does not hold the map's nodes");
+  }
   Belief& b = state->belief;
   Event e;
   b.step += 1;
@@ -629,7 +725,7 @@ Event Step(const SlamOptions& options, const NodeSimilarity& similarity, SlamSta
   // Running average keypoint count of the inputs before this one (§4.1.1), the map's words.
   const CompareContext cc = CompareContextOf(*state);
 
-  StepContext c(options, similarity, state, input, cc, &e);
+  StepContext c(options, similarity, state, input, cc, &e, index);
   if (state->map.empty()) {
     // The first location: the first node of the map (§5.2.1).
     if (options.localize_only) {

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/errors.h"
+
 namespace splintr::slam {
 
 SlamConfig SlamConfig::FromYaml(const YAML::Node& root, const std::string& file) {
@@ -9,6 +11,17 @@ SlamConfig SlamConfig::FromYaml(const YAML::Node& root, const std::string& file)
   const YAML::Node section = root && root.IsMap() ? root["slam"] : YAML::Node();
   common::ApplyYaml(section, file, "slam", [&c](common::OptionsVisitor& v) { c.slam.Visit(v); });
   common::ThrowIfInvalid(c.slam.Validate(), file, "slam");
+  // The candidate index's vocabulary, beside the file naming it (as compare.weights_file),
+  // loaded only when the index is used.
+  if (!c.slam.index.vocabulary.empty()) c.slam.index.vocabulary = common::ResolveBeside(file, c.slam.index.vocabulary);
+  if (c.slam.candidates == Candidates::kIndex) {
+    const std::string path = c.slam.index.vocabulary.empty() ? DefaultVocabularyPath() : c.slam.index.vocabulary;
+    try {
+      c.slam.index.loaded = std::make_shared<const Vocabulary>(Vocabulary::Load(path));
+    } catch (const common::InputError& e) {
+      throw common::InputError(file, "slam.index.vocabulary", path, e.problem());
+    }
+  }
   return c;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -311,7 +312,8 @@ void MapStore::CheckState(const SlamState& state) {
   for (const PendingInput& p : b.accumulated) step("pending input step", p.step);
 }
 
-void MapStore::Commit(const SlamState& state, const Event& event, const Attachments& attachments) {
+void MapStore::Commit(const SlamState& state, const Event& event, const Attachments& attachments,
+                      const CandidateIndex* index) {
   if (mode_ == Mode::kReadOnly) Fail("map is open read-only");
   Exec("BEGIN IMMEDIATE");
   try {
@@ -340,6 +342,14 @@ void MapStore::Commit(const SlamState& state, const Event& event, const Attachme
         }
       }
       for (size_t k = absorbed_persisted_[id]; k < n.absorbed_steps.size(); ++k) abs.Int(1, id).Int(2, n.absorbed_steps[k]).Run(path_);
+    }
+    // The new nodes' BoW vectors (the candidate index's costly part, rebuilt from them on open).
+    if (index && index->size() > nodes_persisted_) {
+      Exec("CREATE TABLE IF NOT EXISTS bow(node_id INTEGER PRIMARY KEY, data BLOB NOT NULL)");
+      Stmt bow(db_, "INSERT OR REPLACE INTO bow(node_id, data) VALUES(?, ?)", path_);
+      for (int id = nodes_persisted_; id < std::min(index->size(), map.size()); ++id) {
+        bow.Int(1, id).Blob(2, index->BowRecord(id)).Run(path_);
+      }
     }
     // New edges (append-only).
     Stmt edge(db_, "INSERT INTO edges(id, src, dst, kind, step) VALUES(?, ?, ?, ?, ?)", path_);
@@ -389,6 +399,16 @@ std::vector<std::pair<int, std::string>> MapStore::Attached(const std::string& k
   Stmt s(db_, "SELECT step, data FROM attachments WHERE key = ? ORDER BY step", path_);
   s.Text(1, key);
   while (s.Row(path_)) out.emplace_back(static_cast<int>(s.ColInt(0)), s.ColBlob(1));
+  return out;
+}
+
+std::map<int, std::string> MapStore::BowRecords() {
+  std::map<int, std::string> out;
+  Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='bow'", path_);
+  t.Row(path_);
+  if (t.ColInt(0) == 0) return out;
+  Stmt s(db_, "SELECT node_id, data FROM bow ORDER BY node_id", path_);
+  while (s.Row(path_)) out.emplace(static_cast<int>(s.ColInt(0)), s.ColBlob(1));
   return out;
 }
 

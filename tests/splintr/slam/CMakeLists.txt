@@ -6,7 +6,8 @@ splintr_add_test(splintr_slam_tests unit
 splintr_add_test(splintr_slam_e2e_tests integration
   SOURCES slam_e2e_test.cpp
   LIBS splintr_slam splintr_synthetic)
-# The visual vocabulary and the bag-of-words index (issue 15), on synthetic descriptors.
+# The visual vocabulary, the bag-of-words index and the candidate index (issue 15), on
+# synthetic descriptors.
 splintr_add_test(splintr_bow_tests unit
-  SOURCES vocabulary_test.cpp bow_index_test.cpp
-  LIBS splintr_slam)
+  SOURCES vocabulary_test.cpp bow_index_test.cpp candidate_index_test.cpp
+  LIBS splintr_slam nlohmann_json::nlohmann_json)

@@ -5,6 +5,8 @@
 // through NodeSimilarity, so a test can script it and a run can be replayed.
 #pragma once
 
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -15,9 +17,15 @@
 #include "splintr/compare.h"
 #include "splintr/config.h"
 #include "common/options.h"
+#include "splintr/slam/candidate_index.h"
 #include "splintr/slam/map.h"
 
 namespace splintr::slam {
+
+// Which nodes a whole-map search (loop detection §5.2.2, the kidnapped-robot search §5.2.3)
+// compares in full: every node (the thesis), or the candidate index's top K (issue 15,
+// candidate_index.h) plus the current node's look-ahead set.
+enum class Candidates { kExhaustive = 0, kIndex = 1 };
 
 struct SlamOptions {
   bool kidnap_search = true;     // §5.2.3: when nothing in the look-ahead matches, search the whole
@@ -37,6 +45,10 @@ struct SlamOptions {
   // ORB-SLAM accepts a loop candidate once three consecutive keyframes agree on it
   // (Mur-Artal, Montiel & Tardós 2015, §VI-A); [0, 100].
   int closure_consistency_steps = 0;
+  // Whole-map searches: exhaustive (the thesis, and the default: every thesis table and test
+  // uses it) or index (issue 15: the candidate index's top K, then the full comparison).
+  Candidates candidates = Candidates::kExhaustive;
+  CandidateIndexOptions index;  // slam.index: with candidates = index
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -83,6 +95,19 @@ struct NodeScore {
   std::vector<std::string> warnings;                                   // §4.2 rules
   int view_rotation = 0;  // the input's views rotated by this many positions scored best
                           // (compare.view_arrangements; 0 = as stored, -1 = no rotation)
+};
+
+// One whole-map search in index mode (SlamOptions::candidates): what it compared and, with
+// slam.index.measure_recall, what the exhaustive search would have matched.
+struct IndexSearch {
+  int candidates = 0;              // nodes compared in full (the top K and the look-ahead set)
+  bool measured = false;           // measure_recall: `exhaustive` and `missed` are filled
+  std::vector<int> exhaustive;     // every node the exhaustive search scores a match, ascending
+  std::vector<int> missed;         // of those, not among the candidates
+  // Per node of `exhaustive`: its rank in the whole fused list (1 = first; what a larger K
+  // would have reached), 0 when the look-ahead set held it, -1 when no source ranked it.
+  std::vector<int> ranks;
+  bool operator==(const IndexSearch& o) const = default;
 };
 
 // One loop-closure candidate of sequence landmark localization (§5.2.4).
@@ -153,7 +178,8 @@ struct Event {
   std::vector<std::string> warnings;  // §4.2 warnings of the matches
   std::vector<int> rejected_closure;  // the candidate chain of a pending closure this step did
                                       // not confirm (rejected; counted in the belief); empty: none
-  // JSON keys as the members; "rejected_closure" only when not empty.
+  std::vector<IndexSearch> index_searches;  // index mode: each whole-map search of the step
+  // JSON keys as the members; "rejected_closure" and "index_searches" only when not empty.
   void ToJson(nlohmann::json* out) const;
 };
 
@@ -183,8 +209,17 @@ class FingerprintSimilarity : public NodeSimilarity {
 // (§4.1.1) and the map's word frequencies (points into state->map; valid while it is unchanged).
 CompareContext CompareContextOf(const SlamState& state);
 
-// One SLAM step for input step `state->belief.step + 1`.
+// One SLAM step for input step `state->belief.step + 1`. With options.candidates = index,
+// `index` (not owned) is the candidate index of state->map, and the step adds the nodes it
+// creates to it; it must be non-null then (std::invalid_argument otherwise). Ignored in
+// exhaustive mode (pass null).
 Event Step(const SlamOptions& options, const NodeSimilarity& similarity, SlamState* state, Fingerprint input,
-           std::string thumbnail = "");
+           std::string thumbnail = "", CandidateIndex* index = nullptr);
+
+// The candidate index of a map (options.index.loaded must be set): every node's keys from its
+// creating fingerprint, the BoW vectors from `bow_records` when given (MapStore::BowRecords).
+std::unique_ptr<CandidateIndex> BuildCandidateIndex(const SlamOptions& options, const SlamMap& map,
+                                                    const std::map<int, std::string>& bow_records = {},
+                                                    const std::string& source = "<map>");
 
 }  // namespace splintr::slam

@@ -4,6 +4,7 @@
 // reopened to continue mapping, or opened read-only to localize.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,7 +38,12 @@ class MapStore {
   // committed in the same transaction as the step: key -> bytes.
   using Attachments = std::vector<std::pair<std::string, std::string>>;
   // Persists everything the step changed, with its event and attachments, in one transaction.
-  void Commit(const SlamState& state, const Event& event, const Attachments& attachments = {});
+  // With `index` (the map's candidate index, not owned), the new nodes' BoW vectors too (table
+  // bow, created on first use: maps written before it load as before).
+  void Commit(const SlamState& state, const Event& event, const Attachments& attachments = {},
+              const CandidateIndex* index = nullptr);
+  // The stored BoW vectors (CandidateIndex::BowRecord) by node id; empty when there are none.
+  std::map<int, std::string> BowRecords();
   // Every step's attachment under `key`, in step order: (step, bytes).
   std::vector<std::pair<int, std::string>> Attached(const std::string& key);
   // Stored events as JSON lines, in step order.

@@ -1,0 +1,130 @@
+// Candidate retrieval for large maps (issue 15): instead of comparing the input with every
+// node (thesis §5.2.2), loop detection and the kidnapped-robot search compare it in full
+// (FingerprintSimilarity) with the top K nodes of a fused candidate list only. The list fuses
+// one ranked list per source, each source keyed by what a ridge's data says it is retrieved
+// by (RidgeData::Keys, so the index never knows a ridge):
+//   - local descriptors (keypoint ridge): visual words of a vocabulary (vocabulary.h) in a
+//     tf-idf inverted index scored by DBoW2's L1 score (bow_index.h);
+//   - terms (text ridge's words, object ridge's names): one inverted index per ridge, a node
+//     scored by the sum over the terms it shares with the input of idf = ln(1 + N / n_t)
+//     (N nodes, n_t of them with term t);
+//   - dense histograms (colour ridge): brute-force nearest neighbours by the correlation of
+//     eq. 4.4 (each histogram kept centred and L2-normalised, so correlation is a dot product).
+// Fusion rule, reciprocal-rank fusion (Cormack, Clarke & Büttcher, SIGIR 2009): each source
+// ranks the nodes with a score > 0 (score descending, ties by node id ascending) and keeps
+// its first `source_depth`; a node's fused score is the sum over the sources that ranked it of
+// 1 / (rrf_k + rank), rank from 1; the candidates are the `top_k` nodes by fused score (ties
+// by node id ascending). RRF needs no calibration between sources whose scores are on
+// different scales, and a node ranked high by any one source gets in.
+//
+// The index is derived data: it is updated as nodes are added (Add), each node by its
+// creating fingerprint; the BoW vectors, the costly part (a vocabulary descent per
+// descriptor), are kept in the map store (store.h) and the index rebuilt from them on open.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/options.h"
+#include "splintr/fingerprint.h"
+#include "splintr/slam/bow_index.h"
+#include "splintr/slam/vocabulary.h"
+
+namespace splintr::slam {
+
+struct CandidateIndexOptions {
+  // The vocabulary file (splintr train-vocabulary); relative to the YAML naming it. "" = the
+  // shipped one, assets/vocabulary/sift_b10_d4.voc (10^4 words, assets/vocabulary/README.md).
+  std::string vocabulary;
+  // K, the candidates compared in full per whole-map search, [1, 100000]. Ours: 10, the
+  // smallest K with retrieval recall >= 0.99 on every scenario of the suite (README, issue 15).
+  int top_k = 10;
+  // Ranks each source contributes to the fusion, [1, 100000]. Ours: 50 (5 K: a node ranked
+  // this low by one source still gets in if others rank it too).
+  int source_depth = 50;
+  // RRF's constant k, (0, 10000]: 60 (Cormack et al. 2009).
+  double rrf_k = 60;
+  // Also score every node in full at each whole-map search, to measure the retrieval recall
+  // (the share of searches whose exhaustive matches are all among the candidates); the
+  // decisions still use the candidates only. Doubles the work: for measurements.
+  bool measure_recall = false;
+  // The testbed's bow baseline (BowSimilarity): a node matches when the DBoW2 L1 score of its
+  // and the input's keypoint words is above this, [0, 1]. Ours: 0.1 (measured on the suite's
+  // frames with the shipped vocabulary, assets/vocabulary/README.md).
+  double bow_threshold = 0.1;
+  // Loaded from `vocabulary` by SlamConfig::FromYaml when slam.candidates is index (not an
+  // option itself); null = not loaded.
+  std::shared_ptr<const Vocabulary> loaded;
+  void Visit(common::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
+// The shipped vocabulary (CandidateIndexOptions::vocabulary "").
+std::string DefaultVocabularyPath();
+
+// What the index keeps of a node (or asks with): per source, from one fingerprint.
+struct NodeKeys {
+  BowVector bow;                                          // the keypoint descriptors' words
+  std::map<std::string, std::vector<std::string>> terms;  // ridge -> sorted unique terms
+  std::map<std::string, std::vector<float>> histograms;   // ridge -> centred, L2-normalised
+  bool operator==(const NodeKeys& o) const = default;
+};
+
+// One source's ranked list, for tests and reports.
+struct RankedSource {
+  std::string name;        // "bow", "terms:text", "histogram:color", ...
+  std::vector<int> nodes;  // best first, at most source_depth
+};
+
+// The fusion rule (header comment): `sources` ranked lists -> the top_k nodes by RRF score.
+std::vector<int> FuseRanks(const std::vector<RankedSource>& sources, int top_k, double rrf_k);
+
+// The words of a fingerprint's local descriptors (every ridge whose RetrievalKeys has
+// descriptors of the vocabulary's length) as a tf-idf vector (BowIndex::Vectorise).
+BowVector BowVectorOf(const Vocabulary& vocabulary, const BowIndex& weights, const Fingerprint& fp);
+
+class CandidateIndex {
+ public:
+  // `options.loaded` must be set (the vocabulary; shared, not copied).
+  explicit CandidateIndex(const CandidateIndexOptions& options);
+
+  // The keys of a fingerprint: the BoW vector of its descriptors (a vocabulary descent per
+  // descriptor: ~1 ms per 1000 descriptors), its terms and histograms.
+  // `with_words` false: the BoW vector left empty (no descent).
+  NodeKeys KeysOf(const Fingerprint& fp, bool with_words = true) const;
+  // Adds node `id` (ids are added in order: id == size()).
+  void Add(int id, NodeKeys keys);
+  // The candidates for a query: the fusion of every source's ranks (FuseRanks).
+  std::vector<int> Candidates(const NodeKeys& query) const;
+  // Every source's ranked list for a query (what Candidates fuses).
+  std::vector<RankedSource> Rank(const NodeKeys& query) const;
+
+  int size() const { return static_cast<int>(nodes_.size()); }
+  NodeKeys keys(int id) const;  // as added (histograms as kept: centred, normalised)
+  // The node's BoW vector as a store record (EncodeBowVector) and back.
+  std::string BowRecord(int id) const;
+  BowVector DecodeBowRecord(const std::string& bytes, const std::string& source) const;
+  // Rebuilds from a map: each node's BoW vector from `bow_records` (node id -> record, e.g. the
+  // store's) when there is one, else from its creating fingerprint.
+  void Rebuild(const std::vector<const Fingerprint*>& creating, const std::map<int, std::string>& bow_records,
+               const std::string& source);
+  const CandidateIndexOptions& options() const { return options_; }
+  // Bytes held (the BoW index, the term postings, the histograms, the nodes' keys).
+  size_t MemoryBytes() const;
+
+ private:
+  struct TermIndex {
+    std::map<std::string, std::vector<int>> postings;  // term -> node ids ascending
+  };
+  CandidateIndexOptions options_;
+  BowIndex bow_;
+  std::map<std::string, TermIndex> terms_;             // per ridge
+  std::map<std::string, std::vector<float>> dense_;    // per ridge: nodes x dims, row-major
+  std::map<std::string, std::vector<int>> dense_ids_;  // per ridge: the row's node id
+  std::vector<NodeKeys> nodes_;                        // without the histograms (kept in dense_ only)
+};
+
+}  // namespace splintr::slam
