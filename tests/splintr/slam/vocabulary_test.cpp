@@ -82,7 +82,7 @@ std::string ErrorOf(F&& f) {
 TEST_CASE("vocabulary options: defaults valid, out-of-range values named") {
   CHECK(VocabularyOptions{}.Validate().empty());
   CHECK(VocabularyOptions{}.branching == 10);
-  CHECK(VocabularyOptions{}.depth == 5);
+  CHECK(VocabularyOptions{}.depth == 4);  // 10^4 words: the shipped vocabulary's (assets/vocabulary/README.md)
   CHECK_THAT(VocabularyOptions{.branching = 1}.Validate(), Catch::Contains("branching"));
   CHECK_THAT(VocabularyOptions{.depth = 0}.Validate(), Catch::Contains("depth"));
   CHECK_THAT((VocabularyOptions{.branching = 10, .depth = 8}.Validate()), Catch::Contains("10^7"));

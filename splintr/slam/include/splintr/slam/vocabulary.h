@@ -41,10 +41,13 @@ constexpr int kVocabularyDims = 128;
 struct VocabularyOptions {
   // k, children per node, [2, 100]. Nistér & Stewénius 2006 and DBoW2 use 10.
   int branching = 10;
-  // L, levels below the root, [1, 10]; at most branching^depth words (<= 10^7). Ours: 5, i.e.
-  // 10^5 words; DBoW2's ORB vocabulary (ORB-SLAM) uses L = 6 (10^6 words), trained on far more
-  // images than a building's rendered routes give us (10 training descriptors per word at 10^6).
-  int depth = 5;
+  // L, levels below the root, [1, 10]; at most branching^depth words (<= 10^7). Ours: 4, i.e.
+  // 10^4 words, for the training descriptors we have: the three training worlds' rendered
+  // routes give 284 frames and 5.5 x 10^4 SIFT descriptors (assets/vocabulary/README.md),
+  // ~6 a word at 10^4 but < 1 at 10^5, where most leaves would hold a single descriptor (no
+  // cluster centre, no idf to speak of); and the file is 1.5 MB (10^5 words: ~15 MB in git).
+  // DBoW2's ORB vocabulary (ORB-SLAM) uses L = 6 (10^6 words), trained on ~10^7 descriptors.
+  int depth = 4;
   // Lloyd iterations per node at most, [1, 1000]; a node stops earlier when no assignment
   // changes. DBoW2 iterates until convergence with no cap; ours: 20 (later iterations move
   // almost no descriptor).
@@ -52,8 +55,8 @@ struct VocabularyOptions {
   // Seed of the k-means++ seeding and of the descriptor sample, [0, 2^31).
   int seed = 0;
   // Training descriptors given to k-means at most, a seeded uniform sample of all images'
-  // descriptors; 0 = all. [0, 100000000]. Ours: 10^6 (128 MB as uint8, ~10 per word at the
-  // default 10^5 words). The idf always counts every descriptor of every image.
+  // descriptors; 0 = all. [0, 100000000]. Ours: 10^6 (128 MB as uint8; more than the shipped
+  // vocabulary's 5.5 x 10^4 training descriptors, so it saw all of them). The idf always counts every descriptor of every image.
   int max_descriptors = 1000000;
   // Worker threads for the per-descriptor work, 0 = hardware concurrency, [0, 256]. The result
   // does not depend on it.
