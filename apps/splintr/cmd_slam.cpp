@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -146,19 +147,24 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
 
   // Map every step (skipping those a resumed map holds), committing each.
   const slam::FingerprintSimilarity similarity(config.core);
+  // slam.candidates index: the map's candidate index, its BoW vectors from the store.
+  std::unique_ptr<slam::CandidateIndex> index;
+  if (options.candidates == slam::Candidates::kIndex) {
+    index = slam::BuildCandidateIndex(options, state.map, store.BowRecords(), map_path);
+  }
   const size_t first = args.resume ? static_cast<size_t>(state.belief.step + 1) : 0;
   std::vector<std::string> localized;  // events when localizing (nothing is committed)
   const bool progress = ::isatty(2);
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = first; i < steps.size(); ++i) {
     const Fingerprint fp = config.core.Extract(LoadScene(steps[i].images, {}, config.core.images));
-    const slam::Event e = slam::Step(options, similarity, &state, fp, steps[i].images.front());
+    const slam::Event e = slam::Step(options, similarity, &state, fp, steps[i].images.front(), index.get());
     if (args.localize) {
       nlohmann::json j;
       e.ToJson(&j);
       localized.push_back(j.dump());
     } else {
-      store.Commit(state, e, {{kStepLineKey, steps[i].written}});
+      store.Commit(state, e, {{kStepLineKey, steps[i].written}}, index.get());
     }
     if (progress) {
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,10 +6,29 @@
 
 #include "common/file.h"
 #include "common/json.h"
+#include "common/errors.h"
 #include "splintr/compare.h"
+#include "splintr/slam/bow_similarity.h"
 #include "splintr/slam/graphviz.h"
 
 namespace testbed::internal {
+namespace {
+
+// A similarity shared with the image-level protocol's closure.
+class SharedSimilarity : public splintr::slam::NodeSimilarity {
+ public:
+  explicit SharedSimilarity(std::shared_ptr<const splintr::slam::NodeSimilarity> s) : s_(std::move(s)) {}
+  std::vector<splintr::slam::NodeScore> Score(const splintr::slam::SlamMap& map, const std::vector<int>& nodes,
+                                              const splintr::Fingerprint& input, int step,
+                                              const splintr::CompareContext& context) const override {
+    return s_->Score(map, nodes, input, step, context);
+  }
+
+ private:
+  std::shared_ptr<const splintr::slam::NodeSimilarity> s_;
+};
+
+}  // namespace
 
 Pipeline MakeSplintrPipeline(const splintr::Config& config) {
   Pipeline p;
@@ -26,10 +45,12 @@ Pipeline MakeProfilePipeline(const std::string& name, splintr::slam::SlamConfig 
   p.own_slam = std::make_unique<splintr::slam::SlamOptions>(config.slam);
   p.config = p.own_config.get();
   p.similarity = std::make_unique<splintr::slam::FingerprintSimilarity>(*p.config);
+  AttachIndex(&p, *p.own_slam);
   return p;
 }
 
-Pipeline MakeBaselinePipeline(const splintr::Config& core, const std::string& name) {
+Pipeline MakeBaselinePipeline(const splintr::Config& core, const std::string& name,
+                              const splintr::slam::SlamOptions& slam) {
   const std::string keep = name == "colour_only" ? "color" : "keypoint";
   YAML::Node root = YAML::Load(core.ToYaml());
   for (const splintr::RidgeSlot& slot : core.ridges) root["ridges"][slot.name]["enabled"] = slot.name == keep;
@@ -40,8 +61,32 @@ Pipeline MakeBaselinePipeline(const splintr::Config& core, const std::string& na
   p.name = name;
   p.own_config = std::make_unique<splintr::Config>(splintr::Config::FromYaml(root, "baseline " + name));
   p.config = p.own_config.get();
+  if (name == "bow") {
+    // The keypoint ridge's descriptors only, through the vocabulary (loaded here when the
+    // candidate index did not load it).
+    std::shared_ptr<const splintr::slam::Vocabulary> vocabulary = slam.index.loaded;
+    if (!vocabulary) {
+      const std::string path =
+          slam.index.vocabulary.empty() ? splintr::slam::DefaultVocabularyPath() : slam.index.vocabulary;
+      try {
+        vocabulary = std::make_shared<const splintr::slam::Vocabulary>(splintr::slam::Vocabulary::Load(path));
+      } catch (const common::InputError& e) {
+        throw common::InputError(e.file(), "slam.index.vocabulary (baseline bow)", path, e.problem());
+      }
+    }
+    auto bow = std::make_shared<splintr::slam::BowSimilarity>(vocabulary, slam.index.bow_threshold);
+    p.bow = bow;
+    p.similarity = std::make_unique<SharedSimilarity>(bow);
+    return p;
+  }
   p.similarity = std::make_unique<splintr::slam::FingerprintSimilarity>(*p.config);
   return p;
+}
+
+void AttachIndex(Pipeline* p, const splintr::slam::SlamOptions& slam) {
+  if (slam.candidates == splintr::slam::Candidates::kIndex) {
+    p->index = std::make_unique<splintr::slam::CandidateIndex>(slam.index);
+  }
 }
 
 splintr::Fingerprint Restrict(const splintr::Fingerprint& fp, const splintr::Config& config) {
@@ -75,7 +120,7 @@ Retrieval Retrieve(const Pipeline& p, const splintr::Fingerprint& input, int ste
 void StepPipeline(Pipeline* p, const splintr::slam::SlamOptions& slam, const splintr::Fingerprint& input, int step,
                   int exclude_recent, const std::string& thumbnail) {
   p->retrievals.push_back(Retrieve(*p, input, step, exclude_recent));
-  p->events.push_back(splintr::slam::Step(slam, *p->similarity, &p->state, input, thumbnail));
+  p->events.push_back(splintr::slam::Step(slam, *p->similarity, &p->state, input, thumbnail, p->index.get()));
 }
 
 std::vector<ImageRetrieval> RetrieveImages(const splintr::Config& config, const std::vector<splintr::Fingerprint>& inputs,
@@ -96,6 +141,30 @@ std::vector<ImageRetrieval> RetrieveImages(const splintr::Config& config, const 
       if (k > 0) cc.average_keypoint_count = mean_keypoints[k];
       for (int j = 0; j <= k - 1 - exclude_recent; ++j) {
         const double score = splintr::Compare(config, inputs[k], inputs[j], cc).total;
+        if (score > r.score) {
+          r.score = score;
+          r.match_step = j;
+        }
+      }
+    }
+  });
+  return out;
+}
+
+std::vector<ImageRetrieval> RetrieveImages(const Pipeline& p, const std::vector<splintr::Fingerprint>& inputs,
+                                           int exclude_recent) {
+  if (!p.bow) return RetrieveImages(*p.config, inputs, exclude_recent);
+  std::vector<splintr::slam::BowVector> vectors(inputs.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(inputs.size())), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) vectors[k] = p.bow->VectorOf(inputs[k]);
+  });
+  std::vector<ImageRetrieval> out(inputs.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(inputs.size())), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) {
+      ImageRetrieval& r = out[k];
+      r.step = k;
+      for (int j = 0; j <= k - 1 - exclude_recent; ++j) {
+        const double score = splintr::slam::L1Score(vectors[k], vectors[j]);
         if (score > r.score) {
           r.score = score;
           r.match_step = j;

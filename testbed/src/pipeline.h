@@ -9,6 +9,7 @@
 
 #include "sim/world/world.h"
 #include "splintr/config.h"
+#include "splintr/slam/bow_similarity.h"
 #include "splintr/slam/engine.h"
 #include "testbed/scenario.h"
 #include "testbed/scorer.h"
@@ -25,7 +26,14 @@ struct Pipeline {
   std::vector<Retrieval> retrievals;
   std::unique_ptr<splintr::slam::SlamOptions> own_slam;  // a profile's SLAM options (owned), or
                                                          // null: the scenario's
+  std::unique_ptr<splintr::slam::CandidateIndex> index;  // slam.candidates index: the map's; else null
+  // The bow baseline's similarity (also its image-level protocol's); null: the full comparison
+  // with `config`.
+  std::shared_ptr<const splintr::slam::BowSimilarity> bow;
 };
+
+// Gives the pipeline an (empty) candidate index when `slam` uses one (slam.candidates: index).
+void AttachIndex(Pipeline* p, const splintr::slam::SlamOptions& slam);
 
 // SPLINTR with the scenario's configuration (`config` not owned; must outlive the pipeline).
 Pipeline MakeSplintrPipeline(const splintr::Config& config);
@@ -33,8 +41,11 @@ Pipeline MakeSplintrPipeline(const splintr::Config& config);
 Pipeline MakeProfilePipeline(const std::string& name, splintr::slam::SlamConfig config);
 // Baseline `name` (BaselineNames()): the scenario's configuration with only the keypoint
 // ridge scoring eq. 4.1 (keypoint_only), only the keypoint ridge scoring its raw match count
-// (keypoint_count, thesis Fig. 4.8), or only the colour ridge (colour_only).
-Pipeline MakeBaselinePipeline(const splintr::Config& core, const std::string& name);
+// (keypoint_count, thesis Fig. 4.8), only the colour ridge (colour_only), or the keypoint
+// descriptors' bag of words scored by DBoW2's L1 score alone (bow, issue 15: the vocabulary
+// of slam.index.vocabulary, the threshold slam.index.bow_threshold).
+Pipeline MakeBaselinePipeline(const splintr::Config& core, const std::string& name,
+                              const splintr::slam::SlamOptions& slam = {});
 
 // The fingerprint restricted to the ridges `config` has on.
 splintr::Fingerprint Restrict(const splintr::Fingerprint& fp, const splintr::Config& config);
@@ -51,6 +62,10 @@ void StepPipeline(Pipeline* p, const splintr::slam::SlamOptions& slam, const spl
 // the exclusion window, compared in full with the pipeline's configuration (the running mean
 // keypoint count as SLAM keeps it). Ties go to the older step.
 std::vector<ImageRetrieval> RetrieveImages(const splintr::Config& config, const std::vector<splintr::Fingerprint>& inputs,
+                                           int exclude_recent);
+// The same protocol with the pipeline's own similarity when it has one (Pipeline::bow: each
+// input's vector once, then the L1 score of every pair).
+std::vector<ImageRetrieval> RetrieveImages(const Pipeline& p, const std::vector<splintr::Fingerprint>& inputs,
                                            int exclude_recent);
 
 // Writes the pipeline's events.jsonl (`event_lines` when given: the store's, which a resumed

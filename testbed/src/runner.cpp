@@ -150,7 +150,11 @@ class ScenarioRun {
   // SPLINTR, and the baselines that map the same fingerprints after the run.
   void SetUpPipelines() {
     splintr_ = MakeSplintrPipeline(s_.splintr.core);
-    for (const std::string& name : s_.baselines) baselines_.push_back(MakeBaselinePipeline(s_.splintr.core, name));
+    AttachIndex(&splintr_, s_.splintr.slam);
+    for (const std::string& name : s_.baselines) {
+      baselines_.push_back(MakeBaselinePipeline(s_.splintr.core, name, s_.splintr.slam));
+      AttachIndex(&baselines_.back(), s_.splintr.slam);
+    }
   }
 
   // --resume: the map, fingerprints, ground truth and retrievals the earlier run committed.
@@ -158,6 +162,10 @@ class ScenarioRun {
     if (!o_.resume) return;
     splintr_.state = store_->Load();
     done_ = store_->StepCount();
+    // The candidate index from the map, its BoW vectors from the store.
+    if (splintr_.index) {
+      splintr_.index = splintr::slam::BuildCandidateIndex(s_.splintr.slam, splintr_.state.map, store_->BowRecords(), db_);
+    }
     const auto fps = store_->Attached("fingerprint");
     const auto truths = store_->Attached("truth");
     const auto retrievals = store_->Attached("retrieval");
@@ -326,11 +334,12 @@ class ScenarioRun {
     clock_.Add("retrieval", MsSince(t));
     t = Clock::now();
     const splintr::slam::Event e =
-        splintr::slam::Step(s_.splintr.slam, *splintr_.similarity, &splintr_.state, fp, f.thumbnail);
+        splintr::slam::Step(s_.splintr.slam, *splintr_.similarity, &splintr_.state, fp, f.thumbnail, splintr_.index.get());
     store_->Commit(splintr_.state, e,
                    {{"fingerprint", splintr::EncodeFingerprint(fp)},
                     {"truth", nlohmann::json(f.truth).dump()},
-                    {"retrieval", nlohmann::json(r).dump()}});
+                    {"retrieval", nlohmann::json(r).dump()}},
+                   splintr_.index.get());
     clock_.Add("slam", MsSince(t));
     splintr_.retrievals.push_back(r);
     splintr_.events.push_back(e);
@@ -372,6 +381,14 @@ class ScenarioRun {
     image_ms_ += MsSince(t);
     return r;
   }
+  // A baseline's: with its own image similarity when it has one (bow).
+  std::vector<ImageRetrieval> Images(const Pipeline& p) const {
+    if (!s_.score.image_level) return {};
+    const auto t = Clock::now();
+    std::vector<ImageRetrieval> r = RetrieveImages(p, inputs_, s_.score.exclude_recent_steps);
+    image_ms_ += MsSince(t);
+    return r;
+  }
 
   // The other profiles: every step's fingerprint through their own SLAM run, into
   // profiles/NAME/ with their expanded configuration; returns each one's seconds per step.
@@ -406,6 +423,19 @@ class ScenarioRun {
     const auto decision = name.is_string() ? splintr::slam::DecisionFromName(name.get<std::string>()) : std::nullopt;
     if (!decision) throw common::InputError(db_, "events.decision", name.dump(), "unknown decision");
     e.decision = *decision;
+    // Index mode's searches, for the candidate recall of a resumed run.
+    if (j.contains("index_searches") && j.at("index_searches").is_array()) {
+      for (const nlohmann::json& x : j.at("index_searches")) {
+        splintr::slam::IndexSearch s;
+        s.candidates = common::JsonInt(x, "candidates", db_, "events.index_searches.");
+        s.measured = x.contains("missed");
+        if (s.measured) {
+          s.exhaustive = x.value("exhaustive", std::vector<int>{});
+          s.missed = x.value("missed", std::vector<int>{});
+        }
+        e.index_searches.push_back(std::move(s));
+      }
+    }
     return e;
   }
 
@@ -423,7 +453,7 @@ class ScenarioRun {
       std::error_code ec;
       fs::create_directories(dir, ec);
       if (ec) throw common::InputError(dir.string(), "", "", "cannot create directory: " + ec.message());
-      result->baselines.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_, {}, Images(*p.config))});
+      result->baselines.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_, {}, Images(p))});
       seconds.emplace_back("baseline " + p.name, MsSince(t) / 1000.0 / std::max<size_t>(1, inputs_.size()));
     }
     return seconds;

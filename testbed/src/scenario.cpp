@@ -315,6 +315,12 @@ YAML::Node ResolvedOverlay(const std::string& file, int depth = 0) {
   if (own["compare"] && own["compare"]["weights_file"] && own["compare"]["weights_file"].IsScalar()) {
     own["compare"]["weights_file"] = common::ResolveBeside(file, own["compare"]["weights_file"].as<std::string>());
   }
+  // So is a vocabulary (slam.index.vocabulary).
+  if (own["slam"] && own["slam"]["index"] && own["slam"]["index"]["vocabulary"] &&
+      own["slam"]["index"]["vocabulary"].IsScalar() && !own["slam"]["index"]["vocabulary"].as<std::string>().empty()) {
+    own["slam"]["index"]["vocabulary"] =
+        common::ResolveBeside(file, own["slam"]["index"]["vocabulary"].as<std::string>());
+  }
   if (!overlay["base"]) return own;
   const YAML::Node b = overlay["base"];
   if (!b.IsScalar() || b.as<std::string>() == "thesis") {
@@ -342,7 +348,7 @@ splintr::slam::SlamConfig ProfileConfig(const Scenario& s, size_t index) {
 }
 
 const std::vector<std::string>& BaselineNames() {
-  static const std::vector<std::string> names = {"keypoint_only", "keypoint_count", "colour_only"};
+  static const std::vector<std::string> names = {"keypoint_only", "keypoint_count", "colour_only", "bow"};
   return names;
 }
 
@@ -366,7 +372,7 @@ void Scenario::Visit(common::OptionsVisitor& v) {
                                  "assets/profiles/NAME.yaml overlays (or YAML paths)");
   common::VisitList(v, "expect", &expect, "expectations per profile; a failed one makes the run exit 1");
   common::VisitList(v, "goals", &goals, "targets per profile (same keys as expect); reported, never fail the run");
-  v.Field("baselines", &baselines, "baselines run on the same steps: keypoint_only, keypoint_count, colour_only");
+  v.Field("baselines", &baselines, "baselines run on the same steps: keypoint_only, keypoint_count, colour_only, bow");
 }
 
 std::string Scenario::Validate() const {
@@ -383,7 +389,7 @@ std::string Scenario::Validate() const {
   for (const std::string& b : baselines) {
     const auto& names = BaselineNames();
     if (std::find(names.begin(), names.end(), b) == names.end()) {
-      return "baselines: '" + b + "' is not one of keypoint_only, keypoint_count, colour_only";
+      return "baselines: '" + b + "' is not one of keypoint_only, keypoint_count, colour_only, bow";
     }
   }
   if (profiles.empty() || profiles.front() != "thesis") {

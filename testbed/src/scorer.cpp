@@ -389,6 +389,7 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
   ScoreKidnaps(rt, events, &s);
   s.corridors = ScoreCorridors(state, truth, options, events, place_edges, retrievals);
   s.image = ScoreImageLevel(truth, options, image_retrievals);
+  s.candidates = ScoreCandidates(events);
   return s;
 }
 
@@ -666,6 +667,13 @@ void ScoreFields(F&& f, S& s) {
   f("corridors", s.corridors); f("image", s.image);
 }
 template <typename F, typename S>
+void CandidateRecallFields(F&& f, S& r) {
+  f("searches", r.searches); f("mean_candidates", r.mean_candidates); f("measured", r.measured);
+  f("complete", r.complete); f("recall", r.recall); f("with_matches", r.with_matches);
+  f("complete_with_matches", r.complete_with_matches); f("recall_with_matches", r.recall_with_matches);
+  f("incomplete_steps", r.incomplete_steps);
+}
+template <typename F, typename S>
 void ScoredVisitFields(F&& f, S& v) {
   f("step", v.step); f("place", v.place); f("distance_m", v.distance_m); f("correct", v.correct);
 }
@@ -680,6 +688,31 @@ void ExpectationFields(F&& f, S& e) {
 }
 
 }  // namespace
+
+CandidateRecall ScoreCandidates(const std::vector<splintr::slam::Event>& events) {
+  CandidateRecall r;
+  double candidates = 0;
+  for (const splintr::slam::Event& e : events) {
+    for (const splintr::slam::IndexSearch& s : e.index_searches) {
+      r.present = true;
+      r.searches += 1;
+      candidates += s.candidates;
+      if (!s.measured) continue;
+      r.measured += 1;
+      const bool complete = s.missed.empty();
+      r.complete += complete;
+      if (!s.exhaustive.empty()) {
+        r.with_matches += 1;
+        r.complete_with_matches += complete;
+      }
+      if (!complete) r.incomplete_steps.push_back(e.step);
+    }
+  }
+  if (r.searches > 0) r.mean_candidates = candidates / r.searches;
+  if (r.measured > 0) r.recall = static_cast<double>(r.complete) / r.measured;
+  if (r.with_matches > 0) r.recall_with_matches = static_cast<double>(r.complete_with_matches) / r.with_matches;
+  return r;
+}
 
 void to_json(json& j, const StepTruth& t) { StepTruthFields(JsonWriter{j = json::object()}, t); }
 void from_json(const json& j, StepTruth& t) { StepTruthFields(JsonReader{j}, t); }
@@ -699,9 +732,19 @@ void to_json(json& j, const ImageScore& s) { ImageScoreFields(JsonWriter{j = jso
 void from_json(const json& j, ImageScore& s) { ImageScoreFields(JsonReader{j}, s); }
 void to_json(json& j, const CorridorScore& c) { CorridorFields(JsonWriter{j = json::object()}, c); }
 void from_json(const json& j, CorridorScore& c) { CorridorFields(JsonReader{j}, c); }
-void to_json(json& j, const Score& s) { ScoreFields(JsonWriter{j = json::object()}, s); }
+void to_json(json& j, const CandidateRecall& r) { CandidateRecallFields(JsonWriter{j = json::object()}, r); }
+void from_json(const json& j, CandidateRecall& r) {
+  CandidateRecallFields(JsonReader{j}, r);
+  r.present = true;
+}
+// "candidate_recall" only in index mode, after the other keys (exhaustive runs' score.json as before).
+void to_json(json& j, const Score& s) {
+  ScoreFields(JsonWriter{j = json::object()}, s);
+  if (s.candidates.present) j["candidate_recall"] = s.candidates;
+}
 void from_json(const json& j, Score& s) {
   ScoreFields(JsonReader{j}, s);
+  if (j.contains("candidate_recall")) s.candidates = j.at("candidate_recall").get<CandidateRecall>();
   s.edges_correct = s.edges_scored - static_cast<int>(s.wrong_edges.size());
 }
 void to_json(json& j, const ScoredVisit& v) { ScoredVisitFields(JsonWriter{j = json::object()}, v); }

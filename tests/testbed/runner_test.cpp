@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "../support/temp_dir.h"
+#include "splintr/slam/store.h"
 #include "testbed/runner.h"
 
 namespace testbed {
@@ -62,6 +63,53 @@ TEST_CASE("A short boyd_floor1 run writes its results and repeats byte for byte"
   CHECK(Slurp(dir / "b/events.jsonl") == Slurp(dir / "a/events.jsonl"));
   CHECK(Slurp(dir / "b/score.json") == Slurp(dir / "a/score.json"));
   CHECK(Slurp(dir / "b/truth.jsonl") == Slurp(dir / "a/truth.jsonl"));
+}
+
+TEST_CASE("index mode (slam.candidates: index) maps a short run as exhaustive mode does; recall measured") {
+  // The loop route's first stops, with a revisit of the start (kidnap_revisit is longer);
+  // index mode with K = 3 and the recall measured, the bow baseline beside it.
+  splintr::testing::TempDir dir;
+  const std::string common = std::string("seed: 2\nworld: boyd_floor1\nroute: ") + SPLINTR_SOURCE_DIR +
+                             "/assets/routes/boyd_floor1_loop.yaml\nmax_stops: 6\nprofiles: [thesis]\n"
+                             "score: {image_level: false}\n";
+  const std::string ex = dir.Write("ex.yaml", common);
+  const std::string ix = dir.Write(
+      "ix.yaml", common + "baselines: [bow]\nsplintr: {slam: {candidates: index, index: {top_k: 3, measure_recall: true}}}\n");
+  RunOptions o;
+  o.out_dir = dir / "ex";
+  RunScenario(LoadScenario(ex), o);
+  o.out_dir = dir / "ix";
+  const RunResult r = RunScenario(LoadScenario(ix), o);
+  nlohmann::json a = nlohmann::json::parse(Slurp(dir / "ex/score.json"));
+  nlohmann::json b = nlohmann::json::parse(Slurp(dir / "ix/score.json"));
+  // Exhaustive mode's score has no candidate key; index mode's counts its searches.
+  CHECK_FALSE(a.contains("candidate_recall"));
+  REQUIRE(b.contains("candidate_recall"));
+  const nlohmann::json recall = b["candidate_recall"];
+  CHECK(recall["searches"].get<int>() >= 1);
+  CHECK(recall["measured"] == recall["searches"]);
+  CHECK(recall["recall"].get<double>() >= 0.0);
+  b.erase("candidate_recall");
+  // The same map and score: every step's decision and node alike.
+  CHECK(a == b);
+  std::ifstream ea(dir / "ex/events.jsonl"), eb(dir / "ix/events.jsonl");
+  std::string la, lb;
+  int steps = 0;
+  while (std::getline(ea, la) && std::getline(eb, lb)) {
+    const nlohmann::json x = nlohmann::json::parse(la), y = nlohmann::json::parse(lb);
+    INFO("step " << steps);
+    CHECK(x["decision"] == y["decision"]);
+    CHECK(x["node"] == y["node"]);
+    ++steps;
+  }
+  CHECK(steps == 6);
+  // The bow baseline ran and was scored like the others.
+  REQUIRE(r.baselines.size() == 1);
+  CHECK(r.baselines[0].name == "bow");
+  CHECK(std::filesystem::exists(dir / "ix/baselines/bow/score.json"));
+  // The store holds every node's BoW vector.
+  splintr::slam::MapStore store(dir / "ix/map.db", splintr::slam::MapStore::Mode::kReadOnly, LoadScenario(ix).splintr.core);
+  CHECK(static_cast<int>(store.BowRecords().size()) == r.score.nodes);
 }
 
 TEST_CASE("splintr-sim run: a bad scenario is one line and exit 2") {

@@ -109,6 +109,24 @@ struct CorridorScore {
   double edge_recall = 1.0;
 };
 
+// Index mode (slam.candidates: index, issue 15): the candidate index's whole-map searches
+// (loop detection, the kidnapped-robot search; at most one a step), and with
+// slam.index.measure_recall the retrieval recall: the share of those searches whose every
+// exhaustive match (every node scored above the threshold by the full measure) was among the
+// candidates compared.
+struct CandidateRecall {
+  bool present = false;           // index mode: score.json has "candidate_recall"
+  int searches = 0;
+  double mean_candidates = 0;     // nodes compared in full per search
+  int measured = 0;               // searches with the exhaustive scores (measure_recall)
+  int complete = 0;               // measured searches with no exhaustive match missed
+  double recall = 1;              // complete / measured (1 with none measured)
+  int with_matches = 0;           // measured searches the exhaustive search matched a node in
+  int complete_with_matches = 0;  // of those, complete
+  double recall_with_matches = 1; // complete_with_matches / with_matches (1 with none)
+  std::vector<int> incomplete_steps;  // the steps of the searches that missed a match
+};
+
 struct Score {
   int steps = 0, nodes = 0, edges = 0;
   int matches = 0;            // visits absorbed into existing nodes
@@ -139,6 +157,7 @@ struct Score {
   std::vector<KidnapScore> kidnaps;
   std::vector<CorridorScore> corridors;  // one per corridor the run visited, by name
   ImageScore image;                      // the image-level protocol (zeros without image retrievals)
+  CandidateRecall candidates;            // index mode only (score.json "candidate_recall")
   std::string Summary() const;    // a few human-readable lines
 };
 
@@ -209,6 +228,10 @@ void to_json(nlohmann::json& j, const ImageScore& s);
 void from_json(const nlohmann::json& j, ImageScore& s);
 void to_json(nlohmann::json& j, const CorridorScore& c);
 void from_json(const nlohmann::json& j, CorridorScore& c);
+void to_json(nlohmann::json& j, const CandidateRecall& r);
+void from_json(const nlohmann::json& j, CandidateRecall& r);
+// The candidate index's searches of a run's events (present when any event has one).
+CandidateRecall ScoreCandidates(const std::vector<splintr::slam::Event>& events);
 void to_json(nlohmann::json& j, const Score& s);
 void from_json(const nlohmann::json& j, Score& s);
 void to_json(nlohmann::json& j, const ScoredVisit& v);
