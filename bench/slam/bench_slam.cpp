@@ -1,65 +1,218 @@
-// SLAM step time against map size, with real fingerprints: the linear scan of thesis §5.2.2
-// compares the input with every node, so a loop-detection step grows with the map. A map of N
-// nodes is built from N distinct synthetic places (fingerprints extracted once and reused
-// cyclically); the step timed is a loop-detection check of a new place against all of them.
-// Usage: bench_slam [SIZES...]   (default 100 1000 5000)
+// SLAM loop-detection step time against map size, exhaustive (thesis §5.2.2: the input
+// compared with every node) and index mode (issue 15: the candidate index's top K, then the
+// full comparison), on maps of distinct places.
+//
+// Places: N distinct synthetic scenes (splintr::synthetic::Place, one seed each: random
+// textured rectangles, ellipses, strokes and glyphs, SIFT-rich like the rendered hallways'
+// posters), one 640x480 view per place, fingerprinted once each with the keypoint, colour
+// and line ridges (text and object off: their extraction would take hours at 10^4 places;
+// the comparison time is the keypoint ridge's). No place is reused: node i is place i.
+// Probes: revisits of random mapped places (synthetic::Revisit: shifted, rotated, scaled,
+// noisy), each a loop-detection step on the map (the robot lost: loop detection from the last
+// node). Every probe's step is timed in index mode; the first `--exhaustive` probes are also
+// timed in exhaustive mode, and with them the retrieval recall is measured (the share of
+// probes whose every exhaustive match is among the candidates).
+// Also: resident memory per node (the process's RSS growth over building the map, and the
+// candidate index's own bytes), the map.db size and the time to open it (load + index rebuild
+// from the stored BoW vectors).
+//
+// Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--vocabulary FILE]
+//                   [--store] [SIZES...]
+//        (defaults: 20 probes, 3 exhaustive, K = slam.index.top_k's default, the shipped
+//        vocabulary, no store; sizes 1000 10000)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "common/rng.h"
 #include "splintr/scene.h"
 #include "splintr/slam/engine.h"
+#include "splintr/slam/store.h"
 #include "splintr/synthetic.h"
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+// Resident set size, bytes (/proc/self/statm).
+double RssBytes() {
+  FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  long pages = 0, resident = 0;
+  if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+  std::fclose(f);
+  return static_cast<double>(resident) * 4096.0;
+}
+
+splintr::Fingerprint Extract(const splintr::Config& config, const cv::Mat& view) {
+  splintr::Scene s;
+  s.views.push_back({view, cv::Mat()});
+  return config.Extract(s);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  std::vector<int> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
-  if (sizes.empty()) sizes = {100, 1000, 5000};
-  const splintr::Config config = splintr::Config::Defaults();
   namespace syn = splintr::synthetic;
-
-  // A pool of distinct two-view fingerprints (640x480 views fused), extracted once.
-  constexpr int kPool = 50;
-  std::vector<splintr::Fingerprint> pool;
-  double keypoints = 0;
-  for (int i = 0; i < kPool; ++i) {
-    splintr::Scene s;
-    s.views.push_back({syn::Place({640, 480}, 5000 + 2 * i), cv::Mat()});
-    s.views.push_back({syn::Place({640, 480}, 5001 + 2 * i), cv::Mat()});
-    pool.push_back(config.Extract(s));
-    keypoints += pool.back().Count("keypoint");
+  namespace slam = splintr::slam;
+  int probes = 20, exhaustive_probes = 3, top_k = slam::CandidateIndexOptions{}.top_k;
+  bool store = false;
+  std::string vocabulary = slam::DefaultVocabularyPath();
+  std::vector<int> sizes;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--probes" && i + 1 < argc) {
+      probes = std::atoi(argv[++i]);
+    } else if (a == "--exhaustive" && i + 1 < argc) {
+      exhaustive_probes = std::atoi(argv[++i]);
+    } else if (a == "--top-k" && i + 1 < argc) {
+      top_k = std::atoi(argv[++i]);
+    } else if (a == "--vocabulary" && i + 1 < argc) {
+      vocabulary = argv[++i];
+    } else if (a == "--store") {
+      store = true;
+    } else {
+      sizes.push_back(std::atoi(argv[i]));
+    }
   }
-  splintr::Scene probe_scene;
-  probe_scene.views.push_back({syn::Place({640, 480}, 99991), cv::Mat()});
-  probe_scene.views.push_back({syn::Place({640, 480}, 99992), cv::Mat()});
-  const splintr::Fingerprint probe = config.Extract(probe_scene);
+  if (sizes.empty()) sizes = {1000, 10000};
+  const int largest = *std::max_element(sizes.begin(), sizes.end());
 
-  std::printf("| map nodes | loop-detection step ms (median of 3) | ms per node compared |\n|---:|---:|---:|\n");
-  const splintr::slam::FingerprintSimilarity sim(config);
+  // The configuration: the thesis's, text and object ridges off (extraction time).
+  YAML::Node root = YAML::Load("ridges: {text: {enabled: false}, object: {enabled: false}}");
+  const splintr::Config config = splintr::Config::FromYaml(root, "<bench>");
+  slam::SlamOptions exhaustive;
+  slam::SlamOptions indexed;
+  indexed.candidates = slam::Candidates::kIndex;
+  indexed.index.top_k = top_k;
+  indexed.index.loaded = std::make_shared<const slam::Vocabulary>(slam::Vocabulary::Load(vocabulary));
+  const slam::FingerprintSimilarity similarity(config);
+
+  // Every place's fingerprint, in parallel (each from its own seed: deterministic).
+  const double rss0 = RssBytes();
+  auto t = Clock::now();
+  std::vector<splintr::Fingerprint> places(static_cast<size_t>(largest));
+  cv::parallel_for_(cv::Range(0, largest), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) places[i] = Extract(config, syn::Place({640, 480}, 1000003ull + i));
+  });
+  double keypoints = 0;
+  for (const splintr::Fingerprint& fp : places) keypoints += fp.Count("keypoint");
+  std::fprintf(stderr, "%d places fingerprinted in %.0f s, %.0f keypoints each on average\n", largest, Ms(t) / 1000,
+               keypoints / largest);
+
+  std::printf(
+      "| map nodes | exhaustive step ms median / p95 (probes) | index step ms median / p95 (probes) | "
+      "nodes compared (index) | recall | RSS per node KB | index per node KB | map.db MB | open s |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int n : sizes) {
-    // Build the map directly: a chain of n nodes (no comparisons needed to build it).
-    splintr::slam::SlamState base;
+    // The map: a chain of n places, the candidate index built as the engine would.
+    const double rss_before = RssBytes();
+    slam::SlamState base;
+    slam::CandidateIndex index(indexed.index);
     for (int i = 0; i < n; ++i) {
-      base.map.AddNode(pool[i % kPool], i);
-      if (i > 0) base.map.AddEdge(i - 1, i, splintr::slam::EdgeKind::kTravel, i);
+      base.map.AddNode(places[i], i);
+      if (i > 0) base.map.AddEdge(i - 1, i, slam::EdgeKind::kTravel, i);
+      index.Add(i, index.KeysOf(places[i]));
     }
     base.belief.step = n - 1;
     base.belief.current = n - 1;
     base.belief.inputs = n;
-    base.belief.keypoint_sum = keypoints / kPool * n;
-    std::vector<double> ms;
-    for (int rep = 0; rep < 3; ++rep) {
-      splintr::slam::SlamState st = base;
-      const auto t0 = std::chrono::steady_clock::now();
-      const splintr::slam::Event e = splintr::slam::Step(splintr::slam::SlamOptions{}, sim, &st, probe);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      if (e.compared != n) std::fprintf(stderr, "warning: compared %d of %d nodes\n", e.compared, n);
+    base.belief.keypoint_sum = keypoints / largest * n;
+    const double rss_node = (RssBytes() - rss_before + (n == sizes.front() ? rss_before - rss0 : 0)) / n;
+
+    // Probes: revisits of random places, each a loop-detection step from the last node.
+    common::SplitMix64 rng(static_cast<uint64_t>(n));
+    std::vector<double> ms_index, ms_exhaustive;
+    int measured = 0, complete = 0;
+    double compared = 0;
+    for (int p = 0; p < probes; ++p) {
+      const int place = static_cast<int>(rng.Below(static_cast<uint64_t>(n)));
+      const cv::Mat view =
+          syn::Revisit(syn::Place({640, 480}, 1000003ull + place), rng.Uniform(-20, 20), rng.Uniform(-15, 15),
+                       rng.Uniform(-5, 5), rng.Uniform(0.95, 1.05), 3.0, rng.Next());
+      const splintr::Fingerprint probe = Extract(config, view);
+      slam::SlamState st = base;
+      slam::CandidateIndex copy = index;
+      slam::SlamOptions o = indexed;
+      o.index.measure_recall = false;
+      t = Clock::now();
+      const slam::Event e = slam::Step(o, similarity, &st, probe, "", &copy);
+      ms_index.push_back(Ms(t));
+      compared += e.compared;
+      if (p < exhaustive_probes) {
+        // The same step exhaustively: its time, and whether the candidates held its matches.
+        slam::SlamState ex = base;
+        t = Clock::now();
+        const slam::Event full = slam::Step(exhaustive, similarity, &ex, probe);
+        ms_exhaustive.push_back(Ms(t));
+        std::vector<int> cand = index.Candidates(index.KeysOf(probe));
+        for (int x : base.map.LookAhead(base.belief.current)) cand.push_back(x);
+        bool all = true;
+        for (const slam::NodeScore& s : full.scores) {
+          if (s.match && std::find(cand.begin(), cand.end(), s.node) == cand.end()) all = false;
+        }
+        measured += 1;
+        complete += all;
+      }
     }
-    std::sort(ms.begin(), ms.end());
-    std::printf("| %d | %.0f | %.2f |\n", n, ms[1], ms[1] / n);
+
+    // The store: every node committed (one transaction), then opened and the index rebuilt.
+    double db_mb = 0, open_s = 0;
+    if (store) {
+      const std::string db =
+          (std::filesystem::temp_directory_path() / ("bench_slam_" + std::to_string(n) + ".db")).string();
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+      {
+        slam::MapStore s(db, slam::MapStore::Mode::kReadWrite, config);
+        slam::Event e;
+        e.step = n - 1;
+        s.Commit(base, e, {}, &index);
+      }
+      db_mb = static_cast<double>(std::filesystem::file_size(db)) / 1e6;
+      std::error_code ec;
+      if (std::filesystem::exists(db + "-wal", ec))
+        db_mb += static_cast<double>(std::filesystem::file_size(db + "-wal")) / 1e6;
+      t = Clock::now();
+      {
+        slam::MapStore s(db, slam::MapStore::Mode::kReadOnly, config);
+        const slam::SlamState loaded = s.Load();
+        const auto rebuilt = slam::BuildCandidateIndex(indexed, loaded.map, s.BowRecords(), db);
+        if (rebuilt->size() != n) std::fprintf(stderr, "warning: rebuilt index has %d nodes\n", rebuilt->size());
+      }
+      open_s = Ms(t) / 1000;
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+    }
+    char ex_text[64] = "-";
+    if (!ms_exhaustive.empty()) {
+      std::snprintf(ex_text, sizeof(ex_text), "%.0f / %.0f (%zu)", Percentile(ms_exhaustive, 0.5),
+                    Percentile(ms_exhaustive, 0.95), ms_exhaustive.size());
+    }
+    char recall_text[32] = "-";
+    if (measured > 0) std::snprintf(recall_text, sizeof(recall_text), "%d/%d", complete, measured);
+    char store_text[64] = "- | -";
+    if (store) std::snprintf(store_text, sizeof(store_text), "%.0f | %.1f", db_mb, open_s);
+    std::printf("| %d | %s | %.1f / %.1f (%d) | %.1f | %s | %.0f | %.1f | %s |\n", n, ex_text,
+                Percentile(ms_index, 0.5), Percentile(ms_index, 0.95), probes, compared / probes, recall_text,
+                rss_node / 1024, static_cast<double>(index.MemoryBytes()) / n / 1024, store_text);
+    std::fflush(stdout);
   }
-  std::printf("\n%.0f keypoints per fingerprint on average; %d threads\n", keypoints / kPool, cv::getNumberOfCPUs());
+  std::printf("\n%.0f keypoints per fingerprint on average; K = %d; %d threads\n", keypoints / largest, top_k,
+              cv::getNumberOfCPUs());
   return 0;
 }
