@@ -16,11 +16,11 @@ void CandidateIndexOptions::Visit(common::OptionsVisitor& v) {
   v.Field("vocabulary", &vocabulary,
           "visual vocabulary file (splintr train-vocabulary), relative to this file; \"\" = the shipped "
           "assets/vocabulary/sift_b10_d4.voc");
-  v.Field("top_k", &top_k, "K, candidates compared in full per whole-map search, [1, 100000] (ours: 10, issue 15)");
+  v.Field("top_k", &top_k, "K, candidates compared in full per whole-map search, [1, 100000] (ours: 30, README)");
   v.Field("source_depth", &source_depth, "ranks each source (bow, terms, histograms) gives the fusion, [1, 100000]");
   v.Field("rrf_k", &rrf_k, "reciprocal-rank fusion constant, (0, 10000] (Cormack et al. 2009: 60)");
   v.Field("bow_threshold", &bow_threshold,
-          "the bow baseline's match threshold on the DBoW2 L1 score, [0, 1] (ours: 0.1, assets/vocabulary/README.md)");
+          "the bow baseline's match threshold on the DBoW2 L1 score, [0, 1] (ours: 0.5, README)");
   v.Field("measure_recall", &measure_recall,
           "also score every node at each whole-map search to measure retrieval recall (slow; decisions unchanged)");
 }

@@ -268,7 +268,7 @@ TEST_CASE("slam.candidates and slam.index from YAML: defaults, the vocabulary be
   const SlamConfig defaults = SlamConfig::FromYaml(YAML::Node(), "<defaults>");
   CHECK(defaults.slam.candidates == Candidates::kExhaustive);
   CHECK(defaults.slam.index.loaded == nullptr);  // exhaustive: nothing loaded
-  CHECK(defaults.slam.index.top_k == 10);
+  CHECK(defaults.slam.index.top_k == 30);
   // A vocabulary file beside the YAML.
   BlobVocabulary()->Save(dir / "blobs.voc");
   const std::string yaml = dir.Write("c.yaml", "slam: {candidates: index, index: {vocabulary: blobs.voc, top_k: 7}}\n");

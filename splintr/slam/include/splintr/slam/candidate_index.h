@@ -39,11 +39,14 @@ struct CandidateIndexOptions {
   // The vocabulary file (splintr train-vocabulary); relative to the YAML naming it. "" = the
   // shipped one, assets/vocabulary/sift_b10_d4.voc (10^4 words, assets/vocabulary/README.md).
   std::string vocabulary;
-  // K, the candidates compared in full per whole-map search, [1, 100000]. Ours: 10, the
-  // smallest K with retrieval recall >= 0.99 on every scenario of the suite (README, issue 15).
-  int top_k = 10;
-  // Ranks each source contributes to the fusion, [1, 100000]. Ours: 50 (5 K: a node ranked
-  // this low by one source still gets in if others rank it too).
+  // K, the candidates compared in full per whole-map search, [1, 100000]. Ours: 30. The
+  // smallest K with retrieval recall 1.0 on every scenario of the suite, both profiles, is
+  // 23 (aliasing_corridor under the verified profile, whose aliased places match up to 13
+  // nodes at once; the thesis profile needs 11, on boyd_floor1); 30 leaves a margin
+  // (README "Large maps").
+  int top_k = 30;
+  // Ranks each source contributes to the fusion, [1, 100000]. Ours: 50 (beyond K: a node
+  // ranked this low by one source still gets in if others rank it too).
   int source_depth = 50;
   // RRF's constant k, (0, 10000]: 60 (Cormack et al. 2009).
   double rrf_k = 60;
@@ -52,9 +55,10 @@ struct CandidateIndexOptions {
   // decisions still use the candidates only. Doubles the work: for measurements.
   bool measure_recall = false;
   // The testbed's bow baseline (BowSimilarity): a node matches when the DBoW2 L1 score of its
-  // and the input's keypoint words is above this, [0, 1]. Ours: 0.1 (measured on the suite's
-  // frames with the shipped vocabulary, assets/vocabulary/README.md).
-  double bow_threshold = 0.1;
+  // and the input's keypoint words is above this, [0, 1]. Ours: 0.5: on the image-level
+  // protocol of elevator_lobbies and kidnapped, every correct best match scored >= 0.52 and
+  // 6 of the 10 wrong ones below 0.5 (README "Large maps").
+  double bow_threshold = 0.5;
   // Loaded from `vocabulary` by SlamConfig::FromYaml when slam.candidates is index (not an
   // option itself); null = not loaded.
   std::shared_ptr<const Vocabulary> loaded;
