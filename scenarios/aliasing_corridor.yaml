@@ -7,7 +7,7 @@ seed: 1
 world: aliasing_corridor
 route: ../assets/routes/aliasing_corridor_revisit.yaml
 views: [left, right]
-baselines: [keypoint_only, keypoint_count, colour_only]
+baselines: [keypoint_only, keypoint_count, colour_only, bow]
 expect: {}
 # The verified profile's (issue 13): R@100P >= 0.9 with the revisits walked the other way
 # recognised, and at the image level above DBoW2's 0.30 on these frames.

@@ -15,8 +15,9 @@ route: ../assets/routes/boyd_floor1_thesis_loop.yaml
 views: [left, right]
 sim: {webcam: {color: {high_res: true}}}  # 1600x1200 companions for the text ridge
 score: {tolerance_m: 1.5}
-# The three baselines of issue 6, on the same steps.
-baselines: [keypoint_only, keypoint_count, colour_only]
+# The three baselines of issue 6 and plain bag of words (bow, issue 15: +1-2% wall time), on
+# the same steps.
+baselines: [keypoint_only, keypoint_count, colour_only, bow]
 # What the run must meet (exit 1 otherwise).
 expect:
   min_edge_recall: 0.5           # the map joins at least half the adjacencies it drove

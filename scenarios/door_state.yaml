@@ -7,7 +7,7 @@ seed: 1
 world: boyd_floor1
 route: ../assets/routes/boyd_floor1_loop_revisit.yaml
 views: [left, right]
-baselines: [keypoint_only]
+baselines: [keypoint_only, bow]
 events:
   - {step: 20, door: "door 1101", state: open}
   - {step: 20, door: "door 1103", state: ajar}

@@ -8,7 +8,7 @@ seed: 1
 world: elevator_lobbies
 route: ../assets/routes/elevator_lobbies_tour.yaml
 views: [left, right]
-baselines: [keypoint_only, colour_only]
+baselines: [keypoint_only, colour_only, bow]
 expect:
   max_false_loop_closures: 0     # the sixth-floor lobby is never taken for the fifth
   relocalize_within_steps: 3     # back on the fifth floor (the kidnap onto mapped ground)

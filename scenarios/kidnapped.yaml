@@ -7,7 +7,7 @@ seed: 3
 world: boyd_floor1
 route: ../assets/routes/boyd_floor1_kidnap_revisit.yaml
 views: [left, right]
-baselines: [keypoint_only]
+baselines: [keypoint_only, bow]
 expect:
   relocalize_within_steps: 3
 # The verified profile's (issue 13): relocalized within 3 steps; at the image level DBoW2

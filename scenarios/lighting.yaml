@@ -7,7 +7,7 @@ seed: 1
 world: boyd_floor1
 route: ../assets/routes/boyd_floor1_loop_revisit.yaml
 views: [left, right]
-baselines: [keypoint_only, colour_only]
+baselines: [keypoint_only, colour_only, bow]
 light_level: 1.0
 events:
   - {step: 20, light: 0.6}
