@@ -18,6 +18,7 @@
 #include "splintr/color_ridge.h"
 #include "splintr/keypoint_ridge.h"
 #include "splintr/object_ridge.h"
+#include "splintr/slam/bow_similarity.h"
 #include "splintr/slam/engine.h"
 #include "splintr/slam/slam_config.h"
 #include "splintr/slam/store.h"
@@ -248,6 +249,26 @@ TEST_CASE("index mode: a match outside the candidates is listed as missed") {
   nlohmann::json j;
   last.ToJson(&j);
   CHECK(j.at("index_searches").at(0).at("missed") == nlohmann::json::array({0}));
+}
+
+TEST_CASE("bow similarity: the L1 score of the keypoint words alone, a match above its threshold") {
+  const std::shared_ptr<const Vocabulary> vocabulary = BlobVocabulary();
+  const BowSimilarity bow(vocabulary, 0.5);
+  SlamMap map;
+  map.AddNode(Place({0, 1}, {"ROOM 1100"}, {}, 0, 1), 0);  // blobs 0, 1
+  map.AddNode(Place({2, 3}, {"ROOM 1100"}, {}, 0, 2), 1);  // other blobs, the same words and hue
+  const Fingerprint again = Place({0, 1}, {}, {}, 20, 3);  // blobs 0, 1 drawn again, other hue
+  const std::vector<NodeScore> s = bow.Score(map, {0, 1}, again, 2, CompareContext{});
+  REQUIRE(s.size() == 2);
+  CHECK(s[0].node == 0);
+  CHECK(s[0].total > 0.5);
+  CHECK(s[0].match);
+  CHECK(s[1].total < 0.1);  // the text and the colour do not count
+  CHECK_FALSE(s[1].match);
+  REQUIRE(s[0].ridges.size() == 1);
+  CHECK(s[0].ridges[0].first == "bow");
+  CHECK(bow.Between(again, map.node(0).fingerprints[0]) == Approx(s[0].total));
+  CHECK(bow.Between(again, again) == Approx(1.0));
 }
 
 TEST_CASE("index mode without an index is refused; exhaustive mode's events have no index key") {
