@@ -155,12 +155,16 @@ TEST_CASE("splintr-sim run exits 1 listing a failed expectation, 0 when all are 
   CHECK(run(pass, "p") == 0);
 }
 
+// Exhaustive mode, and index mode (issue 15: the candidate index rebuilt from map.db's BoW
+// vectors on --resume; K = 2, so the index decides which nodes are compared).
 TEST_CASE("A run killed mid-way resumes with --resume to the same map and score as a whole run") {
+  const std::string slam = GENERATE(std::string(""), std::string(", slam: {candidates: index, index: {top_k: 2}}"));
+  INFO("splintr.slam: " << slam);
   splintr::testing::TempDir dir;
   const std::string path = dir.Write("r.yaml", "seed: 2\nworld: boyd_floor1\nroute: " + Route() +
                                                    "\nmax_stops: 6\nsim: {webcam: {color: {high_res: false}}}\nframes: false\n"
                                                    "baselines: [colour_only]\n"
-                                                   "splintr: {ridges: {text: {enabled: false}}}\n");
+                                                   "splintr: {ridges: {text: {enabled: false}}" + slam + "}\n");
   RunOptions o;
   o.out_dir = dir / "whole";
   RunScenario(LoadScenario(path), o);
