@@ -9,6 +9,7 @@
 #include "common/errors.h"
 #include "common/file.h"
 #include "common/lock.h"
+#include "common/options.h"
 #include "sim/world/build.h"
 #include "sim/robot_create/route_generate.h"
 #include "sim/world/generate.h"
@@ -47,16 +48,9 @@ void AddGenerateWorldCommand(CLI::App& app) {
   cmd->callback([args] {
     args->o.style = FromName<sim::GenerateOptions::Style>("--style", args->style, sim::GenerateOptions::StyleNames());
     args->o.size = FromName<sim::GenerateOptions::Size>("--size", args->size, sim::GenerateOptions::SizeNames());
-    const std::string message = args->o.Validate();
-    if (!message.empty()) {
-      const auto eq = message.find(" = "), colon = message.find(": ");
-      throw common::InputError("<argument>", "--" + message.substr(0, eq),
-                               eq == std::string::npos || colon == std::string::npos ? "" : message.substr(eq + 3, colon - eq - 3),
-                               colon == std::string::npos ? message : message.substr(colon + 2));
-    }
+    const std::string yaml = sim::GeneratePlanYaml(args->o);  // validates the options first
     common::CheckOutputDir(args->out, "--out");
     const common::OutputDirLock lock(args->out, "--out");
-    const std::string yaml = sim::GeneratePlanYaml(args->o);
     const std::string plan = (std::filesystem::path(args->out) / "plan.yaml").string();
     common::WriteFileAtomic(plan, yaml);
     if (args->plan_only) {
@@ -86,8 +80,7 @@ void AddGenerateRouteCommand(CLI::App& app) {
   cmd->add_option("--step", args->o.step_m, "capture stops every STEP metres, [0.05, 20] (default 1)");
   cmd->add_option("-o,--out", args->out, "route YAML to write")->required();
   cmd->callback([args] {
-    const std::string message = args->o.Validate();
-    if (!message.empty()) throw common::InputError("<argument>", "--" + message.substr(0, message.find(" = ")), "", message);
+    common::ThrowIfInvalid(args->o.Validate(), "generate-route", "");  // before loading the world
     const sim::World world = sim::LoadWorld(args->world);
     const sim::Route route = sim::GenerateRoute(world, args->o);
     common::WriteFileAtomic(args->out, sim::RouteYaml(route));

@@ -87,12 +87,15 @@ int main(int argc, char** argv) {
     (void)testbed::RunScenario(s, o);
     const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::filesystem::remove_all(dir);
+    // Each kept scene fused once; the passes below share it (the keypoint ridge's SIFT, cached
+    // in the fused scene, is what the object ridge then reuses, as in a run).
+    std::vector<splintr::FusedScene> fused_scenes;
+    for (const splintr::Scene& scene : scenes) fused_scenes.push_back(splintr::Fuse(scene, s.splintr.core.images));
     // The floor: one SIFT pass over each fused scene, the keypoint ridge's options.
     splintr::SiftOptions sift;
     if (const splintr::Ridge* ridge = s.splintr.core.FindRidge("keypoint"))
       sift = static_cast<const splintr::KeypointRidge&>(*ridge).options().sift;
-    for (const splintr::Scene& scene : scenes) {
-      const splintr::FusedScene fused = splintr::Fuse(scene, s.splintr.core.images);
+    for (const splintr::FusedScene& fused : fused_scenes) {
       std::vector<cv::KeyPoint> kps;
       cv::Mat desc;
       const auto t = std::chrono::steady_clock::now();
@@ -102,8 +105,7 @@ int main(int argc, char** argv) {
     // Each ridge alone on the same scenes, one after the other (the keypoint ridge computes the
     // scene's SIFT, which the object ridge then reuses from the scene's cache).
     std::vector<std::string> alone;
-    for (const splintr::Scene& scene : scenes) {
-      const splintr::FusedScene fused = splintr::Fuse(scene, s.splintr.core.images);
+    for (const splintr::FusedScene& fused : fused_scenes) {
       for (const splintr::RidgeSlot& slot : s.splintr.core.ridges) {
         if (!slot.enabled || !slot.ridge) continue;
         const std::string key = "  " + slot.name + " alone";
@@ -118,9 +120,8 @@ int main(int argc, char** argv) {
     if (const splintr::Ridge* ridge = s.splintr.core.FindRidge("text")) {
       const splintr::TextRidgeOptions& to = static_cast<const splintr::TextRidge&>(*ridge).options();
       const auto dictionary = splintr::text::Dictionary::Load(to.validation.dictionary, to.validation.user_words);
-      for (const splintr::Scene& scene : scenes) {
-        const splintr::FusedScene fused = splintr::Fuse(scene, s.splintr.core.images);
-        const auto r = splintr::text::RunTextPipeline(fused.bgr, fused.bgr_hi, static_cast<int>(scene.views.size()), to,
+      for (const splintr::FusedScene& fused : fused_scenes) {
+        const auto r = splintr::text::RunTextPipeline(fused.bgr, fused.bgr_hi, static_cast<int>(fused.views.size()), to,
                                                       *dictionary);
         blobs.push_back(r.blobs);
         detect.push_back(r.detect_ms);
@@ -137,8 +138,7 @@ int main(int argc, char** argv) {
       only_db.cascades.clear();
       only_cascades.objects.clear();
       const splintr::ObjectRidge db(only_db), cc(only_cascades);
-      for (const splintr::Scene& scene : scenes) {
-        const splintr::FusedScene fused = splintr::Fuse(scene, s.splintr.core.images);
+      for (const splintr::FusedScene& fused : fused_scenes) {
         (void)splintr::KeypointRidge::SceneSift(fused, only_db.sift);
         auto t = std::chrono::steady_clock::now();
         (void)db.Extract(fused);

@@ -605,6 +605,17 @@ class PlanBuilder {
 
   WallLine Line(const Segment& s, int side) const { return WallLineOf(s, side); }
 
+  // The pieces 0..length of segment `si`'s wall line `wl` that lie outside every other
+  // segment's free space (what BuildWalls builds; junctions cut the rest away).
+  std::vector<std::pair<float, float>> KeptPieces(int si, const WallLine& wl) const {
+    std::vector<std::pair<float, float>> keep{{0.0f, wl.length}};
+    for (size_t sj = 0; sj < segs_.size(); ++sj) {
+      if (static_cast<int>(sj) == si) continue;
+      if (auto iv = InsideInterval(segs_[sj], wl.o, wl.e, 1e-4f)) Subtract(keep, iv->first, iv->second);
+    }
+    return keep;
+  }
+
   // Doors: openings in walls, leaves hinged in them, frames, closets behind, plates.
   void ReadDoors() {
     for (size_t i = 0; i < plan_.doors.size(); ++i) {
@@ -766,11 +777,7 @@ class PlanBuilder {
       const Corridor& c = corridors_[s.corridor];
       for (int side = 0; side < 2; ++side) {
         const WallLine wl = Line(s, side);
-        std::vector<std::pair<float, float>> keep{{0.0f, wl.length}};
-        for (size_t sj = 0; sj < segs_.size(); ++sj) {
-          if (sj == si) continue;
-          if (auto iv = InsideInterval(segs_[sj], wl.o, wl.e, 1e-4f)) Subtract(keep, iv->first, iv->second);
-        }
+        const std::vector<std::pair<float, float>> keep = KeptPieces(static_cast<int>(si), wl);
         auto& ops = openings_[{static_cast<int>(si), side}];
         std::vector<std::pair<float, float>> full = keep;
         for (const auto& o : ops) Subtract(full, o.t0, o.t1);
@@ -1107,12 +1114,8 @@ class PlanBuilder {
     for (int side = 0; side < 2; ++side) {
       const WallLine wl = Line(s, side);
       // On one kept piece of the wall (not across a junction where another corridor cut it).
-      std::vector<std::pair<float, float>> keep{{0.0f, wl.length}};
-      for (size_t sj = 0; sj < segs_.size(); ++sj)
-        if (static_cast<int>(sj) != an.seg)
-          if (auto iv = InsideInterval(segs_[sj], wl.o, wl.e, 1e-4f)) Subtract(keep, iv->first, iv->second);
       bool fits = false;
-      for (auto [k0, k1] : keep) fits |= k0 <= tc - kFD / 2 && free_t + 0.1f <= k1;
+      for (auto [k0, k1] : KeptPieces(an.seg, wl)) fits |= k0 <= tc - kFD / 2 && free_t + 0.1f <= k1;
       if (!fits)
         Bad(f + ".at", common::FormatShortest(p.at),
             std::string("the open fire door does not fit on the ") + (side == 0 ? "left" : "right") +
