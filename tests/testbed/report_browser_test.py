@@ -233,6 +233,16 @@ def check_page(wd, report, name):
     check(not severe, "no SEVERE console entries %s" % severe)
 
 
+def stop_driver(driver):
+    """Ends chromedriver: terminate, then kill if it does not exit within 10 s."""
+    driver.terminate()
+    try:
+        driver.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        driver.kill()
+        driver.wait(timeout=10)
+
+
 def browser_test(pages):
     profile = tempfile.mkdtemp(prefix="splintr_chromium_")
     port = free_port()
@@ -246,12 +256,7 @@ def browser_test(pages):
             check_page(wd, report, name)
     finally:
         wd.quit()
-        driver.terminate()
-        try:
-            driver.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            driver.kill()
-            driver.wait(timeout=10)
+        stop_driver(driver)
         log.seek(0)
         tail = log.read()[-2000:]
         log.close()

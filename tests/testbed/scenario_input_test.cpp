@@ -3,6 +3,7 @@
 // dotted key, as a common::InputError (the apps' exit 2), never anything else.
 #include <catch2/catch.hpp>
 
+#include "../support/input_error.h"
 #include "../support/temp_dir.h"
 #include "common/errors.h"
 #include "testbed/scenario.h"
@@ -13,15 +14,7 @@ namespace {
 // The InputError of loading `yaml` as a scenario; fails the test on any other outcome.
 common::InputError LoadError(const splintr::testing::TempDir& dir, const std::string& yaml) {
   const std::string path = dir.Write("s.yaml", yaml);
-  try {
-    LoadScenario(path);
-  } catch (const common::InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    FAIL("not an InputError: " << e.what());
-  }
-  FAIL("loaded: " << yaml);
-  return common::InputError("", "", "", "");
+  return splintr::testing::InputErrorOf([&] { LoadScenario(path); }, yaml);
 }
 
 TEST_CASE("NaN and infinity in a start pose, a kidnap or a prop move are refused at load", "[scenario][hostile]") {

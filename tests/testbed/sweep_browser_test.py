@@ -86,12 +86,7 @@ def main(argv):
         if wd:
             wd.quit()
         if driver:
-            driver.terminate()
-            try:
-                driver.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                driver.kill()
-                driver.wait(timeout=10)
+            rb.stop_driver(driver)
         shutil.rmtree(tmp, ignore_errors=True)
         shutil.rmtree(profile, ignore_errors=True)
     print("PASS")

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/input_error.h"
 #include "../support/temp_dir.h"
 #include "common/errors.h"
 #include "common/file.h"
@@ -31,15 +32,7 @@ constexpr const char* kScenario = "route: r.yaml\nseed: 1\nprofiles: [thesis]\nb
 common::InputError SweepError(const TempDir& dir, const std::string& yaml) {
   dir.Write("s.yaml", kScenario);
   const std::string path = dir.Write("sweep.yaml", yaml);
-  try {
-    LoadSweep(path);
-  } catch (const common::InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    FAIL("not an InputError: " << e.what());
-  }
-  FAIL("loaded: " << yaml);
-  return common::InputError("", "", "", "");
+  return splintr::testing::InputErrorOf([&] { LoadSweep(path); }, yaml);
 }
 
 // Writes a score.json for task `t` of sweep dir `dir` (a default Score with `recall_at_100p`).
