@@ -12,6 +12,7 @@ add_library(splintr_common
   src/process.cpp
   src/stderr_capture.cpp
   src/threads.cpp
+  src/tum.cpp
 )
 target_include_directories(splintr_common PUBLIC include)
 target_link_libraries(splintr_common PUBLIC yaml-cpp nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})

@@ -1,5 +1,5 @@
 # `splintr`: the core's CLI (fingerprint, compare, config, ...). Links only the core.
-add_executable(splintr main.cpp cmd_slam.cpp cmd_cascade.cpp cmd_vocabulary.cpp)
+add_executable(splintr main.cpp cmd_slam.cpp dataset_import.cpp cmd_cascade.cpp cmd_vocabulary.cpp)
 target_link_libraries(splintr PRIVATE splintr_app splintr_core splintr_slam splintr_cascade)
 target_include_directories(splintr PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -16,6 +16,9 @@
 
 #include "common/errors.h"
 #include "common/file.h"
+#include "common/options.h"
+#include "dataset_import.h"
+#include "splintr/fingerprint.h"
 #include "splintr/scene.h"
 #include "splintr/slam/graphviz.h"
 #include "splintr/slam/slam_config.h"
@@ -26,40 +29,49 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One step of the steps file: its images (resolved), the words as written and the line.
-struct StepLine {
-  std::vector<std::string> images;
-  std::string written;  // the image words joined by one space, as in the file
-  int line = 0;
-};
+// A step's images as the dataset names them, joined by one space (kept with each commit).
+std::string Joined(const InputStep& step) {
+  std::string out;
+  for (const std::string& w : step.written) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
 
-// The steps file: one line per step, image paths separated by spaces; '#' starts a comment;
-// relative paths are relative to the file. Every image is checked before mapping starts.
-std::vector<StepLine> ReadSteps(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw common::InputError(path, "", "", "cannot open steps file");
-  const fs::path base = fs::path(path).parent_path();
-  std::vector<StepLine> steps;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    const size_t hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream words(line);
-    StepLine step;
-    step.line = number;
-    for (std::string w; words >> w;) {
-      const fs::path p = fs::path(w).is_absolute() ? fs::path(w) : base / w;
-      std::error_code ec;
-      if (!fs::is_regular_file(p, ec)) {
-        throw common::InputError(path + ":" + std::to_string(number), "image", w, "no such image file");
-      }
-      step.images.push_back(p.string());
-      step.written += (step.written.empty() ? "" : " ") + w;
-    }
-    if (!step.images.empty()) steps.push_back(std::move(step));
+// The import options: the config's `import:` section, then the command-line overrides.
+ImportOptions LoadImportOptions(const YAML::Node& section, const std::string& file, const SlamArgs& args) {
+  ImportOptions o;
+  common::ApplyYaml(section, file, "import", [&o](common::OptionsVisitor& v) { o.Visit(v); });
+  common::ThrowIfInvalid(o.Validate(), file, "import");
+  YAML::Node flags(YAML::NodeType::Map);
+  if (args.views_per_step) flags["views_per_step"] = *args.views_per_step;
+  if (args.select) flags["select"] = *args.select;
+  if (args.stride) flags["stride"] = *args.stride;
+  if (args.min_distance_m) flags["min_distance_m"] = *args.min_distance_m;
+  common::ApplyYaml(flags, "<arguments>", "import", [&o](common::OptionsVisitor& v) { o.Visit(v); });
+  common::ThrowIfInvalid(o.Validate(), "<arguments>", "import");
+  return o;
+}
+
+// The steps of whichever input the arguments name.
+InputSequence ReadInput(const SlamArgs& args, const ImportOptions& o) {
+  if (!args.tum_dir.empty()) return ReadTumSequence(args.tum_dir, o);
+  if (!args.images_dir.empty()) return ReadImageFolder(args.images_dir, args.poses_path, o);
+  return ReadStepsFile(args.steps_path);
+}
+
+// steps.jsonl: each step's timestamp and images, for `splintr score` (issue 19).
+std::string StepsJsonl(const InputSequence& seq) {
+  std::string out;
+  for (size_t i = 0; i < seq.steps.size(); ++i) {
+    const InputStep& s = seq.steps[i];
+    nlohmann::ordered_json j;
+    j["step"] = i;
+    j["timestamp"] = s.timestamp ? nlohmann::ordered_json(*s.timestamp) : nlohmann::ordered_json(nullptr);
+    j["images"] = s.written;
+    j["hi_images"] = s.hi_images;
+    j["source"] = seq.source;
+    out += j.dump() + "\n";
   }
-  if (steps.empty()) throw common::InputError(path, "", "", "no steps (each line lists one step's images)");
-  return steps;
+  return out;
 }
 
 // The attachment under which each committed step keeps its steps-file line (as written).
@@ -68,7 +80,7 @@ constexpr const char* kStepLineKey = "steps_line";
 // --resume: the steps the map holds must be the first lines of the steps file. Each step's
 // line is attached to its commit; a map made before that is checked by its nodes' thumbnails
 // (the first image of the step that created each node).
-void CheckResumedSteps(slam::MapStore& store, const slam::SlamState& state, const std::vector<StepLine>& steps,
+void CheckResumedSteps(slam::MapStore& store, const slam::SlamState& state, const std::vector<InputStep>& steps,
                        const std::string& steps_path) {
   const int held = state.belief.step + 1;
   if (held > static_cast<int>(steps.size())) {
@@ -76,14 +88,13 @@ void CheckResumedSteps(slam::MapStore& store, const slam::SlamState& state, cons
                              "the map " + store.path() + " already holds " + std::to_string(held) + " steps");
   }
   auto differs = [&](int step, const std::string& mapped) {
-    throw common::InputError(steps_path + ":" + std::to_string(steps[step].line), "step " + std::to_string(step),
-                             steps[step].written,
+    throw common::InputError(steps[step].where, "step " + std::to_string(step), Joined(steps[step]),
                              "differs from the step the map " + store.path() + " holds ('" + mapped + "')");
   };
   const auto lines = store.Attached(kStepLineKey);
   for (const auto& [step, written] : lines) {
     if (step < 0 || step >= held) continue;  // the store checked steps against its belief
-    if (written != steps[step].written) differs(step, written);
+    if (written != Joined(steps[step])) differs(step, written);
   }
   if (!lines.empty()) return;
   for (const slam::MapNode& n : state.map.nodes()) {
@@ -117,9 +128,19 @@ nlohmann::json Summarize(const slam::SlamState& state, const std::vector<std::st
 }  // namespace
 
 int RunSlam(const SlamArgs& args, const YAML::Node& root) {
-  const slam::SlamConfig config =
-      slam::SlamConfig::FromYaml(root, args.config_file.empty() ? "<arguments>" : args.config_file);
-  const auto steps = ReadSteps(args.steps_path);
+  const std::string config_file = args.config_file.empty() ? "<arguments>" : args.config_file;
+  // The `import:` section is the importer's (dataset_import.h), not SPLINTR's.
+  YAML::Node slam_root = YAML::Clone(root);
+  YAML::Node import_section;
+  if (slam_root.IsMap() && slam_root["import"]) {
+    import_section = slam_root["import"];
+    slam_root.remove("import");
+  }
+  const slam::SlamConfig config = slam::SlamConfig::FromYaml(slam_root, config_file);
+  const ImportOptions import = LoadImportOptions(import_section, config_file, args);
+  const InputSequence input = ReadInput(args, import);
+  const std::vector<InputStep>& steps = input.steps;
+  const std::string input_path = input.path;
 
   // The output folder, the map, and the expanded configuration beside the results.
   std::error_code ec;
@@ -131,7 +152,7 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
   const auto mode = args.localize ? slam::MapStore::Mode::kReadOnly : slam::MapStore::Mode::kReadWrite;
   slam::MapStore store(map_path, mode, config.core);
   slam::SlamState state = store.Load();
-  if (args.resume) CheckResumedSteps(store, state, steps, args.steps_path);
+  if (args.resume) CheckResumedSteps(store, state, steps, input_path);
   slam::SlamOptions options = config.slam;
   if (args.localize) {
     // Localizing: the map stays as it is; the robot starts lost and searches the whole map.
@@ -144,6 +165,17 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
     store.SetMeta("config", config.ToYaml());
   }
   common::WriteFileAtomic((fs::path(args.out_dir) / "config.yaml").string(), config.ToYaml());
+  ImportOptions import_copy = import;
+  common::WriteFileAtomic((fs::path(args.out_dir) / "import.yaml").string(),
+                          "# splintr slam: how the input's frames became steps (dataset_import.h)\n"
+                          "# input: " + input.source + " " + input.path + "\n# " + input.selection + "\n" +
+                              common::DumpYaml([&import_copy](common::OptionsVisitor& v) { import_copy.Visit(v); }));
+  common::WriteFileAtomic((fs::path(args.out_dir) / "steps.jsonl").string(), StepsJsonl(input));
+  if (input.without_pose > 0) {
+    std::fprintf(stderr, "splintr slam: %d step%s left out: no pose in %s within import.max_pose_gap_s\n",
+                 input.without_pose, input.without_pose == 1 ? "" : "s", input.trajectory.c_str());
+  }
+  if (input.source != "steps") std::fprintf(stderr, "splintr slam: %s\n", input.selection.c_str());
 
   // Map every step (skipping those a resumed map holds), committing each.
   const slam::FingerprintSimilarity similarity(config.core);
@@ -157,14 +189,16 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
   const bool progress = ::isatty(2);
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = first; i < steps.size(); ++i) {
-    const Fingerprint fp = config.core.Extract(LoadScene(steps[i].images, {}, config.core.images));
+    const Fingerprint fp = config.core.Extract(LoadScene(steps[i].images, steps[i].hi_images, config.core.images));
     const slam::Event e = slam::Step(options, similarity, &state, fp, steps[i].images.front(), index.get());
     if (args.localize) {
       nlohmann::json j;
       e.ToJson(&j);
       localized.push_back(j.dump());
     } else {
-      store.Commit(state, e, {{kStepLineKey, steps[i].written}}, index.get());
+      // The input's fingerprint too, so `splintr score` can replay the run exactly.
+      store.Commit(state, e, {{kStepLineKey, Joined(steps[i])}, {"fingerprint", EncodeFingerprint(fp)}},
+                   index.get());
     }
     if (progress) {
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -138,7 +138,25 @@ int Run(int argc, char** argv) {
   CLI::App* slm = app.add_subcommand("slam", "topological SLAM over an image sequence (thesis ch. 5)");
   splintr::cli::SlamArgs slam_args;
   ConfigArgs slam_cfg;
-  slm->add_option("--steps", slam_args.steps_path, "steps file: one line per step, its image paths (fused)")->required();
+  // The input: exactly one of a steps file, a TUM RGB-D sequence, an image folder.
+  CLI::Option* steps_opt =
+      slm->add_option("--steps", slam_args.steps_path, "steps file: one line per step, its image paths (fused)");
+  CLI::Option* tum_opt = slm->add_option(
+      "--tum", slam_args.tum_dir, "TUM RGB-D sequence directory (rgb.txt; optional rgb_hi.txt, groundtruth.txt)");
+  CLI::Option* images_opt =
+      slm->add_option("--images", slam_args.images_dir, "folder of images, in timestamp (name) order");
+  slm->add_option("--poses", slam_args.poses_path, "with --images: a TUM-format trajectory (timestamp tx ty tz qx qy qz qw)")
+      ->needs(images_opt);
+  steps_opt->excludes(tum_opt)->excludes(images_opt);
+  tum_opt->excludes(images_opt);
+  slm->add_option_function<int>("--views-per-step", [&](const int& v) { slam_args.views_per_step = v; },
+                                "import.views_per_step: consecutive frames fused into one step");
+  slm->add_option_function<std::string>("--select", [&](const std::string& v) { slam_args.select = v; },
+                                        "import.select: auto | distance | stride | all");
+  slm->add_option_function<int>("--stride", [&](const int& v) { slam_args.stride = v; },
+                                "import.stride: every this many steps");
+  slm->add_option_function<double>("--min-distance-m", [&](const double& v) { slam_args.min_distance_m = v; },
+                                   "import.min_distance_m: a step every this many metres along the trajectory");
   slm->add_option("--out", slam_args.out_dir, "output folder: map.db, map.dot, map.svg, events.jsonl")->required();
   slm->add_option("--map", slam_args.map_path, "map store (default OUT/map.db); an existing map is continued");
   slm->add_flag("--resume", slam_args.resume, "skip the steps the map already holds (continue a killed run)");
@@ -232,6 +250,9 @@ int Run(int argc, char** argv) {
     return 0;
   }
   if (slm->parsed()) {
+    if (slam_args.steps_path.empty() && slam_args.tum_dir.empty() && slam_args.images_dir.empty()) {
+      throw InputError("<arguments>", "--steps", "", "give the input: --steps FILE, --tum DIR or --images DIR");
+    }
     slam_args.config_file = slam_cfg.config_path;
     const common::OutputDirLock out_lock(slam_args.out_dir, "--out");  // --out is this run's while it maps
     return splintr::cli::RunSlam(slam_args, slam_cfg.Root());

@@ -21,3 +21,10 @@ splintr_add_test(splintr_vocabulary_cli_tests integration
   LIBS splintr_synthetic ${OpenCV_LIBS})
 target_compile_definitions(splintr_vocabulary_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(splintr_vocabulary_cli_tests splintr)
+# Datasets in (issue 19): `splintr slam --tum / --images`, the TUM readers, bad datasets.
+splintr_add_test(splintr_import_cli_tests integration
+  SOURCES splintr_import_test.cpp
+  LIBS splintr_synthetic splintr_common nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+target_compile_definitions(splintr_import_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           SPLINTR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(splintr_import_cli_tests splintr)
