@@ -64,7 +64,9 @@ void AddSweepCommand(CLI::App& app) {
     if (a->resume_only) {
       tasks = testbed::ReadTasks(dir);
     } else {
-      tasks = testbed::ExpandSweep(spec);
+      tasks = testbed::ExpandSweep(spec, dir);
+      // Generated buildings first (DIR/worlds/NAME/), so every task finds its scenario.
+      if (!a->dry_run) testbed::GenerateSweepWorlds(spec, dir, PrintLine);
       testbed::WriteTasks(dir, tasks);
       common::WriteFileAtomic(dir + "/sweep.yaml", common::ReadFile(a->sweep));
     }

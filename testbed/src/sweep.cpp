@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,9 @@
 #include "common/errors.h"
 #include "common/file.h"
 #include "common/json.h"
+#include "common/options.h"
+#include "sim/world/build.h"
+#include "sim/world/load.h"
 #include "testbed/scenario.h"
 #include "testbed/scorer.h"
 
@@ -128,7 +132,57 @@ std::string Hex(uint64_t v, int digits) {
 // "#SBATCH ..." lines, partitions and the like must stay one line of the job script.
 bool OneLine(const std::string& s) { return s.find_first_of("\n\r") == std::string::npos; }
 
+// One `generated:` entry (its scenario resolved beside the sweep file, not yet loaded).
+GeneratedWorlds GeneratedOf(const YAML::Node& n, const std::string& file, const std::string& key) {
+  if (!n.IsMap()) throw common::InputError(common::YamlWhere(file, n), key, Scalar(n), "must be a mapping");
+  common::CheckYamlKeys(n, file, key, {"seeds", "styles", "world", "route", "scenario"});
+  GeneratedWorlds g;
+  for (const char* required : {"seeds", "scenario"}) {
+    if (!n[required]) throw common::InputError(common::YamlWhere(file, n), key + "." + required, "", "missing");
+  }
+  g.seeds = SeedsOf(n["seeds"], file);
+  if (n["styles"]) {
+    const YAML::Node st = n["styles"];
+    if (!st.IsSequence() || st.size() == 0) {
+      throw common::InputError(common::YamlWhere(file, st), key + ".styles", Scalar(st), "must be a non-empty list");
+    }
+    g.styles.clear();
+    const auto& names = sim::GenerateOptions::StyleNames();
+    for (size_t i = 0; i < st.size(); ++i) {
+      const std::string v = st[i].IsScalar() ? st[i].Scalar() : Scalar(st[i]);
+      if (std::find(names.begin(), names.end(), v) == names.end()) {
+        std::string list;
+        for (const char* name : names) list += (list.empty() ? "" : ", ") + std::string(name);
+        throw common::InputError(common::YamlWhere(file, st[i]), key + ".styles[" + std::to_string(i) + "]", v,
+                                 "must be one of " + list);
+      }
+      g.styles.push_back(v);
+    }
+  }
+  // The generators' own options, validated by them; seed, style and name are set per building.
+  if (n["world"]) {
+    common::CheckYamlKeys(n["world"], file, key + ".world", {"size", "repetitiveness", "spurs", "lobby"});
+    common::LoadValidated(n["world"], file, key + ".world", [&g](common::OptionsVisitor& v) { g.world.Visit(v); },
+                          [&g] { return g.world.Validate(); });
+  }
+  if (n["route"]) {
+    common::CheckYamlKeys(n["route"], file, key + ".route", {"revisit_share", "kidnaps", "step_m"});
+    common::LoadValidated(n["route"], file, key + ".route", [&g](common::OptionsVisitor& v) { g.route.Visit(v); },
+                          [&g] { return g.route.Validate(); });
+  }
+  if (!n["scenario"].IsScalar()) {
+    throw common::InputError(common::YamlWhere(file, n["scenario"]), key + ".scenario", Scalar(n["scenario"]),
+                             "must be a file name");
+  }
+  g.scenario = n["scenario"].Scalar();
+  g.scenario_path = common::ResolveBeside(file, g.scenario);
+  g.text = FlowText(n);
+  return g;
+}
+
 }  // namespace
+
+std::string GeneratedWorlds::Name(size_t k) const { return "gen_" + Style(k) + "_" + std::to_string(seeds[k]); }
 
 // ---------------------------------------------------------------------------------------
 // Options
@@ -185,7 +239,7 @@ void SweepSpec::Visit(common::OptionsVisitor& v) {
 }
 
 std::string SweepSpec::Validate() const {
-  if (scenarios.empty()) return "scenarios = []: must list a scenario";
+  if (scenarios.empty() && generated.empty()) return "scenarios = []: must list a scenario (or generated: worlds)";
   return common::FirstError({common::Prefixed("local", local.Validate()), common::Prefixed("slurm", slurm.Validate())});
 }
 
@@ -197,8 +251,16 @@ SweepSpec LoadSweep(const std::string& path) {
   SweepSpec s;
   s.source = path;
   common::YamlLines lines;
-  common::ApplyYaml(root, path, "", [&s](common::OptionsVisitor& v) { s.Visit(v); }, {"seeds", "grid"}, &lines);
-  common::RequireKeys(lines, path, "", {"scenarios"});
+  common::ApplyYaml(root, path, "", [&s](common::OptionsVisitor& v) { s.Visit(v); }, {"seeds", "grid", "generated"},
+                    &lines);
+  if (const YAML::Node g = root["generated"]) {
+    if (g.IsSequence()) {
+      for (size_t i = 0; i < g.size(); ++i) s.generated.push_back(GeneratedOf(g[i], path, "generated[" + std::to_string(i) + "]"));
+    } else {
+      s.generated.push_back(GeneratedOf(g, path, "generated"));
+    }
+  }
+  if (s.generated.empty()) common::RequireKeys(lines, path, "", {"scenarios"});
   common::ThrowIfInvalid(s.Validate(), path, "", &lines);
   s.seeds = root["seeds"] ? SeedsOf(root["seeds"], path) : std::vector<int>{1};
   if (root["grid"]) s.grid = GridOf(root["grid"], path);
@@ -231,6 +293,28 @@ SweepSpec LoadSweep(const std::string& path) {
       }
     }
   }
+  for (size_t i = 0; i < s.generated.size(); ++i) {
+    const GeneratedWorlds& g = s.generated[i];
+    const std::string field = "generated" + (s.generated.size() > 1 ? "[" + std::to_string(i) + "]" : std::string()) +
+                              ".scenario";
+    std::error_code ec;
+    if (!fs::is_regular_file(g.scenario_path, ec)) throw common::InputError(path, field, g.scenario, "no such file");
+    try {
+      LoadScenario(g.scenario_path);
+    } catch (const common::InputError& e) {
+      throw common::InputError(path, field, g.scenario, "does not load: " + std::string(e.what()));
+    }
+    for (const GridAxis& axis : s.grid) {
+      for (const std::string& value : axis.values) {
+        try {
+          LoadScenario(g.scenario_path, {axis.key + "=" + value});
+        } catch (const common::InputError& e) {
+          throw common::InputError(path + ":" + std::to_string(axis.line), "grid." + axis.key, value,
+                                   "refused by " + g.scenario + ": " + e.problem());
+        }
+      }
+    }
+  }
   return s;
 }
 
@@ -248,7 +332,7 @@ std::string HashHex(const std::string& text) {
   return Hex(h, 16);
 }
 
-std::vector<SweepTask> ExpandSweep(const SweepSpec& spec) {
+std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, const std::string& dir) {
   // The grid's combinations, the first axis slowest.
   std::vector<std::vector<std::string>> combos{{}};
   for (const GridAxis& axis : spec.grid) {
@@ -291,7 +375,89 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec) {
       }
     }
   }
+  // Generated buildings: one configuration per entry and grid combination, a task per building.
+  for (size_t i = 0; i < spec.generated.size(); ++i) {
+    const GeneratedWorlds& g = spec.generated[i];
+    if (dir.empty()) throw common::InputError(spec.source, "generated", "", "needs the sweep's directory");
+    const std::string entry = "generated" + (spec.generated.size() > 1 ? "[" + std::to_string(i) + "]" : std::string());
+    const std::string content = HashHex(common::ReadFile(g.scenario_path));
+    for (const auto& overrides : combos) {
+      std::string key = entry + "=" + g.text + "\nscenario=" + g.scenario + "\ncontent=" + content + "\n";
+      for (const std::string& o : overrides) key += "set=" + o + "\n";
+      const std::string config = HashHex(key);
+      for (size_t k = 0; k < g.seeds.size(); ++k) {
+        SweepTask t;
+        t.scenario = GeneratedScenarioPath(dir, g.Name(k));
+        t.scenario_entry = entry + " (" + g.scenario + ")";
+        t.seed = g.seeds[k];
+        t.overrides = overrides;
+        t.config = config;
+        t.id = g.Name(k) + "-" + HashHex(config + "\nseed=" + std::to_string(t.seed)).substr(0, 8);
+        if (!ids.insert(t.id).second) {
+          throw common::InputError(spec.source, entry, g.Name(k), "gives the same task twice (a building listed twice?)");
+        }
+        tasks.push_back(std::move(t));
+      }
+    }
+  }
+  if (tasks.size() > kMaxTasks) {
+    throw common::InputError(spec.source, "generated", "", "more than " + std::to_string(kMaxTasks) + " tasks");
+  }
   return tasks;
+}
+
+std::string GeneratedScenarioPath(const std::string& dir, const std::string& name) {
+  return (fs::path(dir) / "worlds" / name / "scenario.yaml").string();
+}
+
+int GenerateSweepWorlds(const SweepSpec& spec, const std::string& dir, const std::function<void(const std::string&)>& log) {
+  int made = 0;
+  for (const GeneratedWorlds& g : spec.generated) {
+    const YAML::Node scenario = common::ReadYamlMapping(g.scenario_path);
+    for (size_t k = 0; k < g.seeds.size(); ++k) {
+      const std::string name = g.Name(k);
+      sim::GenerateOptions wo = g.world;
+      wo.seed = g.seeds[k];
+      wo.name = name;
+      const auto& styles = sim::GenerateOptions::StyleNames();
+      wo.style = static_cast<sim::GenerateOptions::Style>(
+          std::find(styles.begin(), styles.end(), g.Style(k)) - styles.begin());
+      const std::string plan = sim::GeneratePlanYaml(wo);
+      const fs::path final_dir = fs::path(dir) / "worlds" / name;
+      std::error_code ec;
+      if (fs::is_regular_file(final_dir / "scenario.yaml", ec) && fs::is_regular_file(final_dir / "plan.yaml", ec) &&
+          common::ReadFile((final_dir / "plan.yaml").string()) == plan) {
+        continue;  // made by an earlier invocation
+      }
+      const fs::path tmp = fs::path(dir) / "worlds" / ("." + name + ".tmp");
+      fs::remove_all(tmp, ec);
+      fs::create_directories(tmp, ec);
+      if (ec) throw common::InputError(tmp.string(), "", "", "cannot create: " + ec.message());
+      common::WriteFileAtomic((tmp / "plan.yaml").string(), plan);
+      sim::WriteWorld(sim::BuildWorldFromPlan((tmp / "plan.yaml").string()), tmp.string());
+      // The route over the world as written (the form every run loads).
+      sim::RouteGenerateOptions ro = g.route;
+      ro.seed = g.seeds[k];
+      const sim::World world = sim::LoadWorld(tmp.string());
+      common::WriteFileAtomic((tmp / "route.yaml").string(), sim::RouteYaml(sim::GenerateRoute(world, ro)));
+      // The scenario: the entry's, on this building.
+      YAML::Node s = YAML::Clone(scenario);
+      s["name"] = name;
+      s["world"] = final_dir.string();
+      s["route"] = "route.yaml";
+      YAML::Emitter e;
+      e << s;
+      common::WriteFileAtomic((tmp / "scenario.yaml").string(),
+                              "# " + name + ": " + g.scenario + " on a generated building (splintr-sim sweep, issue 16)\n" +
+                                  e.c_str() + "\n");
+      fs::remove_all(final_dir, ec);
+      fs::rename(tmp, final_dir, ec);
+      if (ec) throw common::InputError(final_dir.string(), "", "", "cannot rename the generated building: " + ec.message());
+      ++made;
+      if (log) log("generated " + name + " (" + final_dir.string() + ")");
+    }
+  }
+  return made;
 }
 
 // ---------------------------------------------------------------------------------------

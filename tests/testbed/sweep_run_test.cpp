@@ -155,6 +155,51 @@ TEST_CASE("a failing task is reported with its log and the sweep exits 1", "[swe
   CHECK(r.out.find("1 failed") != std::string::npos);
 }
 
+TEST_CASE("generated buildings: made once in DIR/worlds, each run as a task, one configuration across them",
+          "[sweep][integration]") {
+  TempDir dir;
+  const std::string sweep = std::string(SPLINTR_SOURCE_DIR) + "/tests/data/sweep/tiny_generated_sweep.yaml";
+  const std::string out = dir / "sweep";
+  const auto r = RunTool(kSim + " sweep " + sweep + " --out " + out + " --backend local --jobs 2", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const std::vector<SweepTask> tasks = ReadTasks(out);
+  REQUIRE(tasks.size() == 2);
+  CHECK(tasks[0].id.rfind("gen_office_5-", 0) == 0);
+  CHECK(tasks[1].id.rfind("gen_lab_6-", 0) == 0);
+  CHECK(tasks[0].seed == 5);
+  CHECK(tasks[0].config == tasks[1].config);  // the buildings are the samples of one configuration
+  for (const SweepTask& t : tasks) {
+    INFO(t.id);
+    CHECK(TaskFinished(out, t));
+    CHECK(t.scenario == GeneratedScenarioPath(out, t.id.substr(0, t.id.rfind('-'))));
+    // The run drove the generated building, on its generated route.
+    const std::string expanded = Slurp(TaskDir(out, t) + "/scenario.yaml");
+    CHECK(expanded.find("world: \"" + out + "/worlds/" + t.id.substr(0, t.id.rfind('-')) + "\"") != std::string::npos);
+  }
+  // The plan is the generator's for that seed and style (the command's bytes).
+  const auto g = RunTool(kSim + " generate-world --seed 6 --style lab --size small --name gen_lab_6 --plan-only -o " +
+                             dir / "lab6",
+                         dir);
+  REQUIRE(g.code == 0);
+  CHECK(Slurp(dir / "lab6/plan.yaml") == Slurp(out + "/worlds/gen_lab_6/plan.yaml"));
+  const auto route = RunTool(kSim + " generate-route --world " + out + "/worlds/gen_lab_6 --seed 6 --kidnaps 1 -o " +
+                                 dir / "lab6_route.yaml",
+                             dir);
+  REQUIRE(route.code == 0);
+  CHECK(Slurp(dir / "lab6_route.yaml") == Slurp(out + "/worlds/gen_lab_6/route.yaml"));
+  CHECK(Count(r.err, "generated gen_") == 2);
+  // Run again: the buildings are kept and the tasks skipped; aggregation gives one row set.
+  const auto again = RunTool(kSim + " sweep " + sweep + " --out " + out + " --backend local", dir);
+  REQUIRE(again.code == 0);
+  CHECK(Count(again.err, "generated gen_") == 0);
+  CHECK(again.out.find("2 finished (2 before this run)") != std::string::npos);
+  const SweepAggregate a = AggregateSweep(out);
+  REQUIRE(a.configs.size() == 1);
+  CHECK(a.configs[0].finished == 2);
+  CHECK(a.configs[0].seeds == std::vector<int>{5, 6});
+}
+
 TEST_CASE("bad sweep input is one stderr line and exit 2", "[sweep][integration]") {
   TempDir dir;
   const std::string bad = dir.Write("bad.yaml", "scenarios: [" + std::string(SPLINTR_SOURCE_DIR) +
@@ -170,6 +215,14 @@ TEST_CASE("bad sweep input is one stderr line and exit 2", "[sweep][integration]
   CHECK(s.code == 2);
   CHECK(Count(s.err, "\n") == 1);
   CHECK(s.err.find("sbatch") != std::string::npos);
+  // A generated entry with a style the generator does not know.
+  const std::string bad_gen = dir.Write("bad_gen.yaml", "generated:\n  seeds: [1]\n  styles: [office, castle]\n  scenario: " +
+                                                            std::string(SPLINTR_SOURCE_DIR) + "/tests/data/sweep/tiny_generated.yaml\n");
+  const auto g = RunTool(kSim + " sweep " + bad_gen + " --out " + dir / "g", dir);
+  CHECK(g.code == 2);
+  CHECK(Count(g.err, "\n") == 1);
+  CHECK(g.err.find("generated.styles[1]") != std::string::npos);
+  CHECK(g.err.find("castle") != std::string::npos);
   // aggregate of a directory that is no sweep.
   const auto a = RunTool(kSim + " aggregate " + dir / "nothing", dir);
   CHECK(a.code == 2);

@@ -26,6 +26,8 @@
 
 #include "common/options.h"
 #include "common/process.h"
+#include "sim/robot_create/route_generate.h"
+#include "sim/world/generate.h"
 
 namespace testbed {
 
@@ -64,11 +66,39 @@ struct GridAxis {
   int line = 0;               // in the sweep file
 };
 
+// Generated buildings (issue 16): a seed range of the building and route generators
+// (sim/world/generate.h, sim/robot_create/route_generate.h), each building run with one
+// scenario whose world and route it replaces. `splintr-sim sweep` makes every building's files
+// in DIR/worlds/NAME/ (plan.yaml, the built world, route.yaml, scenario.yaml) before any task
+// runs (GenerateSweepWorlds; a building already there with the same plan is kept). The
+// buildings of one entry are ONE configuration, the building's seed being the task's seed, so
+// aggregation summarises across buildings.
+//
+//   generated:
+//     - seeds: {from: 101, to: 120}        # one building per seed (also the run's seed)
+//       styles: [office, school, lab, hospital]   # the k-th seed takes styles[k mod n]
+//       world: {size: small}               # sim::GenerateOptions (seed, style, name set per building)
+//       route: {revisit_share: 0.3, kidnaps: 3}   # sim::RouteGenerateOptions (seed set per building)
+//       scenario: benchmark_scenario.yaml  # relative to the sweep file
+struct GeneratedWorlds {
+  std::vector<int> seeds;     // one building per seed, no repeats
+  std::vector<std::string> styles = {"office"};  // by seed, cycled; each a GenerateOptions style
+  sim::GenerateOptions world;       // the generator's options (seed, style and name per building)
+  sim::RouteGenerateOptions route;  // the route generator's (seed per building)
+  std::string scenario;       // the scenario each building runs, as written
+  std::string scenario_path;  // resolved (filled by LoadSweep)
+  std::string text;           // the entry as flow YAML (part of the configuration's hash)
+  // The k-th building: its style and world name ("gen_<style>_<seed>").
+  std::string Style(size_t k) const { return styles[k % styles.size()]; }
+  std::string Name(size_t k) const;
+};
+
 struct SweepSpec {
   std::vector<std::string> scenarios;  // as written in the sweep file (relative to it)
   std::vector<std::string> scenario_paths;  // the same, resolved (filled by LoadSweep)
   std::vector<int> seeds;     // each >= 0, no repeats; default: {1}
   std::vector<GridAxis> grid;  // in the file's order; the first axis varies slowest
+  std::vector<GeneratedWorlds> generated;  // `generated:` (a mapping or a list of them)
   LocalBackendOptions local;
   SlurmBackendOptions slurm;
   std::string source;         // the sweep file
@@ -95,9 +125,20 @@ struct SweepTask {
                               // the seed): the tasks of one configuration share it
 };
 
-// Expands the sweep: scenarios x grid product x seeds, in that nesting. Throws
-// common::InputError when two tasks come out the same (a scenario or seed listed twice).
-std::vector<SweepTask> ExpandSweep(const SweepSpec& spec);
+// Expands the sweep: scenarios x grid product x seeds, in that nesting, then each generated
+// entry's buildings x grid product (their scenarios DIR/worlds/NAME/scenario.yaml, so `dir` is
+// needed when the sweep has generated worlds). Throws common::InputError when two tasks come
+// out the same (a scenario or seed listed twice).
+std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, const std::string& dir = "");
+
+// DIR/worlds/NAME/scenario.yaml of a generated building.
+std::string GeneratedScenarioPath(const std::string& dir, const std::string& name);
+// Makes every generated building of the sweep in DIR/worlds/NAME/: the plan, the world built
+// from it, the route, and the scenario (the entry's scenario with `world` and `route` set,
+// `name` NAME). Deterministic; a building whose plan.yaml already holds the same plan and whose
+// scenario.yaml exists is kept (a resumed sweep). Each building is written into a temporary
+// folder and renamed. Returns the buildings made (not kept).
+int GenerateSweepWorlds(const SweepSpec& spec, const std::string& dir, const std::function<void(const std::string&)>& log = {});
 
 // A 64-bit FNV-1a hash of `text`, mixed by SplitMix64's finaliser, as 16 hex digits (task ids
 // and config hashes).
