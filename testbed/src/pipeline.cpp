@@ -175,8 +175,14 @@ std::vector<ImageRetrieval> RetrieveImages(const Pipeline& p, const std::vector<
   return out;
 }
 
+Score ScorePipeline(const Pipeline& p, const std::vector<StepTruth>& truth, const ScoreOptions& options,
+                    const std::vector<std::pair<int, int>>& place_edges, const std::vector<ImageRetrieval>& images,
+                    std::vector<ScoredNode>* nodes) {
+  return ScoreRun(p.state, truth, options, p.events, place_edges, p.retrievals, nodes, images);
+}
+
 Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, const std::vector<StepTruth>& truth,
-                           const ScoreOptions& options, const sim::World& world,
+                           const ScoreOptions& options, const std::vector<std::pair<int, int>>& place_edges,
                            const std::vector<std::string>& event_lines, const std::vector<ImageRetrieval>& images) {
   std::string events;
   if (!event_lines.empty()) {
@@ -194,7 +200,7 @@ Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, 
   splintr::slam::RenderDot((dir / "map.dot").string(), (dir / "map.svg").string(), "svg");
   std::vector<ScoredNode> nodes;
   if (!images.empty()) common::WriteJsonLines((dir / "image_retrieval.jsonl").string(), {images.begin(), images.end()});
-  const Score score = ScoreRun(p.state, truth, options, p.events, world.truth.edges, p.retrievals, &nodes, images);
+  const Score score = ScorePipeline(p, truth, options, place_edges, images, &nodes);
   common::WriteJsonFile((dir / "score.json").string(), score);
   common::WriteJsonFile((dir / "score_nodes.json").string(), nodes);  // for the report
   return score;

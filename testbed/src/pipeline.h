@@ -1,17 +1,19 @@
 // One SLAM pipeline over a run's steps — SPLINTR itself or a baseline similarity on the same
-// fingerprints — and what it writes. Internal to the runner.
+// fingerprints — and what it writes. Internal to the runner and to the replay of a stored run
+// (testbed/replay.h); sim-free (part of splintr_scoring): the ground truth comes in as data.
 #pragma once
 
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "sim/world/world.h"
 #include "splintr/config.h"
 #include "splintr/slam/bow_similarity.h"
 #include "splintr/slam/engine.h"
-#include "testbed/scenario.h"
+#include "splintr/slam/slam_config.h"
+#include "testbed/score_options.h"
 #include "testbed/scorer.h"
 
 namespace testbed::internal {
@@ -68,13 +70,20 @@ std::vector<ImageRetrieval> RetrieveImages(const splintr::Config& config, const 
 std::vector<ImageRetrieval> RetrieveImages(const Pipeline& p, const std::vector<splintr::Fingerprint>& inputs,
                                            int exclude_recent);
 
+// The pipeline's score against the ground truth (ScoreRun on its map, events, retrievals and
+// `images`); `place_edges` is the ground-truth adjacency (undirected place-id pairs). `nodes`,
+// when given, receives the per-node verdicts (score_nodes.json).
+Score ScorePipeline(const Pipeline& p, const std::vector<StepTruth>& truth, const ScoreOptions& options,
+                    const std::vector<std::pair<int, int>>& place_edges, const std::vector<ImageRetrieval>& images = {},
+                    std::vector<ScoredNode>* nodes = nullptr);
+
 // Writes the pipeline's events.jsonl (`event_lines` when given: the store's, which a resumed
 // run holds whole), retrieval.jsonl, map.dot, map.svg, score.json and score_nodes.json into
-// `dir`, and returns the score.
+// `dir`, and returns the score (ScorePipeline; `place_edges` the world's ground-truth adjacency).
 // With `images` (RetrieveImages) the score holds the image-level protocol too, and
 // image_retrieval.jsonl is written.
 Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, const std::vector<StepTruth>& truth,
-                           const ScoreOptions& options, const sim::World& world,
+                           const ScoreOptions& options, const std::vector<std::pair<int, int>>& place_edges,
                            const std::vector<std::string>& event_lines = {},
                            const std::vector<ImageRetrieval>& images = {});
 

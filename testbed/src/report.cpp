@@ -20,7 +20,6 @@
 #include "common/json.h"
 #include "common/options.h"
 #include "report_template.h"
-#include "sim/world/world.h"
 #include "splintr/slam/slam_config.h"
 #include "splintr/slam/store.h"
 
@@ -154,15 +153,17 @@ ReportFingerprint DescribeFingerprint(int step, const splintr::Fingerprint& fp, 
   return out;
 }
 
-// The map from map.db (with fingerprints).
-void ReadMapDb(const fs::path& db, const splintr::Config& config, ReportData* d) {
-  splintr::slam::MapStore store(db.string(), splintr::slam::MapStore::Mode::kReadOnly, config);
+}  // namespace
+}  // namespace internal
+
+void AddMapFromStore(const std::string& map_db, const splintr::Config& config, ReportData* d) {
+  splintr::slam::MapStore store(map_db, splintr::slam::MapStore::Mode::kReadOnly, config);
   const splintr::slam::SlamState state = store.Load();
   for (const splintr::slam::MapNode& n : state.map.nodes()) {
     ReportNode node{n.id, n.created_step, n.absorbed_steps, {}};
     for (size_t k = 0; k < n.fingerprints.size(); ++k) {
       const int step = k < n.fingerprint_steps.size() ? n.fingerprint_steps[k] : n.created_step;
-      node.fingerprints.push_back(DescribeFingerprint(step, n.fingerprints[k], config));
+      node.fingerprints.push_back(internal::DescribeFingerprint(step, n.fingerprints[k], config));
     }
     d->nodes.push_back(std::move(node));
   }
@@ -171,6 +172,9 @@ void ReadMapDb(const fs::path& db, const splintr::Config& config, ReportData* d)
   }
   d->map_source = "map.db";
 }
+
+namespace internal {
+namespace {
 
 // The map's structure from the events (nodes created, visits, edges added), without
 // fingerprints.
@@ -246,9 +250,11 @@ void to_json(nlohmann::json& j, const FloorPlan::Place& p) {
 void to_json(nlohmann::json& j, const FloorPlan::Prop& p) {
   j = {{"name", p.name}, {"kind", p.kind}, {"text", p.text}, {"x", p.x}, {"y", p.y}};
 }
+void to_json(nlohmann::json& j, const FloorPlan::Point& p) { j = {p.x, p.y}; }
 void to_json(nlohmann::json& j, const FloorPlan& p) {
   j = {{"world", p.world}, {"walls", p.walls}, {"doors", p.doors}, {"floor", p.floor}, {"places", p.places},
        {"place_edges", p.place_edges}, {"props", p.props}};
+  if (!p.trajectory.empty()) j["trajectory"] = p.trajectory;  // a simulated world's page stays as it was
 }
 void to_json(nlohmann::json& j, const ReportMethod& m) { j = {{"name", m.name}, {"score", m.score}}; }
 void to_json(nlohmann::json& j, const ReportRidge& r) {
@@ -278,74 +284,38 @@ void to_json(nlohmann::json& j, const ReportData& d) {
        {"timing", d.timing ? nlohmann::json(*d.timing) : nlohmann::json(nullptr)}, {"contact_sheet", d.contact_sheet}, {"notes", d.notes}};
 }
 
-// ---- The floor plan ---------------------------------------------------------------------
-
-FloorPlan FloorPlanOf(const sim::World& world) {
-  FloorPlan plan;
-  plan.world = world.name;
-  auto cm = [](float v) { return std::lround(v * 100.0); };
-  std::set<std::array<long, 4>> seen_walls, seen_doors;
-  for (const sim::Mesh& mesh : world.meshes) {
-    if (mesh.label != 0) continue;
-    const bool door = mesh.door >= 0;
-    if (!door && !mesh.collides) continue;
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-      // The triangle in W.
-      glm::vec3 p[3];
-      bool ok = true;
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t i = mesh.indices[t + k];
-        ok = ok && i < mesh.positions.size();
-        if (ok) p[k] = glm::vec3(mesh.X_WM * glm::vec4(mesh.positions[i], 1.0f));
-      }
-      if (!ok) continue;
-      const glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
-      const float len = glm::length(n);
-      if (len < 1e-9f) continue;
-      const float nz = n.z / len;
-      if (std::abs(nz) < 0.2f) {
-        // A vertical face: its footprint is the longest of the three projected sides.
-        int a = 0, b = 1;
-        float best = -1;
-        for (int i = 0; i < 3; ++i) {
-          for (int j = i + 1; j < 3; ++j) {
-            const float d = glm::length(glm::vec2(p[i]) - glm::vec2(p[j]));
-            if (d > best) {
-              best = d;
-              a = i;
-              b = j;
-            }
-          }
-        }
-        if (best < 0.02f) continue;
-        std::array<long, 4> key{cm(p[a].x), cm(p[a].y), cm(p[b].x), cm(p[b].y)};
-        if (std::make_pair(key[0], key[1]) > std::make_pair(key[2], key[3])) {
-          std::swap(key[0], key[2]);
-          std::swap(key[1], key[3]);
-        }
-        if (!(door ? seen_doors : seen_walls).insert(key).second) continue;
-        (door ? plan.doors : plan.walls).push_back({key[0] / 100.0, key[1] / 100.0, key[2] / 100.0, key[3] / 100.0});
-      } else if (!door && std::abs(nz) > 0.9f &&
-                 std::max({std::abs(p[0].z), std::abs(p[1].z), std::abs(p[2].z)}) < 0.05f) {
-        // An upward face at floor height.
-        plan.floor.push_back({cm(p[0].x) / 100.0, cm(p[0].y) / 100.0, cm(p[1].x) / 100.0, cm(p[1].y) / 100.0,
-                              cm(p[2].x) / 100.0, cm(p[2].y) / 100.0});
-      }
-    }
-  }
-  for (const sim::Place& p : world.truth.places) plan.places.push_back({p.id, p.x, p.y, p.corridor});
-  plan.place_edges = world.truth.edges;
-  for (const sim::Prop& p : world.truth.props) plan.props.push_back({p.name, p.kind, p.text, p.p_W.x, p.p_W.y});
-  return plan;
-}
-
 // ---- Gathering a run's files ------------------------------------------------------------
 
-ReportData GatherReport(const std::string& run_dir, const sim::World& world) {
+std::vector<ReportStep> ReportStepsOf(const std::vector<nlohmann::json>& events, const std::string& events_file,
+                                      const std::vector<StepTruth>& truth,
+                                      const std::map<int, ReportFrameFiles>& frames) {
+  size_t frame_count = 0;
+  for (const auto& [step, list] : frames) frame_count += list.size();
+  const int thumb_w = internal::ThumbnailWidth(frame_count);
+  std::map<int, ReportStep> steps;
+  for (const nlohmann::json& e : events) {
+    const int step = common::JsonInt(e, "step", events_file);
+    steps[step].step = step;
+    steps[step].event = e;
+  }
+  for (const StepTruth& t : truth) steps[t.step].step = t.step;
+  for (const auto& [step, list] : frames) {
+    steps[step].step = step;
+    for (const auto& [view, path] : list) {
+      const std::string uri = FrameDataUri(cv::imread(path, cv::IMREAD_COLOR), thumb_w);
+      if (!uri.empty()) steps[step].frames.push_back({view, uri});
+    }
+  }
+  std::vector<ReportStep> out;
+  for (auto& [step, s] : steps) out.push_back(std::move(s));
+  return out;
+}
+
+ReportData GatherReport(const std::string& run_dir, const FloorPlan& plan) {
   using namespace internal;
   const fs::path dir(run_dir);
   ReportData d;
-  d.plan = FloorPlanOf(world);
+  d.plan = plan;
 
   // The scores: SPLINTR's (the thesis profile), each other profile's, then each baseline's
   // (by name).
@@ -401,7 +371,7 @@ ReportData GatherReport(const std::string& run_dir, const sim::World& world) {
 
   // The map.
   if (Exists(dir / "map.db")) {
-    ReadMapDb(dir / "map.db", config.core, &d);
+    AddMapFromStore((dir / "map.db").string(), config.core, &d);
   } else if (!events.empty()) {
     ReadMapEvents(events_file, events, &d);
     d.notes.push_back("map.db is missing: the map's structure comes from events.jsonl, without fingerprints.");
@@ -414,26 +384,12 @@ ReportData GatherReport(const std::string& run_dir, const sim::World& world) {
   }
 
   // Steps: every step with an event, a ground truth or frames.
-  const auto frames = ListFrames(dir, views);
+  std::map<int, ReportFrameFiles> frames;
+  for (const auto& [step, list] : ListFrames(dir, views)) {
+    for (const auto& [view, path] : list) frames[step].emplace_back(view, path.string());
+  }
   if (frames.empty()) d.notes.push_back("No frames were recorded (frames/ is missing or empty).");
-  size_t frame_count = 0;
-  for (const auto& [step, list] : frames) frame_count += list.size();
-  const int thumb_w = ThumbnailWidth(frame_count);
-  std::map<int, ReportStep> steps;
-  for (const json& e : events) {
-    const int step = common::JsonInt(e, "step", events_file);
-    steps[step].step = step;
-    steps[step].event = e;
-  }
-  for (const auto& [step, t] : truth) steps[step].step = step;
-  for (const auto& [step, list] : frames) {
-    steps[step].step = step;
-    for (const auto& [view, path] : list) {
-      const std::string uri = FrameDataUri(cv::imread(path.string(), cv::IMREAD_COLOR), thumb_w);
-      if (!uri.empty()) steps[step].frames.push_back({view, uri});
-    }
-  }
-  for (auto& [step, s] : steps) d.steps.push_back(std::move(s));
+  d.steps = ReportStepsOf(events, events_file, d.truth, frames);
 
   // Expectations, goals and timing.
   if (Exists(dir / "expectations.json")) ReadExpectations(dir / "expectations.json", &d);
@@ -482,10 +438,6 @@ std::string RenderReportHtml(const ReportData& data) {
 
 void RenderReport(const ReportData& data, const std::string& path) {
   common::WriteFileAtomic(path, RenderReportHtml(data));
-}
-
-void WriteReport(const std::string& run_dir, const sim::World& world) {
-  RenderReport(GatherReport(run_dir, world), (std::filesystem::path(run_dir) / "report.html").string());
 }
 
 }  // namespace testbed

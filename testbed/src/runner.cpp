@@ -396,7 +396,7 @@ class ScenarioRun {
       splintr_.events.clear();
       for (const std::string& line : lines) splintr_.events.push_back(EventFromLine(line));
     }
-    return WritePipelineResults(splintr_, out_, truth_, s_.score, world_, lines, Images(*splintr_.config));
+    return WritePipelineResults(splintr_, out_, truth_, s_.score, world_.truth.edges, lines, Images(*splintr_.config));
   }
 
   // The image-level retrievals of a configuration, when the scenario scores them.
@@ -434,7 +434,7 @@ class ScenarioRun {
       if (ec) throw common::InputError(dir.string(), "", "", "cannot create directory: " + ec.message());
       common::WriteFileAtomic((dir / "config.yaml").string(), expanded);
       const double mapping_s = MsSince(t) / 1000.0 / std::max<size_t>(1, inputs_.size());
-      result->profiles.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_, {}, Images(*p.config))});
+      result->profiles.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_.truth.edges, {}, Images(*p.config))});
       seconds.emplace_back("profile " + p.name, mapping_s);
     }
     return seconds;
@@ -479,7 +479,7 @@ class ScenarioRun {
       std::error_code ec;
       fs::create_directories(dir, ec);
       if (ec) throw common::InputError(dir.string(), "", "", "cannot create directory: " + ec.message());
-      result->baselines.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_, {}, Images(p))});
+      result->baselines.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_.truth.edges, {}, Images(p))});
       seconds.emplace_back("baseline " + p.name, MsSince(t) / 1000.0 / std::max<size_t>(1, inputs_.size()));
     }
     return seconds;

@@ -17,8 +17,13 @@
 //   created the node and were absorbed into it, the visits' verdicts and similarities, and
 //   its fingerprints' ridge descriptions.
 // No external URL (frames are JPEG data: URIs); the same data always gives the same bytes.
+//
+// Sim-free (part of splintr_scoring, which `splintr score` links): a floor plan comes in as
+// data. FloorPlanOf(World) and the World overloads of GatherReport / WriteReport are
+// splintr_testbed's (report_world.cpp).
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,12 +37,17 @@
 namespace sim {
 struct World;
 }
+namespace splintr {
+class Config;
+}
 
 namespace testbed {
 
 // A world seen from above, in W (REP-103: x east, y north, metres), for drawing: the
 // vertical faces of static unlabelled meshes as wall segments, upward faces at floor height
-// as floor triangles, door leaves' footprints, and the ground truth's places and props.
+// as floor triangles, door leaves' footprints, and the ground truth's places and props. A
+// real run scored against a trajectory (`splintr score`) has no walls: its plan is the
+// trajectory's places and adjacency and the trajectory itself.
 struct FloorPlan {
   struct Segment {
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -60,8 +70,15 @@ struct FloorPlan {
   std::vector<Place> places;
   std::vector<std::pair<int, int>> place_edges;  // ground-truth adjacency, place ids
   std::vector<Prop> props;
+  struct Point {
+    double x = 0, y = 0;
+  };
+  std::vector<Point> trajectory;  // a real run's ground-truth trajectory (positions in W, m, in
+                                  // time order); empty for a simulated world (then not in the
+                                  // page's JSON)
 };
 // The floor plan of `world` (vertices rounded to 1 cm, duplicate segments dropped).
+// splintr_testbed only.
 FloorPlan FloorPlanOf(const sim::World& world);
 
 // One scored method: SPLINTR or a baseline run through the same runner and scorer.
@@ -139,7 +156,8 @@ struct ReportData {
 };
 
 // The data as the page reads it (keys: the members' names; the floor plan's segments as
-// [x0, y0, x1, y1], triangles as [x0, y0, x1, y1, x2, y2], place edges as [a, b]).
+// [x0, y0, x1, y1], triangles as [x0, y0, x1, y1, x2, y2], place edges as [a, b], trajectory
+// points as [x, y]).
 void to_json(nlohmann::json& j, const ReportData& d);
 
 // The page for `data`: the template with the data's JSON in it (every '<' of the JSON
@@ -148,16 +166,31 @@ std::string RenderReportHtml(const ReportData& data);
 // RenderReportHtml written atomically to `path`.
 void RenderReport(const ReportData& data, const std::string& path);
 
+// The map of a map store (`map_db`, decoded with `config`): its nodes with their fingerprints'
+// ridge descriptions and its edges, map_source "map.db". Throws common::InputError naming the
+// file when it is not a readable map.
+void AddMapFromStore(const std::string& map_db, const splintr::Config& config, ReportData* d);
+
+// A step's frames: (view, image file) in view order.
+using ReportFrameFiles = std::vector<std::pair<std::string, std::string>>;
+// The page's steps, by step: every step with an event (events.jsonl's lines, `events_file`
+// naming them in errors), a ground truth or frames (read and shrunk to thumbnails whose width
+// follows the number of frames; an unreadable image is left out).
+std::vector<ReportStep> ReportStepsOf(const std::vector<nlohmann::json>& events, const std::string& events_file,
+                                      const std::vector<StepTruth>& truth,
+                                      const std::map<int, ReportFrameFiles>& frames);
+
 // Gathers what a run wrote into `run_dir` — reading files, never re-scoring: the scores are
 // score.json's (and baselines/<name>/score.json's) through from_json. Required: score.json.
 // Optional (the page says what is missing): score_nodes.json, scenario.yaml, map.db (else
 // the map's structure comes from events.jsonl), events.jsonl, truth.jsonl, timing.json,
-// frames/, expectations.json. `world` is the run's world (not kept). Throws
-// common::InputError naming the file (and field) when a file present is unreadable or
-// corrupt.
+// frames/, expectations.json. `plan` is the run's floor plan. Throws common::InputError
+// naming the file (and field) when a file present is unreadable or corrupt.
+ReportData GatherReport(const std::string& run_dir, const FloorPlan& plan);
+// The same with the floor plan of the run's world (`world` not kept). splintr_testbed only.
 ReportData GatherReport(const std::string& run_dir, const sim::World& world);
 
-// GatherReport, then RenderReport into `run_dir/report.html`.
+// GatherReport, then RenderReport into `run_dir/report.html`. splintr_testbed only.
 void WriteReport(const std::string& run_dir, const sim::World& world);
 
 }  // namespace testbed

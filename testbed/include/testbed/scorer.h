@@ -20,7 +20,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "splintr/slam/engine.h"
-#include "testbed/scenario.h"
+#include "testbed/score_options.h"
 
 namespace testbed {
 
