@@ -8,6 +8,10 @@ add_dependencies(testbed_tests splintr-sim)
 splintr_add_test(testbed_scorer_tests unit
   SOURCES scorer_test.cpp
   LIBS splintr_testbed nlohmann_json::nlohmann_json)
+# `splintr score` (issue 19): TUM trajectories, interpolation and places.
+splintr_add_test(testbed_trajectory_tests unit
+  SOURCES trajectory_test.cpp
+  LIBS splintr_scoring)
 # A report's data made by hand (no run), for the report tests and the browser test.
 add_library(testbed_report_fixture_data STATIC report_fixture.cpp)
 target_link_libraries(testbed_report_fixture_data PUBLIC splintr_testbed)
