@@ -6,7 +6,7 @@
 # against a trajectory (`splintr score`), and the report page. `splintr` (apps/splintr) links
 # it, so it never links or includes sim/ (tests/layering_test.py checks the includes).
 add_library(splintr_scoring src/score_options.cpp src/scorer.cpp src/pipeline.cpp src/report.cpp
-                            src/trajectory.cpp)
+                            src/trajectory.cpp src/replay.cpp)
 target_include_directories(splintr_scoring PUBLIC include PRIVATE src)
 target_link_libraries(splintr_scoring PUBLIC splintr_slam nlohmann_json::nlohmann_json ${OpenCV_LIBS}
                       PRIVATE yaml-cpp)

@@ -12,6 +12,7 @@
 
 #include "app_main.h"
 #include "cmd_cascade.h"
+#include "cmd_score.h"
 #include "cmd_slam.h"
 #include "cmd_vocabulary.h"
 #include "common/errors.h"
@@ -148,6 +149,9 @@ int Run(int argc, char** argv) {
   // splintr train-cascade, splintr eval-cascade
   splintr::cli::CascadeCommands cascade_cmds(&app);
 
+  // splintr score (issue 19): a slam run against ground truth, with the testbed's scorer
+  splintr::cli::ScoreCommand score_cmd(&app);
+
   // splintr train-vocabulary
   splintr::cli::VocabularyCommand vocabulary_cmd(&app);
 
@@ -236,6 +240,7 @@ int Run(int argc, char** argv) {
     const common::OutputDirLock out_lock(slam_args.out_dir, "--out");  // --out is this run's while it maps
     return splintr::cli::RunSlam(slam_args, slam_cfg.Root());
   }
+  if (score_cmd.Parsed()) return score_cmd.Run();
   if (cascade_cmds.Parsed()) return cascade_cmds.Run();
   if (vocabulary_cmd.Parsed()) return vocabulary_cmd.Run();
   return 2;

@@ -21,3 +21,9 @@ splintr_add_test(splintr_vocabulary_cli_tests integration
   LIBS splintr_synthetic ${OpenCV_LIBS})
 target_compile_definitions(splintr_vocabulary_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(splintr_vocabulary_cli_tests splintr)
+# score (issue 19): a stored synthetic run scored; bad input as one line, exit 2.
+splintr_add_test(splintr_score_cli_tests integration
+  SOURCES splintr_score_cli_test.cpp
+  LIBS splintr_slam splintr_synthetic nlohmann_json::nlohmann_json yaml-cpp ${OpenCV_LIBS})
+target_compile_definitions(splintr_score_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(splintr_score_cli_tests splintr)

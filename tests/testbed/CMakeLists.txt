@@ -8,10 +8,16 @@ add_dependencies(testbed_tests splintr-sim)
 splintr_add_test(testbed_scorer_tests unit
   SOURCES scorer_test.cpp
   LIBS splintr_testbed nlohmann_json::nlohmann_json)
-# `splintr score` (issue 19): TUM trajectories, interpolation and places.
+# `splintr score` (issue 19): TUM trajectories, interpolation and places; the replay and
+# scoring of a stored run (a synthetic one, and a short splintr-sim run byte for byte).
 splintr_add_test(testbed_trajectory_tests unit
   SOURCES trajectory_test.cpp
   LIBS splintr_scoring)
+splintr_add_test(testbed_replay_tests integration
+  SOURCES replay_test.cpp
+  LIBS splintr_testbed splintr_synthetic nlohmann_json::nlohmann_json yaml-cpp)
+target_compile_definitions(testbed_replay_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(testbed_replay_tests splintr)
 # A report's data made by hand (no run), for the report tests and the browser test.
 add_library(testbed_report_fixture_data STATIC report_fixture.cpp)
 target_link_libraries(testbed_report_fixture_data PUBLIC splintr_testbed)

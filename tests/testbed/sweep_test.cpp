@@ -16,6 +16,7 @@
 #include "common/file.h"
 #include "common/json.h"
 #include "common/process.h"
+#include "testbed/scenario.h"
 #include "testbed/scorer.h"
 #include "testbed/sweep.h"
 
