@@ -73,8 +73,11 @@
     const extend = (x, y) => {
       x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
     };
+    // A real run's ground-truth trajectory (`splintr score`; absent for a simulated world).
+    const trajectory = plan.trajectory || [];
     plan.places.forEach((p) => extend(p.x, p.y));
     plan.walls.forEach((w) => { extend(w[0], w[1]); extend(w[2], w[3]); });
+    trajectory.forEach((p) => extend(p[0], p[1]));
     D.truth.forEach((t) => extend(t.x, t.y));
     if (x0 > x1) { x0 = y0 = 0; x1 = y1 = 10; }
     const xy = nodes.map((n, i) => {
@@ -111,6 +114,12 @@
          {fill: 'none', stroke: '#777', 'stroke-width': 1.5});
     path('plan-doors', plan.doors.map((w) => 'M' + pt(w[0], w[1]) + 'L' + pt(w[2], w[3])),
          {fill: 'none', stroke: '#8b5a2b', 'stroke-width': 3});
+    // The trajectory under the place graph: there are no walls, so the map sits on it.
+    if (trajectory.length) {
+      add(svg, s('polyline', {id: 'trajectory', fill: 'none', stroke: '#d9b77a', 'stroke-width': 3, 'stroke-linejoin': 'round',
+                              points: trajectory.map((p) => pt(p[0], p[1])).join(' ')},
+        s('title', {text: 'ground-truth trajectory (' + trajectory.length + ' points)'})));
+    }
     // The ground-truth place graph and the props.
     const placeOf = new Map(plan.places.map((p) => [p.id, p]));
     const places = add(s('g', {id: 'truth-places'}), plan.place_edges.filter(([a, b]) => placeOf.has(a) && placeOf.has(b))
@@ -480,7 +489,8 @@
         h('span', {style: 'color:#1f5fa8', text: '— travel edge, - - loop edge'}),
         h('span', {style: 'color:#d62728', text: '— wrong edge'}),
         h('span', {style: 'color:#d62728', text: '┄ false closure (○ the step\'s true pose)'}),
-        h('span', {class: 'muted', text: '┄ driven route, · places, ▪ props, brown: doors'})]),
+        h('span', {class: 'muted', text: '┄ driven route, · places, ▪ props, brown: doors'}),
+        (D.plan.trajectory || []).length ? h('span', {style: 'color:#c49a55', text: '━ ground-truth trajectory'}) : null]),
       h('p', {class: 'muted', text: 'World frame W (REP-103): x east to the right, y north up, metres. ' + nNodes + ' nodes, ' +
         D.edges.length + ' edges (' + wrongEdges + ' wrong), ' + score.false_matches.length + ' false closures.' +
         (map.unplaced ? ' Nodes without a ground-truth pose are drawn in a row under the plan.' : '')}),

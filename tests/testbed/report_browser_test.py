@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""report.html in headless Chromium (issue 6), for two pages: a real run's and the one
-`BIN_DIR/testbed_report_fixture` renders from hand-made report data (no run). Each page loads
+"""report.html in headless Chromium (issue 6), for three pages: a real run's, the one
+`BIN_DIR/testbed_report_fixture` renders from hand-made report data (no run), and the one
+`BIN_DIR/splintr score` writes for that run taken as a `splintr slam` output and scored against
+a TUM trajectory of its truth (issue 19: no walls, the trajectory drawn). Each page loads
 with no console error and nothing external, its map has one element per node of its data,
 the scorer's wrong edges and false closures are drawn as such, the PR plot has one legend
 line per method, and a real WebDriver click on a node shows that node's panel with its
@@ -140,6 +142,42 @@ def make_run(source_dir, bin_dir, tmp):
     return run
 
 
+def make_scored(bin_dir, tmp, run):
+    """The run as `splintr slam` writes it (map.db, config.yaml = the scenario's splintr:
+    section, steps.jsonl with made-up timestamps), a TUM trajectory through its truth, and
+    `splintr score`'s report of it."""
+    slam = os.path.join(tmp, "slam")
+    os.makedirs(slam)
+    shutil.copy(os.path.join(run, "map.db"), slam)
+    shutil.copytree(os.path.join(run, "frames"), os.path.join(slam, "frames"))
+    # The scenario's top-level `splintr:` mapping, dedented (no YAML library needed).
+    config, inside = [], False
+    with open(os.path.join(run, "scenario.yaml"), encoding="utf-8") as f:
+        for line in f:
+            if not line.startswith(" ") and line.strip():
+                inside = line.startswith("splintr:")
+                continue
+            if inside:
+                config.append(line[2:] if line.startswith("  ") else line)
+    with open(os.path.join(slam, "config.yaml"), "w", encoding="utf-8") as f:
+        f.write("".join(config))
+    truth = [json.loads(l) for l in open(os.path.join(run, "truth.jsonl"), encoding="utf-8") if l.strip()]
+    trajectory = os.path.join(tmp, "groundtruth.txt")
+    with open(os.path.join(slam, "steps.jsonl"), "w") as steps, open(trajectory, "w") as gt:
+        gt.write("# ground truth trajectory\n# timestamp tx ty tz qx qy qz qw\n")
+        for k, t in enumerate(truth):
+            steps.write(json.dumps({"step": k, "timestamp": 10.0 + k, "source": "steps", "hi_images": [],
+                                    "images": ["frames/step_%03d_left.png" % k, "frames/step_%03d_right.png" % k]}) + "\n")
+            gt.write("%.6f %.4f %.4f 1.2 0 0 0 1\n" % (10.0 + k, t["x"], t["y"]))
+    cmd = [os.path.join(bin_dir, "splintr"), "score", "--run", slam, "--truth", trajectory, "--max-gap-s", "2"]
+    print("running:", " ".join(cmd), flush=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
+    print(p.stdout.decode(errors="replace"))
+    report = os.path.join(slam, "report.html")
+    check(p.returncode == 0 and os.path.exists(report), "splintr score wrote the report (exit %d)" % p.returncode)
+    return report
+
+
 def make_hand_made(bin_dir, tmp):
     report = os.path.join(tmp, "hand_made.html")
     p = subprocess.run([os.path.join(bin_dir, "testbed_report_fixture"), report], stdout=subprocess.PIPE,
@@ -199,6 +237,12 @@ def check_page(wd, report, name):
     check(rows == corridors, "%d per-corridor rows drawn for %d corridor scores in the data" % (rows, corridors))
     sheets = len(wd.find_all("img#contact-sheet"))
     check(sheets == (1 if data.get("contact_sheet") else 0), "%d contact sheets drawn" % sheets)
+    trajectory = data["plan"].get("trajectory", [])
+    lines = wd.find_all("svg#map polyline#trajectory")
+    check(len(lines) == (1 if trajectory else 0), "%d trajectories drawn for %d points" % (len(lines), len(trajectory)))
+    if trajectory:
+        points = wd.s("GET", "/element/%s/attribute/points" % lines[0]).split()
+        check(len(points) == len(trajectory), "the trajectory has its %d points" % len(trajectory))
 
     # A real click on a node (the topmost drawn first, in case nodes overlap) shows its panel.
     clicked = None
@@ -277,7 +321,8 @@ def main(argv):
     tmp = tempfile.mkdtemp(prefix="splintr_report_browser_")
     try:
         run = argv[4] if len(argv) == 5 else make_run(source_dir, bin_dir, tmp)
-        browser_test([("run", os.path.join(run, "report.html")), ("hand-made data", make_hand_made(bin_dir, tmp))])
+        browser_test([("run", os.path.join(run, "report.html")), ("hand-made data", make_hand_made(bin_dir, tmp)),
+                      ("scored against a trajectory", make_scored(bin_dir, tmp, run))])
     except (Failure, subprocess.TimeoutExpired, OSError, KeyError, ValueError) as e:
         print("FAIL:", e)
         return 1
