@@ -30,7 +30,7 @@ void CheckOneLineError(const ToolResult& r, const std::vector<std::string>& name
 
 }  // namespace
 
-TEST_CASE("splintr score: a run against a TUM trajectory writes its three files; steps off it are one warning line") {
+TEST_CASE("splintr score: a run against a TUM trajectory writes its three files, steps off it are one warning line") {
   splintr::testing::TempDir dir;
   const splintr::testing::StoredSlamRun run = splintr::testing::MakeStoredSlamRun(dir / "run");
   const std::string traj = dir.Write("gt.txt", splintr::testing::TumTrajectoryOf(run));

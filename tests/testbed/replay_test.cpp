@@ -150,7 +150,7 @@ TEST_CASE("splintr score library: a stored run against a TUM trajectory scores a
   CHECK(page.find("data:image/jpeg;base64,") != std::string::npos);  // the steps' images
 }
 
-TEST_CASE("splintr score library: steps off the trajectory are unscored; none on it is an error") {
+TEST_CASE("splintr score library: steps off the trajectory are unscored, none on it is an error") {
   splintr::testing::TempDir dir;
   const splintr::testing::StoredSlamRun run = splintr::testing::MakeStoredSlamRun(dir / "run");
   // The trajectory starts after step 1.
@@ -170,7 +170,7 @@ TEST_CASE("splintr score library: steps off the trajectory are unscored; none on
   CHECK_FALSE(fs::exists(dir / "out2/score.json"));
 }
 
-TEST_CASE("splintr score library: truth.json is exact, its score options the defaults; mismatched steps are errors") {
+TEST_CASE("splintr score library: truth.json is exact, its score options the defaults, mismatched steps are errors") {
   splintr::testing::TempDir dir;
   const splintr::testing::StoredSlamRun run = splintr::testing::MakeStoredSlamRun(dir / "run");
   const std::string truth_file = dir.Write("truth.json", TruthJsonOf(run, 1.0));

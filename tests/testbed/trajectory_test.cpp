@@ -139,7 +139,7 @@ TEST_CASE("trajectory places: a new place every spacing, revisits reuse places, 
   CHECK(b.edges == std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 3}, {3, 4}});
 }
 
-TEST_CASE("trajectory truth: each step at its interpolated pose and nearest place; steps off it unmatched") {
+TEST_CASE("trajectory truth: each step at its interpolated pose and nearest place, steps off it unmatched") {
   const std::vector<TrajectoryPose> t = testbed::ReadTumTrajectory(kLTurn);
   testbed::TrajectoryPlaces places = testbed::PlacesOf(t, 1.0);
   const testbed::TrajectoryOptions options;  // max_gap_s 0.5
