@@ -54,6 +54,30 @@ auto AsInput(const std::string& what, F&& f) -> decltype(f()) {
   return common::AsInputError(what, std::forward<F>(f));
 }
 
+// One captured view the scenario uses (views.jsonl, spec19 §1): the true base pose X_WR and
+// the odometry at its capture, and the simulated time of the capture.
+struct ViewRecord {
+  int step = 0, stop = 0;
+  std::string view;
+  double time_s = 0;          // sim::CreateSim::Time() at the capture, s
+  sim::Pose2 X_WR, odometry;  // W, m / rad
+  bool kidnapped = false;
+};
+
+std::string ViewLines(const std::vector<ViewRecord>& views) {
+  auto pose = [](const sim::Pose2& p) { return nlohmann::ordered_json{{"x", p.x}, {"y", p.y}, {"yaw", p.yaw}}; };
+  std::string out;
+  for (const ViewRecord& v : views) {
+    out += nlohmann::ordered_json{{"step", v.step},         {"stop", v.stop},
+                                  {"view", v.view},         {"time_s", v.time_s},
+                                  {"X_WR", pose(v.X_WR)},   {"odometry", pose(v.odometry)},
+                                  {"kidnapped", v.kidnapped}}
+               .dump() +
+           "\n";
+  }
+  return out;
+}
+
 // Stage timings, summed over the steps (ms), in first-seen order.
 class StageClock {
  public:
@@ -223,6 +247,7 @@ class ScenarioRun {
     RunResult result;
     result.resumed_steps = done_;
     common::WriteJsonLines((out_ / "truth.jsonl").string(), {truth_.begin(), truth_.end()});
+    common::WriteFileAtomic((out_ / "views.jsonl").string(), ViewLines(views_));
     result.truth = truth_;
     result.score = ScoreSplintr();
     std::vector<std::pair<std::string, double>> extra_seconds = RunProfiles(&result);
@@ -252,8 +277,9 @@ class ScenarioRun {
   }
 
   // The capture routine at the stop (thesis §5.2.6, without its advance: the driver moves
-  // the robot on). Records the stop's ground truth (the front view's pose) and renders the
-  // scenario's views, in its order (none when replaying).
+  // the robot on). Records the stop's ground truth (the front view's pose) and each of the
+  // scenario's views (views.jsonl, in capture order; replayed ones too) and renders them, in
+  // its order (none when replaying).
   std::vector<sim::Views> Capture(const sim::RouteEvent& stop, bool replay, StepTruth* truth) {
     std::vector<sim::Views> views(s_.views.size());
     auto take_view = [&](sim::View view, const sim::CreateSim& r) {
@@ -265,9 +291,11 @@ class ScenarioRun {
         truth->place = world_.truth.NearestPlace(p.x, p.y);
         truth->corridor = CorridorOf(truth->place);
       }
-      if (replay) return;
       for (size_t k = 0; k < s_.views.size(); ++k) {
         if (ViewOf(s_.views[k]) != view) continue;
+        views_.push_back(ViewRecord{truth->step, stop.stop, s_.views[k], r.Time(), r.TruePose_W(), r.OdometryPose(),
+                                    stop.kidnapped});
+        if (replay) continue;
         const uint64_t seed = static_cast<uint64_t>(s_.seed) * 1000003ull + static_cast<uint64_t>(stop.stop) * 4 +
                               static_cast<uint64_t>(view);
         const auto t = Clock::now();
@@ -314,6 +342,15 @@ class ScenarioRun {
         cv::imencode(".png", views[k].rgb, png);
         common::WriteFileAtomic((out_ / name).string(), std::string(png.begin(), png.end()));
         if (k == 0) next.thumbnail = name;
+        // The companions `splintr-sim export` needs (scenario export_frames).
+        if (s_.export_frames) {
+          if (!views[k].rgb_hi.empty()) {
+            std::snprintf(name, sizeof(name), "frames/step_%03d_%s_hi.png", step, s_.views[k].c_str());
+            sim::WritePng((out_ / name).string(), views[k].rgb_hi);
+          }
+          std::snprintf(name, sizeof(name), "frames/step_%03d_%s_depth.png", step, s_.views[k].c_str());
+          sim::WritePng((out_ / name).string(), views[k].depth_mm);
+        }
         // The view's surface classes (sim::SurfaceClass per pixel), for `splintr-sim fidelity`.
         if (!views[k].surface.empty()) {
           std::snprintf(name, sizeof(name), "frames/step_%03d_%s_surface.png", step, s_.views[k].c_str());
@@ -561,6 +598,7 @@ class ScenarioRun {
   std::vector<Pipeline> baselines_;
   std::vector<splintr::Fingerprint> inputs_;  // every step's fingerprint (for the baselines)
   std::vector<StepTruth> truth_;
+  std::vector<ViewRecord> views_;             // every captured view the scenario uses (views.jsonl)
   std::optional<InFlight> in_flight_;
   int done_ = 0;                              // steps resumed from the store
   int committed_ = 0;

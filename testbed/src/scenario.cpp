@@ -362,6 +362,9 @@ void Scenario::Visit(common::OptionsVisitor& v) {
   v.Field("max_stops", &max_stops, "stop after this many capture stops, 0 = the whole route");
   v.Field("views", &views, "views fused left to right: front, left, back, right (thesis 4.2.1: left, right)");
   v.Field("frames", &frames, "write each step's views into frames/");
+  v.Field("export_frames", &export_frames,
+          "with frames: also each view's 1600x1200 companion (_hi.png, when sim.webcam.color.high_res) and "
+          "depth image (_depth.png, 16-bit mm, the depth camera's own) into frames/, for splintr-sim export");
   v.Field("light_level", &light_level, "light level at the start, [0, 4] (1 = as built)");
   v.Section("sim", "the simulated robot and its sensors: the schema of splintr-sim drive --config "
                    "(splintr-sim config --dump); sim.webcam.color.high_res also gives the ridges the "

@@ -128,6 +128,11 @@ struct Scenario {
   int max_stops = 0;                         // stop after this many capture stops, 0 = all
   std::vector<std::string> views = {"left", "right"};  // fused left to right (thesis §4.2.1)
   bool frames = true;                        // write each step's views into frames/
+  bool export_frames = false;                // with frames: also each view's 1600x1200 companion
+                                             // (frames/step_NNN_VIEW_hi.png, when webcam
+                                             // color.high_res) and depth image
+                                             // (step_NNN_VIEW_depth.png, CV_16UC1 mm, the depth
+                                             // camera's own image), for `splintr-sim export`
   double light_level = 1.0;                  // light level at the start, [0, 4] (1 = as built)
   sim::RobotConfig sim;                      // the robot, its odometry, motion, capture
                                              // routine, webcam, depth camera and renderer; the
