@@ -20,3 +20,4 @@ void AddGenerateWorldCommand(CLI::App& app);  // apps/splintr-sim/cmd_generate.c
 void AddGenerateRouteCommand(CLI::App& app);  // apps/splintr-sim/cmd_generate.cpp (sim/robot_create)
 void AddSweepCommand(CLI::App& app);     // apps/splintr-sim/cmd_sweep.cpp (testbed sweeps)
 void AddAggregateCommand(CLI::App& app); // apps/splintr-sim/cmd_sweep.cpp (testbed sweeps)
+void AddExportCommand(CLI::App& app);    // apps/splintr-sim/cmd_export.cpp (testbed export)

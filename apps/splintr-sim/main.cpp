@@ -1,5 +1,5 @@
-// splintr-sim: build worlds, render views, drive the simulated robot, run scenarios, print
-// the robot's configuration. Bad input (file, YAML, parameter) is one line and exit 2
+// splintr-sim: build worlds, render views, drive the simulated robot, run scenarios, export
+// runs to other tools' formats, print the robot's configuration. Bad input (file, YAML, parameter) is one line and exit 2
 // (apps/common/app_main.h); a scenario whose expectations fail exits 1.
 #include "app_main.h"
 #include "commands.h"
@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   AddRenderCommand(app);
   AddDriveCommand(app);
   AddRunCommand(app);
+  AddExportCommand(app);
   AddCascadeDataCommand(app);
   AddConfigCommand(app);
   AddFidelityCommand(app);
