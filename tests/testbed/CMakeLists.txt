@@ -66,3 +66,20 @@ add_dependencies(testbed_sweep_run_tests splintr-sim)
 add_test(NAME testbed_sweep_slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(testbed_sweep_slurm PROPERTIES LABELS slurm TIMEOUT 900)
+# splintr-sim export (issue 19): depth registration on synthetic images; a 3-stop run with
+# export_frames and a 2-stop drive exported to tum-rgbd, kitti-poses and vpr; bad input.
+splintr_add_test(testbed_export_tests integration
+  SOURCES export_test.cpp
+  LIBS splintr_testbed nlohmann_json::nlohmann_json)
+target_compile_definitions(testbed_export_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(testbed_export_tests splintr-sim)
+# The TUM export read back by an independent reader (tum_reader_test.py, Python's standard
+# library only): the fixture runs data/export_tiny.yaml (2 stops, export_frames) and exports it.
+set(SPLINTR_TUM_FIXTURE ${CMAKE_BINARY_DIR}/export_fixture)
+add_test(NAME testbed_export_tum_fixture
+  COMMAND sh -c "$<TARGET_FILE:splintr-sim> run ${CMAKE_CURRENT_SOURCE_DIR}/data/export_tiny.yaml --out ${SPLINTR_TUM_FIXTURE}/run --quiet >/dev/null && $<TARGET_FILE:splintr-sim> export ${SPLINTR_TUM_FIXTURE}/run --format tum-rgbd --out ${SPLINTR_TUM_FIXTURE}/tum")
+set_tests_properties(testbed_export_tum_fixture PROPERTIES LABELS integration TIMEOUT 300
+                     FIXTURES_SETUP export_tum ENVIRONMENT OMP_THREAD_LIMIT=1)
+add_test(NAME testbed_export_tum_reader
+  COMMAND ${SPLINTR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tum_reader_test.py ${SPLINTR_TUM_FIXTURE}/tum)
+set_tests_properties(testbed_export_tum_reader PROPERTIES LABELS integration TIMEOUT 120 FIXTURES_REQUIRED export_tum)
