@@ -521,8 +521,9 @@ std::string ExportOptions::Validate() const {
   if (std::find(formats.begin(), formats.end(), format) == formats.end()) {
     return "format = " + format + ": not one of tum-rgbd, vpr, kitti-poses";
   }
-  if (!(tolerance_m > 0 && tolerance_m <= 100)) return common::CheckRange("tolerance_m", tolerance_m, 1e-9, 100);
-  return common::CheckRange("depth_factor", depth_factor, 1, 1e5);
+  return common::FirstError({common::CheckPositive("tolerance_m", tolerance_m),
+                             common::CheckRange("tolerance_m", tolerance_m, 0, 100),
+                             common::CheckRange("depth_factor", depth_factor, 1, 1e5)});
 }
 
 const std::vector<std::string>& ExportFormats() {

@@ -146,13 +146,15 @@ TEST_CASE("Optical poses: unit quaternions with qw >= 0, z along the webcam's vi
 }
 
 // A 3-stop run with export_frames and the depth camera on the webcam's tripod (RigKinect),
-// single profile, no image-level protocol (keeps it short).
+// single profile, no image-level protocol (keeps it short); stop 2 is kidnapped back to stop
+// 0's place, a revisit (a vpr query).
 std::string RunShort(const splintr::testing::TempDir& dir) {
   const std::string scenario =
       dir.Write("short.yaml", std::string("seed: 3\nworld: boyd_floor1\nroute: ") + SPLINTR_SOURCE_DIR +
                                   "/assets/routes/boyd_floor1_loop.yaml\nmax_stops: 3\nexport_frames: true\n"
                                   "profiles: [thesis]\nscore: {image_level: false}\n"
-                                  "sim: {depth: {mount: {z_m: 0.9, pitch_up_rad: 0.7854}}}\n");
+                                  "sim: {depth: {mount: {z_m: 0.9, pitch_up_rad: 0.7854}}}\n"
+                                  "events:\n  - {step: 2, kidnap: {x: 1.2, y: 0.0, yaw: 0.0}}\n");
   RunOptions o;
   o.out_dir = dir / "run";
   RunScenario(LoadScenario(scenario), o);
@@ -314,7 +316,8 @@ TEST_CASE("A run with export_frames exports to tum-rgbd, kitti-poses and vpr") {
   vpr.format = "vpr";
   vpr.tolerance_m = 1.5;
   const ExportResult rv = ExportRun(run, dir / "vpr", vpr);
-  CHECK(rv.database + rv.queries == 3);
+  CHECK(rv.database == 2);
+  CHECK(rv.queries == 1);
   const auto db = Rows(dir / "vpr/database.txt"), queries = Rows(dir / "vpr/queries.txt");
   CHECK(db.size() == 3 * static_cast<size_t>(rv.database));  // left, right, fused
   CHECK(queries.size() == 3 * static_cast<size_t>(rv.queries));
@@ -341,6 +344,7 @@ TEST_CASE("A run with export_frames exports to tum-rgbd, kitti-poses and vpr") {
       if (std::hypot(xy[q].first - xy[d].first, xy[q].second - xy[d].second) <= vpr.tolerance_m) within.insert(d);
     }
     CHECK(listed == within);
+    CHECK_FALSE(listed.empty());  // the kidnap's revisit of step 0
   }
 
   // ---- Bad input: InputError naming the file, field and value.
