@@ -292,7 +292,6 @@ void WriteTruth(const Source& src, const fs::path& out) {
   ScoreOptions score = src.score;
   const nlohmann::json score_json = common::OptionsToJson([&score](common::OptionsVisitor& v) { score.Visit(v); });
   common::WriteJsonFile((out / "truth.json").string(), nlohmann::json{{"format", "splintr-truth/1"},
-                                                                      {"source", src.kind},
                                                                       {"views_per_step", src.views_per_step},
                                                                       {"score", score_json},
                                                                       {"place_edges", edges},
@@ -333,7 +332,7 @@ std::string CameraYaml(const Source& src, const ExportOptions& o) {
 }
 
 std::string TumHeader(const std::string& what, const Source& src, const std::string& columns) {
-  return "# " + what + "\n# file: '" + src.dir + "' (splintr-sim " + src.kind + ")\n# " + columns + "\n";
+  return "# " + what + "\n# file: '" + src.dir + "'\n# " + columns + "\n";
 }
 
 void WriteTum(const Source& src, const fs::path& out, const ExportOptions& o, ExportResult* result) {
