@@ -105,6 +105,15 @@ std::string Need(const std::string& path, const std::string& field, const std::s
 }
 std::string IfExists(const std::string& path) { return fs::is_regular_file(path) ? path : ""; }
 
+// A view name as runs and drives write them (it becomes part of file names: nothing else).
+std::string ViewName(const nlohmann::json& j, const std::string& file, const std::string& where) {
+  const std::string view = Text(j, "view", file, where);
+  if (view != "front" && view != "left" && view != "back" && view != "right") {
+    throw common::InputError(file, where + "view", view, "not one of front, left, back, right");
+  }
+  return view;
+}
+
 std::string CorridorOf(const sim::World& world, int place) {
   for (const sim::Place& p : world.truth.places) {
     if (p.id == place) return p.corridor;
@@ -147,7 +156,7 @@ Source ReadRun(const fs::path& dir) {
     Frame f;
     f.step = common::JsonInt(j, "step", views_file, where);
     f.stop = common::JsonInt(j, "stop", views_file, where);
-    f.view = Text(j, "view", views_file, where);
+    f.view = ViewName(j, views_file, where);
     f.time_s = common::JsonNumber(j, "time_s", views_file, where);
     f.X_WR = PoseOf(j, "X_WR", views_file, where);
     f.odometry = PoseOf(j, "odometry", views_file, where);
@@ -195,12 +204,18 @@ Source ReadDrive(const fs::path& dir) {
     const std::string where = "views[" + std::to_string(i) + "].";
     Frame f;
     f.stop = common::JsonInt(j, "stop", poses_file, where);
-    f.view = Text(j, "view", poses_file, where);
+    f.view = ViewName(j, poses_file, where);
     f.time_s = common::JsonNumber(j, "time_s", poses_file, where);
     f.X_WR = PoseOf(j, "ground_truth", poses_file, where);
     f.odometry = PoseOf(j, "odometry", poses_file, where);
     f.kidnapped = Flag(j, "kidnapped", poses_file, where);
     const std::string images = Text(j, "images", poses_file, where);
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "stop_%03d/%s", f.stop, f.view.c_str());
+    if (images != expected) {
+      throw common::InputError(poses_file, where + "images", images,
+                               std::string("not as drive writes it: ") + expected);
+    }
     const std::string base = (dir / images).string();
     f.rgb = Need(base + ".png", "poses.json " + where + "images", images, "the view's frame");
     f.hi = IfExists(base + "_hi.png");

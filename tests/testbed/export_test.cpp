@@ -370,6 +370,16 @@ TEST_CASE("A run with export_frames exports to tum-rgbd, kitti-poses and vpr") {
   CHECK(InputErrorOf([&] { ExportRun(dir / "nodepth", dir / "x", kitti); }, "missing frame").file() ==
         dir / "nodepth/frames/step_002_right.png");
   CHECK_FALSE(fs::exists(dir / "x"));
+  // A view name that would leave frames/ (views.jsonl is input too).
+  fs::copy(run, dir / "hostile", fs::copy_options::recursive);
+  {
+    std::string lines = Slurp(dir / "hostile/views.jsonl");
+    lines.replace(lines.find("\"left\""), 6, "\"../../x\"");
+    std::ofstream(dir / "hostile/views.jsonl") << lines;
+  }
+  const common::InputError hostile = InputErrorOf([&] { ExportRun(dir / "hostile", dir / "x", kitti); }, "view");
+  CHECK(hostile.field() == "line 1: view");
+  CHECK(hostile.value() == "../../x");
   // An --out that is not an earlier export is left alone.
   fs::create_directories(dir / "mine");
   std::ofstream(dir / "mine/notes.txt") << "mine";
