@@ -199,7 +199,8 @@ TEST_CASE("A run killed mid-way resumes with --resume to the same map and score 
   const RunResult r = RunScenario(LoadScenario(path), o);
   CHECK(r.resumed_steps >= 2);
   CHECK(r.resumed_steps < 6);
-  for (const char* f : {"score.json", "map.dot", "events.jsonl", "truth.jsonl", "retrieval.jsonl",
+  // views.jsonl too: the replayed steps' views are recorded as the whole run's (issue 19).
+  for (const char* f : {"score.json", "map.dot", "events.jsonl", "truth.jsonl", "retrieval.jsonl", "views.jsonl",
                         "baselines/colour_only/score.json"}) {
     INFO(f);
     CHECK(Slurp(dir / ("whole/" + std::string(f))) == Slurp(out + "/" + f));
