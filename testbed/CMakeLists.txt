@@ -17,7 +17,7 @@ splintr_embed_files(TARGET splintr_scoring NAMESPACE testbed::internal HEADER re
 
 add_library(splintr_testbed src/scenario.cpp src/runner.cpp src/drivers.cpp src/events.cpp src/report_world.cpp
                             src/contact_sheet.cpp src/fidelity.cpp
-                            src/sweep.cpp src/sweep_backends.cpp src/sweep_aggregate.cpp)
+                            src/sweep.cpp src/sweep_backends.cpp src/sweep_aggregate.cpp src/export.cpp)
 target_include_directories(splintr_testbed PUBLIC include PRIVATE src)
 target_link_libraries(splintr_testbed PUBLIC splintr_scoring splintr_slam sim_config sim_render sim_robot_create
-                      sim_world nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+                      sim_world nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE yaml-cpp)
