@@ -32,11 +32,11 @@ struct ImportOptions {
                                   // capture stop every metre
   int stride = 30;                // stride: every this many steps, [1, 100000]; 30 = one a
                                   // second at the 30 Hz of the TUM RGB-D benchmark's camera
-  double max_pose_gap_s = 0.25;   // a frame's position is interpolated between trajectory
-                                  // poses at most this far apart, s, (0, 60]; TUM's ground
-                                  // truth runs at 100 Hz, and at a walking robot's 0.5 m/s a
-                                  // quarter second keeps the linear error within centimetres
-                                  // (ours)
+  double max_pose_gap_s = 0.5;    // a frame's position is interpolated between trajectory
+                                  // poses at most this far apart (a longer gap is a tracking
+                                  // dropout: the frame has no pose), s, (0, 60]; the same
+                                  // default as `splintr score`'s trajectory.max_gap_s (ours:
+                                  // TUM's ground truth runs at 100 Hz)
   bool companions = true;         // use rgb_hi.txt's high-resolution companions when present
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;

@@ -89,8 +89,9 @@ std::vector<Pose> ReadTrajectory(const std::string& path, const ReadOptions& opt
     if (std::fabs(n - 1.0) > options.unit_tolerance) {
       char norm[32];
       std::snprintf(norm, sizeof norm, "%.6g", n);
-      throw InputError(where, "qx qy qz qw", std::string("|q| = ") + norm,
-                       "not a unit quaternion (tolerance " + FormatShortest(options.unit_tolerance) + ")");
+      throw InputError(where, "qx qy qz qw", w[4] + " " + w[5] + " " + w[6] + " " + w[7],
+                       std::string("not a unit quaternion (|q| = ") + norm + ", tolerance " +
+                           FormatShortest(options.unit_tolerance) + ")");
     }
     p.q = {v[4] / n, v[5] / n, v[6] / n, v[7] / n};
     p.line = number;

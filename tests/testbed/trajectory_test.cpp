@@ -30,7 +30,7 @@ TEST_CASE("TUM trajectory: the hand-written fixture reads with its header skippe
   CHECK(t[3].x == Approx(1.5));
   CHECK(t[3].y == Approx(0.5));
   CHECK(t[3].z == Approx(1.2));
-  CHECK(t[3].qx == Approx(-0.6533));
+  CHECK(t[3].qx == Approx(-0.6533).margin(1e-4));  // as written, normalised (the file rounds to 4 decimals)
   CHECK(t[7].t == Approx(1004.5));
   // The optical axis' heading: +x, 45 degrees, +y.
   CHECK(testbed::OpticalHeading(t[0]) == Approx(0.0).margin(kHeadingTolerance));
