@@ -34,5 +34,12 @@ void AddExportCommand(CLI::App& app) {
                 r.frames);
     if (args->options.format == "vpr") std::printf(" (%d database, %d query steps)", r.database, r.queries);
     std::printf(", %.1f s -> %s\n", r.seconds, args->out.c_str());
+    if (r.empty_depth > 0) {
+      std::fprintf(stderr,
+                   "splintr-sim export: the registered depth is empty in %d of %d frames: the depth camera sees "
+                   "nothing the webcam sees within its range (the thesis rig; README \"Using our worlds in other "
+                   "tools\" gives a rig for RGB-D tools)\n",
+                   r.empty_depth, r.frames);
+    }
   });
 }

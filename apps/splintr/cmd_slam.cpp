@@ -66,8 +66,13 @@ std::string StepsJsonl(const InputSequence& seq) {
     nlohmann::ordered_json j;
     j["step"] = i;
     j["timestamp"] = s.timestamp ? nlohmann::ordered_json(*s.timestamp) : nlohmann::ordered_json(nullptr);
-    j["images"] = s.written;
-    j["hi_images"] = s.hi_images;
+    // Absolute paths (the report shows them from the run folder); `written` as the dataset names them.
+    nlohmann::ordered_json images = nlohmann::ordered_json::array(), hi = nlohmann::ordered_json::array();
+    for (const std::string& p : s.images) images.push_back(fs::absolute(p).lexically_normal().string());
+    for (const std::string& p : s.hi_images) hi.push_back(fs::absolute(p).lexically_normal().string());
+    j["images"] = images;
+    j["hi_images"] = hi;
+    j["written"] = s.written;
     j["source"] = seq.source;
     out += j.dump() + "\n";
   }

@@ -387,7 +387,9 @@ void WriteTum(const Source& src, const fs::path& out, const ExportOptions& o, Ex
     if (raw.empty() || raw.type() != CV_16UC1) {
       throw common::InputError(f->depth, "depth", "", "not a 16-bit depth PNG");
     }
-    sim::WritePng((out / "depth" / name).string(), RegisterDepth(raw, src.depth, src.webcam, o.depth_factor));
+    const cv::Mat registered = RegisterDepth(raw, src.depth, src.webcam, o.depth_factor);
+    if (cv::countNonZero(registered) == 0) ++result->empty_depth;
+    sim::WritePng((out / "depth" / name).string(), registered);
     if (hi) Copy(f->hi, out / "rgb_hi" / name);
     rgb += f->ts + " rgb/" + name + "\n";
     depth += f->ts + " depth/" + name + "\n";
@@ -402,7 +404,16 @@ void WriteTum(const Source& src, const fs::path& out, const ExportOptions& o, Ex
   common::WriteFileAtomic((out / "groundtruth.txt").string(), truth);
   common::WriteFileAtomic((out / "associations.txt").string(), assoc);
   common::WriteFileAtomic((out / "camera.yaml").string(), CameraYaml(src, o));
-  if (!src.splintr_yaml.empty()) common::WriteFileAtomic((out / "splintr_config.yaml").string(), src.splintr_yaml);
+  // The run's configuration, and how `splintr slam --tum` makes the run's steps of the frames
+  // again: every frame, views_per_step at a time.
+  if (!src.splintr_yaml.empty()) {
+    common::WriteFileAtomic((out / "splintr_config.yaml").string(),
+                            src.splintr_yaml +
+                                "import:  # splintr slam --tum: the run's steps again (apps/splintr/dataset_import.h)\n"
+                                "  views_per_step: " + std::to_string(src.views_per_step) +
+                                "  # the run's views, fused left to right\n"
+                                "  select: all  # every step the run took\n");
+  }
   common::WriteFileAtomic(
       (out / "README.txt").string(),
       "TUM RGB-D layout exported by splintr-sim export from " + src.dir + " (splintr-sim " + src.kind +
@@ -418,7 +429,8 @@ void WriteTum(const Source& src, const fs::path& out, const ExportOptions& o, Ex
           "associations.txt    ts_rgb rgb/TS.png ts_depth depth/TS.png\n"
           "camera.yaml         ORB-SLAM2 TUM-style settings from the webcam's output intrinsics\n"
           "rgb_hi/, rgb_hi.txt the 1600x1200 companions (when the run has them; SPLINTR's text ridge)\n"
-          "splintr_config.yaml the run's SPLINTR configuration (splintr slam --config; runs only)\n"
+          "splintr_config.yaml the run's SPLINTR configuration and an import: section that makes the run's\n"
+          "                    steps again: splintr slam --tum DIR --config DIR/splintr_config.yaml (runs only)\n"
           "truth.json          the testbed's ground truth of every step (splintr-truth/1)\n");
 }
 

@@ -159,7 +159,8 @@ TEST_CASE("slam --tum maps the fixture: steps picked every metre along its groun
     INFO(i);
     CHECK(steps[i]["step"] == i);
     CHECK(steps[i]["source"] == "tum");
-    CHECK(steps[i]["images"] == nlohmann::json::array({rgb[2 * i].file}));
+    CHECK(steps[i]["written"] == nlohmann::json::array({rgb[2 * i].file}));
+    CHECK(steps[i]["images"][0] == (fs::path(seq) / rgb[2 * i].file).string());  // absolute
     CHECK(steps[i]["timestamp"].get<double>() == Approx(rgb[2 * i].timestamp).epsilon(1e-12));
   }
   CHECK(r.err.find("distance") != std::string::npos);
@@ -169,7 +170,7 @@ TEST_CASE("slam --tum maps the fixture: steps picked every metre along its groun
   CHECK(r.out.find("loop closures: 1") != std::string::npos);
   // The same images as a steps file give the same map and events, byte for byte.
   std::string lines;
-  for (const auto& s : steps) lines += seq + "/" + s["images"][0].get<std::string>() + "\n";
+  for (const auto& s : steps) lines += s["images"][0].get<std::string>() + "\n";
   REQUIRE(Splintr("slam --steps " + dir.Write("steps.txt", lines) + " --out " + dir / "plain", dir).code == 0);
   CHECK(Slurp(dir / "plain/events.jsonl") == Slurp(dir / "run/events.jsonl"));
   CHECK(Slurp(dir / "plain/map.dot") == Slurp(dir / "run/map.dot"));
@@ -192,14 +193,14 @@ TEST_CASE("slam --tum: stride, all, views per step, and no ground truth") {
   CHECK(steps_of("--select stride --stride 5", "stride").size() == 4);  // frames 0, 5, 10, 15
   const auto pairs = steps_of("--select all --views-per-step 2", "pairs");
   REQUIRE(pairs.size() == 8);
-  CHECK(pairs[1]["images"].size() == 2);
-  CHECK(pairs[1]["images"][1] == "rgb/1305031103.675304.png");
+  CHECK(pairs[1]["written"].size() == 2);
+  CHECK(pairs[1]["written"][1] == "rgb/1305031103.675304.png");
   // A longer minimum distance: frames 0, 4 and 9, at (0, 0), (2.4, 0) and (0.6, 1.2) m, each at
   // least 2 m from the one before; no later frame is 2 m from (0.6, 1.2).
   const auto far = steps_of("--min-distance-m 2.0", "far");
   REQUIRE(far.size() == 3);
-  CHECK(far[1]["images"][0] == "rgb/1305031104.175304.png");
-  CHECK(far[2]["images"][0] == "rgb/1305031106.675304.png");
+  CHECK(far[1]["written"][0] == "rgb/1305031104.175304.png");
+  CHECK(far[2]["written"][0] == "rgb/1305031106.675304.png");
   // Without groundtruth.txt, auto selection is by stride (default 30: one a second at 30 Hz).
   const std::string bare = CopyFixture(dir, "bare", false);
   const Result r = Splintr("slam --tum " + bare + " --out " + dir / "bare_run", dir);
@@ -228,7 +229,7 @@ TEST_CASE("slam --images: a folder in timestamp order, with a TUM-format traject
   REQUIRE(r.code == 0);
   const auto steps = JsonLines(dir / "run/steps.jsonl");
   REQUIRE(steps.size() == 8);
-  CHECK(steps[0]["images"][0] == "1305031102.175304.png");
+  CHECK(steps[0]["written"][0] == "1305031102.175304.png");
   CHECK(steps[0]["source"] == "images");
   REQUIRE(Splintr("slam --tum " + seq + " --out " + dir / "tum", dir).code == 0);
   CHECK(Slurp(dir / "run/events.jsonl") == Slurp(dir / "tum/events.jsonl"));
@@ -240,7 +241,7 @@ TEST_CASE("slam --images: a folder in timestamp order, with a TUM-format traject
   REQUIRE(n.code == 0);
   const auto named_steps = JsonLines(dir / "named_run/steps.jsonl");
   REQUIRE(named_steps.size() == 3);
-  CHECK(named_steps[2]["images"][0] == "img_2.png");
+  CHECK(named_steps[2]["written"][0] == "img_2.png");
   CHECK(named_steps[2]["timestamp"].is_null());
 }
 

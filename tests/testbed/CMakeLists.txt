@@ -93,3 +93,12 @@ set_tests_properties(testbed_export_tum_fixture PROPERTIES LABELS integration TI
 add_test(NAME testbed_export_tum_reader
   COMMAND ${SPLINTR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tum_reader_test.py ${SPLINTR_TUM_FIXTURE}/tum)
 set_tests_properties(testbed_export_tum_reader PROPERTIES LABELS integration TIMEOUT 120 FIXTURES_REQUIRED export_tum)
+# Datasets out and in (issue 19): every shipped scenario (its first 12 stops) exported in the TUM
+# RGB-D layout, mapped again with `splintr slam --tum` and scored with `splintr score`: the same
+# map and score.json as the run's own.
+foreach(scenario boyd_floor1 aliasing_corridor elevator_lobbies kidnapped door_state lighting)
+  add_test(NAME export_roundtrip:${scenario}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_roundtrip.sh ${CMAKE_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+            ${scenario} 12 ${CMAKE_BINARY_DIR}/export_roundtrip/${scenario})
+  set_tests_properties(export_roundtrip:${scenario} PROPERTIES LABELS scenario TIMEOUT 900)
+endforeach()

@@ -39,6 +39,8 @@ struct ExportResult {
   int steps = 0;       // exported steps (truth.json)
   int database = 0;    // vpr: database steps (first visits of a place)
   int queries = 0;     // vpr: query steps (later visits)
+  int empty_depth = 0; // tum-rgbd: frames whose registered depth has no valid pixel (the thesis
+                       // rig's Kinect and webcam views do not overlap within the Kinect's range)
   double seconds = 0;  // wall time of the export
 };
 
