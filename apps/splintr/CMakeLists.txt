@@ -6,4 +6,4 @@ target_include_directories(splintr PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Synthetic demo scenes (deterministic images) for the CLI tests and quick manual tries.
 add_executable(splintr-demo-images demo_images.cpp)
-target_link_libraries(splintr-demo-images PRIVATE splintr_synthetic)
+target_link_libraries(splintr-demo-images PRIVATE splintr_synthetic splintr_common)

@@ -2,6 +2,9 @@
 // simulator drives the main job: a place, the same place revisited (shifted, turned, noisy),
 // a different place, and a logo pasted into the first place for the object ridge; and a
 // loop sequence (loop/steps.txt): N distinct places, then the first three again.
+// `splintr-demo-images --tum-frames DIR`: writes the frames DIR/rgb.txt lists as the hand-made
+// TUM sequence tests/data/tum/loop8 has them (its README): even frames its stops (0-5 distinct
+// places, 6 and 7 revisits of 0 and 1), odd frames other places.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,11 +12,47 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/errors.h"
+#include "common/tum.h"
 #include "splintr/synthetic.h"
 
+namespace {
+
+// Frame k of loop8 (tests/apps/splintr_import_test.cpp maps the same frames).
+cv::Mat Loop8Frame(int k) {
+  namespace syn = splintr::synthetic;
+  const int stop = k / 2;
+  if (k % 2 == 1) return syn::Place({640, 480}, 700 + k);
+  if (stop >= 6) return syn::Revisit(syn::Place({640, 480}, 500 + (stop - 6)), 9, -5, 2.0, 1.02, 1.5, stop);
+  return syn::Place({640, 480}, 500 + stop);
+}
+
+int TumFrames(const std::filesystem::path& dir) {
+  try {
+    const auto list = common::tum::ReadList((dir / "rgb.txt").string());
+    for (size_t k = 0; k < list.size(); ++k) {
+      const std::filesystem::path p = dir / list[k].file;
+      std::error_code ec;
+      std::filesystem::create_directories(p.parent_path(), ec);
+      if (!cv::imwrite(p.string(), Loop8Frame(static_cast<int>(k)))) {
+        std::cerr << "splintr-demo-images: " << p.string() << ": cannot write\n";
+        return 2;
+      }
+    }
+    std::cout << "wrote " << list.size() << " frames into " << dir.string() << "\n";
+    return 0;
+  } catch (const common::InputError& e) {
+    std::cerr << "splintr-demo-images: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--tum-frames") return TumFrames(argv[2]);
   if (argc != 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    std::cout << "usage: splintr-demo-images OUT_DIR\n"
+    std::cout << "usage: splintr-demo-images OUT_DIR | --tum-frames DIR\n"
                  "Writes place_a_left.png, place_a_right.png, revisit_a_left.png, revisit_a_right.png,\n"
                  "place_b_left.png, place_b_right.png and logo.png (deterministic).\n";
     return argc == 2 ? 0 : 2;

@@ -27,7 +27,7 @@ splintr_add_test(splintr_import_cli_tests integration
   LIBS splintr_synthetic splintr_common nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_compile_definitions(splintr_import_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            SPLINTR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(splintr_import_cli_tests splintr)
+add_dependencies(splintr_import_cli_tests splintr splintr-demo-images)
 # score (issue 19): a stored synthetic run scored; bad input as one line, exit 2.
 splintr_add_test(splintr_score_cli_tests integration
   SOURCES splintr_score_cli_test.cpp

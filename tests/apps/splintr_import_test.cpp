@@ -47,8 +47,9 @@ std::vector<nlohmann::json> JsonLines(const std::string& path) {
 
 const std::string kFixture = std::string(SPLINTR_SOURCE_DIR) + "/tests/data/tum/loop8";
 
-// The image of frame k of loop8: stops (even frames) 0..5 distinct places, stops 6 and 7
-// revisits of stops 0 and 1; the frames between stops other places.
+// The image of frame k of loop8 (the frames `splintr-demo-images --tum-frames` writes; the
+// test checks both agree): stops (even frames) 0..5 distinct places, stops 6 and 7 revisits
+// of stops 0 and 1; the frames between stops other places.
 cv::Mat Frame(int k) {
   namespace syn = splintr::synthetic;
   const int stop = k / 2;
@@ -174,6 +175,12 @@ TEST_CASE("slam --tum maps the fixture: steps picked every metre along its groun
   REQUIRE(Splintr("slam --steps " + dir.Write("steps.txt", lines) + " --out " + dir / "plain", dir).code == 0);
   CHECK(Slurp(dir / "plain/events.jsonl") == Slurp(dir / "run/events.jsonl"));
   CHECK(Slurp(dir / "plain/map.dot") == Slurp(dir / "run/map.dot"));
+  // `splintr-demo-images --tum-frames` (the README's worked example) writes these very frames.
+  const std::string demo = dir / "demo";
+  fs::create_directories(demo);
+  fs::copy_file(kFixture + "/rgb.txt", demo + "/rgb.txt");
+  REQUIRE(splintr::testing::RunTool(std::string(SPLINTR_BIN_DIR) + "/splintr-demo-images --tum-frames " + demo, dir).code == 0);
+  for (const auto& e : rgb) CHECK(Slurp(demo + "/" + e.file) == Slurp(seq + "/" + e.file));
   // And so does the TUM import again (determinism).
   REQUIRE(Splintr("slam --tum " + seq + " --out " + dir / "again", dir).code == 0);
   CHECK(Slurp(dir / "again/events.jsonl") == Slurp(dir / "run/events.jsonl"));
