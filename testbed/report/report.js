@@ -474,7 +474,7 @@
     const main = document.getElementById('report');
     document.title = 'SPLINTR run: ' + D.scenario_name;
     add(main, h('h1', {text: 'SPLINTR run: ' + D.scenario_name}));
-    add(main, h('p', {}, ['World ', h('b', {text: D.plan.world}), ', ' + score.steps + ' steps, ' + score.nodes + ' nodes, ' +
+    add(main, h('p', {}, [D.plan.walls.length === 0 && D.plan.trajectory ? 'Ground truth ' : 'World ', h('b', {text: D.plan.world}), ', ' + score.steps + ' steps, ' + score.nodes + ' nodes, ' +
       score.edges + ' edges; match precision ' + fmt(score.precision) + ', R@100P ' + fmt(score.recall_at_100p) + ', PR AUC ' +
       fmt(score.pr_auc) + ', edge precision ' + fmt(score.edge_precision) + '.']));
     D.notes.forEach((n) => add(main, h('p', {class: 'note', text: n})));
@@ -482,7 +482,9 @@
     // The map and the node panels.
     const map = mapSvg();
     const wrongEdges = D.edges.filter(isWrong).length;
-    add(main, [h('h2', {text: 'Map over the floor plan'}),
+    // A real sequence's report (splintr score) has a trajectory and no walls.
+    const overTrajectory = D.plan.trajectory && D.plan.trajectory.length > 0 && D.plan.walls.length === 0;
+    add(main, [h('h2', {text: overTrajectory ? 'Map over the trajectory' : 'Map over the floor plan'}),
       h('p', {class: 'legend'}, [
         h('span', {}, [h('b', {style: 'color:#1f5fa8', text: '●'}), ' node at its creation pose (',
                        h('b', {style: 'color:#d9822b', text: '●'}), ' absorbed several places)']),
