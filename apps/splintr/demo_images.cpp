@@ -18,7 +18,7 @@
 
 namespace {
 
-// Frame k of loop8 (tests/apps/splintr_import_test.cpp maps the same frames).
+// Frame k of loop8 (tests/apps/splintr_import_test.cpp maps these frames).
 cv::Mat Loop8Frame(int k) {
   namespace syn = splintr::synthetic;
   const int stop = k / 2;

@@ -24,7 +24,7 @@ add_dependencies(splintr_vocabulary_cli_tests splintr)
 # Datasets in (issue 19): `splintr slam --tum / --images`, the TUM readers, bad datasets.
 splintr_add_test(splintr_import_cli_tests integration
   SOURCES splintr_import_test.cpp
-  LIBS splintr_synthetic splintr_common nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  LIBS splintr_common nlohmann_json::nlohmann_json)
 target_compile_definitions(splintr_import_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            SPLINTR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(splintr_import_cli_tests splintr splintr-demo-images)

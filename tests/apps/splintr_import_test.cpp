@@ -11,13 +11,11 @@
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "../support/run_tool.h"
 #include "../support/temp_dir.h"
 #include "common/errors.h"
 #include "common/tum.h"
-#include "splintr/synthetic.h"
 
 namespace {
 
@@ -47,17 +45,6 @@ std::vector<nlohmann::json> JsonLines(const std::string& path) {
 
 const std::string kFixture = std::string(SPLINTR_SOURCE_DIR) + "/tests/data/tum/loop8";
 
-// The image of frame k of loop8 (the frames `splintr-demo-images --tum-frames` writes; the
-// test checks both agree): stops (even frames) 0..5 distinct places, stops 6 and 7 revisits
-// of stops 0 and 1; the frames between stops other places.
-cv::Mat Frame(int k) {
-  namespace syn = splintr::synthetic;
-  const int stop = k / 2;
-  if (k % 2 == 1) return syn::Place({640, 480}, 700 + k);
-  if (stop >= 6) return syn::Revisit(syn::Place({640, 480}, 500 + (stop - 6)), 9, -5, 2.0, 1.02, 1.5, stop);
-  return syn::Place({640, 480}, 500 + stop);
-}
-
 // A copy of the fixture in `dir`/name with its 16 frames written; returns its path.
 std::string CopyFixture(const TempDir& dir, const std::string& name, bool with_groundtruth = true) {
   const fs::path out = dir / name;
@@ -66,8 +53,10 @@ std::string CopyFixture(const TempDir& dir, const std::string& name, bool with_g
     if (!with_groundtruth && std::string(f) == "groundtruth.txt") continue;
     fs::copy_file(kFixture + "/" + f, out / f);
   }
-  const auto list = common::tum::ReadList(kFixture + "/rgb.txt");
-  for (size_t k = 0; k < list.size(); ++k) cv::imwrite((out / list[k].file).string(), Frame(static_cast<int>(k)));
+  // Its frames as `splintr-demo-images --tum-frames` draws them (the README's worked example).
+  const auto r = splintr::testing::RunTool(std::string(SPLINTR_BIN_DIR) + "/splintr-demo-images --tum-frames " +
+                                               out.string(), dir);
+  REQUIRE(r.code == 0);
   return out.string();
 }
 
@@ -175,12 +164,6 @@ TEST_CASE("slam --tum maps the fixture: steps picked every metre along its groun
   REQUIRE(Splintr("slam --steps " + dir.Write("steps.txt", lines) + " --out " + dir / "plain", dir).code == 0);
   CHECK(Slurp(dir / "plain/events.jsonl") == Slurp(dir / "run/events.jsonl"));
   CHECK(Slurp(dir / "plain/map.dot") == Slurp(dir / "run/map.dot"));
-  // `splintr-demo-images --tum-frames` (the README's worked example) writes these very frames.
-  const std::string demo = dir / "demo";
-  fs::create_directories(demo);
-  fs::copy_file(kFixture + "/rgb.txt", demo + "/rgb.txt");
-  REQUIRE(splintr::testing::RunTool(std::string(SPLINTR_BIN_DIR) + "/splintr-demo-images --tum-frames " + demo, dir).code == 0);
-  for (const auto& e : rgb) CHECK(Slurp(demo + "/" + e.file) == Slurp(seq + "/" + e.file));
   // And so does the TUM import again (determinism).
   REQUIRE(Splintr("slam --tum " + seq + " --out " + dir / "again", dir).code == 0);
   CHECK(Slurp(dir / "again/events.jsonl") == Slurp(dir / "run/events.jsonl"));
@@ -243,7 +226,8 @@ TEST_CASE("slam --images: a folder in timestamp order, with a TUM-format traject
   // Names that are no timestamps: sorted by name, stride selection, no timestamps.
   const std::string named = dir / "named";
   fs::create_directories(named);
-  for (int k = 0; k < 3; ++k) cv::imwrite(named + "/img_" + std::to_string(k) + ".png", Frame(2 * k));
+  const auto rgb = common::tum::ReadList(seq + "/rgb.txt");
+  for (int k = 0; k < 3; ++k) fs::copy_file(seq + "/" + rgb[2 * k].file, named + "/img_" + std::to_string(k) + ".png");
   const Result n = Splintr("slam --images " + named + " --select all --out " + dir / "named_run", dir);
   REQUIRE(n.code == 0);
   const auto named_steps = JsonLines(dir / "named_run/steps.jsonl");
@@ -295,7 +279,7 @@ TEST_CASE("slam --tum / --images: bad or inconsistent datasets give one line and
   const std::string seq = CopyFixture(dir, "folder_src", false);
   const std::string named = dir / "named";
   fs::create_directories(named);
-  cv::imwrite(named + "/a.png", Frame(0));
+  fs::copy_file(seq + "/" + common::tum::ReadList(seq + "/rgb.txt").front().file, named + "/a.png");
   const std::string empty = dir / "empty";
   fs::create_directories(empty);
   const std::string traj = dir.Write("traj.txt", "1.0 0 0 0 0 0 0 1\n");
