@@ -48,12 +48,14 @@ set_tests_properties(testbed_sweep_browser PROPERTIES LABELS integration TIMEOUT
 # The scenario suite (issue 6): each scenario in scenarios/ runs whole through splintr-sim and
 # passes when every expectation in its `expect` section is met (exit 0; 1 lists the failures).
 # Goals are reported in the run's summary and report.html, never asserted.
+# Each run also writes its export frames (companions and depth, export_frames: true; no score
+# changes) for the round trip below.
 foreach(scenario boyd_floor1 aliasing_corridor elevator_lobbies kidnapped door_state lighting)
   add_test(NAME scenario:${scenario}
     COMMAND splintr-sim run ${CMAKE_SOURCE_DIR}/scenarios/${scenario}.yaml
-            --out ${CMAKE_BINARY_DIR}/scenario_runs/${scenario} --progress-every 20)
+            --out ${CMAKE_BINARY_DIR}/scenario_runs/${scenario} --progress-every 20 --set export_frames=true)
   set_tests_properties(scenario:${scenario} PROPERTIES LABELS scenario TIMEOUT 1800
-                       ENVIRONMENT OMP_THREAD_LIMIT=1)
+                       ENVIRONMENT OMP_THREAD_LIMIT=1 FIXTURES_SETUP scenario_run_${scenario})
 endforeach()
 # Hostile scenario input (issue 14): loading only, no run.
 splintr_add_test(testbed_scenario_input_tests unit
@@ -93,12 +95,13 @@ set_tests_properties(testbed_export_tum_fixture PROPERTIES LABELS integration TI
 add_test(NAME testbed_export_tum_reader
   COMMAND ${SPLINTR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tum_reader_test.py ${SPLINTR_TUM_FIXTURE}/tum)
 set_tests_properties(testbed_export_tum_reader PROPERTIES LABELS integration TIMEOUT 120 FIXTURES_REQUIRED export_tum)
-# Datasets out and in (issue 19): every shipped scenario (its first 12 stops) exported in the TUM
-# RGB-D layout, mapped again with `splintr slam --tum` and scored with `splintr score`: the same
-# map and score.json as the run's own.
+# Datasets out and in (issue 19): every shipped scenario's whole run (the suite's, above)
+# exported in the TUM RGB-D layout, mapped again with `splintr slam --tum` and scored with
+# `splintr score`: the same map and score.json as the run's own.
 foreach(scenario boyd_floor1 aliasing_corridor elevator_lobbies kidnapped door_state lighting)
   add_test(NAME export_roundtrip:${scenario}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_roundtrip.sh ${CMAKE_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
-            ${scenario} 12 ${CMAKE_BINARY_DIR}/export_roundtrip/${scenario})
-  set_tests_properties(export_roundtrip:${scenario} PROPERTIES LABELS scenario TIMEOUT 900)
+            ${scenario} 0 ${CMAKE_BINARY_DIR}/export_roundtrip/${scenario} ${CMAKE_BINARY_DIR}/scenario_runs/${scenario})
+  set_tests_properties(export_roundtrip:${scenario} PROPERTIES LABELS scenario TIMEOUT 900
+                       FIXTURES_REQUIRED scenario_run_${scenario})
 endforeach()
