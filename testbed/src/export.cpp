@@ -121,7 +121,7 @@ std::string CorridorOf(const sim::World& world, int place) {
   return "";
 }
 
-// ---- Reading a run (spec19 §1) -------------------------------------------------------
+// ---- Reading a run (docs/datasets.md §1) -------------------------------------------------------
 Source ReadRun(const fs::path& dir) {
   Source src;
   src.kind = "run";
@@ -292,7 +292,7 @@ std::string TumPose(const Eigen::Isometry3d& X) {
   return buf;
 }
 
-// truth.json (spec19 "truth.json").
+// truth.json (docs/datasets.md, "truth.json").
 void WriteTruth(const Source& src, const fs::path& out) {
   nlohmann::json edges = nlohmann::json::array();
   for (const auto& [a, b] : src.place_edges) edges.push_back({a, b});

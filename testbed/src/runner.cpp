@@ -54,7 +54,7 @@ auto AsInput(const std::string& what, F&& f) -> decltype(f()) {
   return common::AsInputError(what, std::forward<F>(f));
 }
 
-// One captured view the scenario uses (views.jsonl, spec19 §1): the true base pose X_WR and
+// One captured view the scenario uses (views.jsonl, docs/datasets.md §1): the true base pose X_WR and
 // the odometry at its capture, and the simulated time of the capture.
 struct ViewRecord {
   int step = 0, stop = 0;

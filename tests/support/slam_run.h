@@ -1,4 +1,4 @@
-// A small stored SLAM run as `splintr slam` writes it for scoring (issue 19, spec §3), built
+// A small stored SLAM run as `splintr slam` writes it for scoring (issue 19, docs/datasets.md §3), built
 // directly: synthetic hallway images, cheap ridges (keypoint and colour), each step mapped by
 // the engine and committed with its "fingerprint" attachment, config.yaml, steps.jsonl and the
 // images beside them. The robot drives a straight hallway out and part of the way back, so

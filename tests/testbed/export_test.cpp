@@ -1,4 +1,4 @@
-// splintr-sim export (issue 19, spec19 §2): depth registration on synthetic images, then a
+// splintr-sim export (issue 19, docs/datasets.md §2): depth registration on synthetic images, then a
 // short real run with export_frames and a short drive, exported to every format.
 #include "testbed/export.h"
 

@@ -77,7 +77,7 @@ Queries QueriesOf(const splintr::testing::StoredSlamRun& run, int window) {
   return q;
 }
 
-// A truth.json (spec §2) of the stored run: its true positions, places 2 m apart along x.
+// A truth.json (docs/datasets.md §2) of the stored run: its true positions, places 2 m apart along x.
 std::string TruthJsonOf(const splintr::testing::StoredSlamRun& run, double tolerance_m, double time_offset = 0) {
   nlohmann::json steps = nlohmann::json::array();
   for (size_t k = 0; k < run.times.size(); ++k) {
@@ -246,7 +246,7 @@ TEST_CASE("splintr score: a splintr-sim run as a stored run + truth.json gives t
   RunScenario(s, ro);
 
   // The run as `splintr slam` would have written it (config.yaml, steps.jsonl beside map.db),
-  // its truth.jsonl as truth.json (spec §2), each step keyed by a timestamp.
+  // its truth.jsonl as truth.json (docs/datasets.md §2), each step keyed by a timestamp.
   const fs::path sim = dir / "sim";
   std::ofstream(sim / "config.yaml") << s.splintr.ToYaml();
   nlohmann::json truth = {{"format", "splintr-truth/1"},

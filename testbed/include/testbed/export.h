@@ -1,4 +1,4 @@
-// Exporting a run to other tools' formats (issue 19, /work/spec19.md §2): `splintr-sim export
+// Exporting a run to other tools' formats (issue 19, docs/datasets.md §2): `splintr-sim export
 // RUN_DIR --format tum-rgbd|vpr|kitti-poses --out DIR`. RUN_DIR is a `splintr-sim run` output
 // (scenario.yaml + views.jsonl + truth.jsonl + frames/) or a `splintr-sim drive` output
 // (drive.yaml + poses.json + stop_NNN/). Every format also writes truth.json, the testbed's

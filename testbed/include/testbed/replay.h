@@ -1,5 +1,5 @@
 // Scoring a stored SLAM run against ground truth it never saw (issue 19, `splintr score`;
-// formats in /work/spec19.md §2-§4): a `splintr slam` output folder (map.db whose commits
+// formats in docs/datasets.md §2-§4): a `splintr slam` output folder (map.db whose commits
 // carry each step's "fingerprint" attachment, config.yaml, steps.jsonl) and a truth file (a
 // testbed truth.json, exact, or a TUM trajectory). The run is replayed from its fingerprints
 // exactly as `splintr-sim run` maps (testbed/src/pipeline.h: each step's retrieval query, then
@@ -34,11 +34,11 @@ struct RunScoreOptions {
   std::string Validate() const;
 };
 
-// One line of a run's steps.jsonl (spec §3).
+// One line of a run's steps.jsonl (docs/datasets.md §3).
 struct RunStep {
   int step = 0;
   std::optional<double> timestamp;  // the step's first frame's, s; none: null
-  std::vector<std::string> images;  // as written (relative paths: to the run folder)
+  std::vector<std::string> images;  // absolute paths as `splintr slam` writes them (a relative one: from the run folder)
 };
 // Reads steps.jsonl: one object per line with "step" (= its line's index), "timestamp" (a
 // number or null) and "images" (strings). Throws common::InputError naming file, line and field.
@@ -60,7 +60,7 @@ struct ScoringTruth {
   FloorPlan plan;                            // for the page: places, adjacency, trajectory
 };
 
-// From a truth.json (spec §2, "format": "splintr-truth/1"): run step k is the entry whose
+// From a truth.json (docs/datasets.md §2, "format": "splintr-truth/1"): run step k is the entry whose
 // timestamps[0] equals step k's timestamp (within 1 µs: both are written with 6 decimals), or,
 // when the run's step has no timestamp, the entry with "step" k. Every run step must find its
 // entry: otherwise, or on a malformed file, common::InputError naming the file and field.

@@ -1,5 +1,5 @@
 // A real sequence's ground-truth trajectory (the TUM RGB-D benchmark's format) and the ground
-// truth the scorer makes of it for `splintr score` (issue 19, /work/spec19.md §4): each input
+// truth the scorer makes of it for `splintr score` (issue 19, docs/datasets.md §4): each input
 // step's pose interpolated at the step's timestamp, and places made from the trajectory.
 //
 // TUM's format (https://cvg.cit.tum.de/data/datasets/rgbd-dataset/file_formats): text lines
@@ -34,7 +34,7 @@ struct TrajectoryOptions {
                                  // capture runs at 100 Hz
   double place_spacing_m = 1.0;  // a new place wherever the trajectory is at least this far
                                  // from every place so far (a revisit reuses the first pass's
-                                 // places), m, [0.05, 100]; spec §4's default
+                                 // places), m, [0.05, 100]; docs/datasets.md §4
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -84,7 +84,7 @@ TrajectoryPlaces PlacesOf(const std::vector<TrajectoryPose>& trajectory, double 
 // has none) interpolated (InterpolatePose), x, y the position, yaw the optical heading, place
 // the nearest of `places`, stop = k, not kidnapped, no corridor. Steps without a pose get no
 // truth; their indices go to `unmatched` when given. Then the edges between consecutive
-// matched steps' places are added to `places` (spec §4: the trajectory's adjacency).
+// matched steps' places are added to `places` (docs/datasets.md §4: the trajectory's adjacency).
 std::vector<StepTruth> TruthFromTrajectory(const std::vector<TrajectoryPose>& trajectory,
                                            const std::vector<std::optional<double>>& step_times,
                                            const TrajectoryOptions& options, TrajectoryPlaces* places,
