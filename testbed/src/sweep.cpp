@@ -200,6 +200,8 @@ void SlurmBackendOptions::Visit(common::OptionsVisitor& v) {
   v.Field("mem_per_cpu_mb", &mem_per_cpu_mb, "#SBATCH --mem-per-cpu, MB, [1, 10000000]");
   v.Field("time_limit", &time_limit, "#SBATCH --time: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS");
   v.Field("max_parallel", &max_parallel, "array tasks running at once (%P), 0 = no limit, [0, 100000]");
+  v.Field("max_array_size", &max_array_size,
+          "array tasks one submission may hold, the cluster's MaxArraySize (Slurm default 1001), [1, 4000001]");
   v.Field("retries", &retries, "resubmissions of tasks without a complete score.json, [0, 100]");
   v.Field("poll_interval_s", &poll_interval_s, "seconds between squeue polls, (0, 3600]");
   v.Field("extra_sbatch_lines", &extra_sbatch_lines, "more #SBATCH lines for the job script, as written");
@@ -226,6 +228,7 @@ std::string SlurmBackendOptions::Validate() const {
   return common::FirstError({common::CheckRange("cpus_per_task", cpus_per_task, 1, 1024),
                              common::CheckRange("mem_per_cpu_mb", mem_per_cpu_mb, 1, 1e7),
                              common::CheckRange("max_parallel", max_parallel, 0, 100000),
+                             common::CheckRange("max_array_size", max_array_size, 1, 4000001),
                              common::CheckRange("retries", retries, 0, 100),
                              poll_interval_s > 0 ? common::CheckRange("poll_interval_s", poll_interval_s, 0, 3600)
                                                  : "poll_interval_s = " + std::to_string(poll_interval_s) +

@@ -1,4 +1,5 @@
 // The sweep's backends: local child processes and Slurm job arrays.
+#include <algorithm>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -292,45 +293,62 @@ SweepOutcome RunSweepSlurm(const std::string& dir, const std::vector<SweepTask>&
   out.skipped = out.tasks - static_cast<int>(pending.size());
   Say(log, std::to_string(out.tasks) + " tasks, " + std::to_string(out.skipped) + " finished before, " +
                std::to_string(pending.size()) + " to run on Slurm");
-  std::string last_job;
   std::map<std::string, std::string> state_of;  // task id -> Slurm state of its last attempt
   std::map<std::string, std::string> out_of;    // task id -> its last array task's output file
   for (int attempt = 0; !pending.empty(); ++attempt) {
-    // The pending list and the job script, then sbatch.
-    const std::string list = (slurm_dir / ("pending-" + std::to_string(attempt) + ".txt")).string();
-    std::string text;
-    for (const SweepTask& t : pending) {
-      std::string cmd;
-      for (const std::string& a : TaskCommand(binary, dir, t)) cmd += (cmd.empty() ? "" : " ") + ShellQuote(a);
-      text += t.id + "\t" + cmd + "\n";
+    // The pending tasks in arrays of at most max_array_size; per array its list and job
+    // script (the first: pending-A.txt and sweep.sbatch, then pending-A.K.txt, sweep-K.sbatch),
+    // then sbatch. Every array is submitted before any is followed.
+    const size_t chunk = static_cast<size_t>(std::max(1, o.max_array_size));
+    struct Array {
+      std::string job;
+      std::vector<SweepTask> tasks;
+    };
+    std::vector<Array> arrays;
+    for (size_t first = 0, k = 0; first < pending.size(); first += chunk, ++k) {
+      Array a;
+      a.tasks.assign(pending.begin() + static_cast<long>(first),
+                     pending.begin() + static_cast<long>(std::min(pending.size(), first + chunk)));
+      const std::string suffix = k == 0 ? "" : "." + std::to_string(k);
+      const std::string list =
+          (slurm_dir / ("pending-" + std::to_string(attempt) + suffix + ".txt")).string();
+      std::string text;
+      for (const SweepTask& t : a.tasks) {
+        std::string cmd;
+        for (const std::string& arg : TaskCommand(binary, dir, t)) cmd += (cmd.empty() ? "" : " ") + ShellQuote(arg);
+        text += t.id + "\t" + cmd + "\n";
+      }
+      common::WriteFileAtomic(list, text);
+      const std::string script =
+          (slurm_dir / (k == 0 ? std::string("sweep.sbatch") : "sweep-" + std::to_string(k) + ".sbatch")).string();
+      common::WriteFileAtomic(script, SbatchScript(o, dir, list, static_cast<int>(a.tasks.size())));
+      const common::ProcessResult r = run({"sbatch", "--parsable", script});
+      if (!r.started) throw common::InputError("sbatch", "", "", r.error + ": install the Slurm clients");
+      a.job = ParseSbatchJobId(r.output);
+      if (r.exit_code != 0 || a.job.empty()) {
+        throw common::InputError(script, "sbatch", "exit " + std::to_string(r.exit_code),
+                                 "refused the job: " + FirstLine(r.output));
+      }
+      AppendLine(jobs_file, a.job);
+      out.ran += static_cast<int>(a.tasks.size());
+      Say(log, "submitted job " + a.job + ": " + std::to_string(a.tasks.size()) + " tasks (attempt " +
+                   std::to_string(attempt + 1) + " of " + std::to_string(o.retries + 1) + ")");
+      arrays.push_back(std::move(a));
     }
-    common::WriteFileAtomic(list, text);
-    const std::string script = (slurm_dir / "sweep.sbatch").string();
-    common::WriteFileAtomic(script, SbatchScript(o, dir, list, static_cast<int>(pending.size())));
-    const common::ProcessResult r = run({"sbatch", "--parsable", script});
-    if (!r.started) throw common::InputError("sbatch", "", "", r.error + ": install the Slurm clients");
-    const std::string job = ParseSbatchJobId(r.output);
-    if (r.exit_code != 0 || job.empty()) {
-      throw common::InputError(script, "sbatch", "exit " + std::to_string(r.exit_code),
-                               "refused the job: " + FirstLine(r.output));
-    }
-    AppendLine(jobs_file, job);
-    last_job = job;
-    out.ran += static_cast<int>(pending.size());
-    Say(log, "submitted job " + job + ": " + std::to_string(pending.size()) + " tasks (attempt " +
-                 std::to_string(attempt + 1) + " of " + std::to_string(o.retries + 1) + ")");
     const std::vector<SweepTask> submitted = pending;
-    FollowJob(run, job, o, log, [&] {
-      int n = 0;
-      std::error_code ec;
-      for (const SweepTask& t : submitted) n += fs::exists(TaskScorePath(dir, t), ec) ? 1 : 0;
-      return std::to_string(n) + "/" + std::to_string(submitted.size()) + " with score.json";
-    });
-    const std::map<int, std::string> states = SacctStates(run, job);
-    for (size_t i = 0; i < submitted.size(); ++i) {
-      const auto it = states.find(static_cast<int>(i));
-      state_of[submitted[i].id] = it == states.end() ? "" : it->second;
-      out_of[submitted[i].id] = (slurm_dir / (job + "_" + std::to_string(i) + ".out")).string();
+    for (const Array& a : arrays) {
+      FollowJob(run, a.job, o, log, [&] {
+        int n = 0;
+        std::error_code ec;
+        for (const SweepTask& t : submitted) n += fs::exists(TaskScorePath(dir, t), ec) ? 1 : 0;
+        return std::to_string(n) + "/" + std::to_string(submitted.size()) + " with score.json";
+      });
+      const std::map<int, std::string> states = SacctStates(run, a.job);
+      for (size_t i = 0; i < a.tasks.size(); ++i) {
+        const auto it = states.find(static_cast<int>(i));
+        state_of[a.tasks[i].id] = it == states.end() ? "" : it->second;
+        out_of[a.tasks[i].id] = (slurm_dir / (a.job + "_" + std::to_string(i) + ".out")).string();
+      }
     }
     pending = PendingTasks(dir, submitted);
     if (pending.empty() || attempt >= o.retries) break;

@@ -381,6 +381,38 @@ TEST_CASE("the Slurm backend submits the pending tasks, resubmits the failed one
   CHECK(squeue_of_old == 1);
 }
 
+TEST_CASE("more pending tasks than the cluster's MaxArraySize go in several arrays", "[sweep][slurm]") {
+  TempDir dir;
+  dir.Write("a.yaml", kScenario);
+  const std::vector<SweepTask> tasks =
+      ExpandSweep(LoadSweep(dir.Write("sw.yaml", "scenarios: [a.yaml]\nseeds: {from: 1, to: 5}\n")));
+  const std::string out = dir / "out";
+  FakeSlurm fake;
+  fake.dir = out;
+  fake.fail_once = {tasks[4].id};  // in the last array: resubmitted alone
+  SlurmBackendOptions o;
+  o.max_array_size = 2;
+  o.poll_interval_s = 0.01;
+  const SweepOutcome r = RunSweepSlurm(out, tasks, "/bin/sim", o, {},
+                                       [&](const std::vector<std::string>& argv) { return fake(argv); });
+  CHECK(fake.submitted_counts == std::vector<int>{2, 2, 1, 1});
+  CHECK(r.finished == 5);
+  CHECK(r.failed.empty());
+  CHECK(splintr::testing::Slurp(out + "/slurm/jobs.txt") == "100\n101\n102\n103\n");
+  // Each array its own list and script, its indices from 0.
+  const std::string first = splintr::testing::Slurp(out + "/slurm/sweep.sbatch");
+  CHECK(first.find("#SBATCH --array=0-0") != std::string::npos);  // overwritten by the retry
+  CHECK(splintr::testing::Slurp(out + "/slurm/sweep-1.sbatch").find("#SBATCH --array=0-1") != std::string::npos);
+  CHECK(splintr::testing::Slurp(out + "/slurm/sweep-2.sbatch").find("#SBATCH --array=0-0") != std::string::npos);
+  CHECK(splintr::testing::Slurp(out + "/slurm/pending-0.1.txt").rfind(tasks[2].id + "\t", 0) == 0);
+  CHECK(splintr::testing::Slurp(out + "/slurm/pending-0.2.txt").rfind(tasks[4].id + "\t", 0) == 0);
+  CHECK(splintr::testing::Slurp(out + "/slurm/pending-1.txt").rfind(tasks[4].id + "\t", 0) == 0);
+  // Out of range: an InputError naming the key.
+  SlurmBackendOptions bad;
+  bad.max_array_size = 0;
+  CHECK(bad.Validate().find("max_array_size") != std::string::npos);
+}
+
 TEST_CASE("a refused submission is an InputError naming the job script", "[sweep][slurm]") {
   TempDir dir;
   SweepTask t;

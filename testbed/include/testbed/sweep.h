@@ -49,6 +49,9 @@ struct SlurmBackendOptions {
                                         // D-HH:MM or D-HH:MM:SS
   int max_parallel = 0;       // array tasks running at once (--array=0-M%P), 0 = no limit,
                               // [0, 100000]
+  int max_array_size = 1001;  // array tasks one submission may hold: the cluster's
+                              // MaxArraySize (Slurm's default 1001: indices 0-1000); more
+                              // pending tasks go in several arrays, [1, 4000001]
   int retries = 1;            // resubmissions of the tasks that ended without a complete
                               // score.json, [0, 100]
   double poll_interval_s = 10;  // seconds between squeue polls, (0, 3600]
@@ -201,7 +204,9 @@ std::string ShellQuote(const std::string& s);
 // The job id of `sbatch --parsable` output ("123" or "123;cluster"), or "" when there is none.
 std::string ParseSbatchJobId(const std::string& output);
 
-// Submits the pending tasks as job arrays through sbatch, follows them with squeue until
+// Submits the pending tasks as job arrays through sbatch (at most `o.max_array_size` tasks an
+// array: a larger sweep is submitted as several arrays, each its own pending list and script),
+// follows them with squeue until
 // none is queued or running, resubmits the ones without a complete score.json up to
 // `o.retries` times. Job ids are kept in DIR/slurm/jobs.txt: a resumed sweep first waits for
 // the jobs of an earlier invocation still in the queue. Throws common::InputError (exit 2)
