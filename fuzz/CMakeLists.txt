@@ -21,6 +21,8 @@ endfunction()
 splintr_fuzzer(NAME fingerprint SOURCES fingerprint_fuzz.cpp LIBS splintr_core)
 splintr_fuzzer(NAME map_store SOURCES map_store_fuzz.cpp LIBS splintr_slam)
 splintr_fuzzer(NAME config_yaml SOURCES config_yaml_fuzz.cpp LIBS splintr_slam)
+# The TUM RGB-D readers of `splintr slam --tum` and `splintr score` (issue 19).
+splintr_fuzzer(NAME tum SOURCES tum_fuzz.cpp LIBS splintr_common ${OpenCV_LIBS})
 
 # The simulator's harnesses (scenario, plan, glTF/OBJ world) live in their own file.
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim_fuzzers.cmake OPTIONAL)
