@@ -478,6 +478,11 @@ class PlanBuilder {
   explicit PlanBuilder(const Plan& plan) : plan_(plan) { b_.plan = &plan; }
 
   World Build() {
+    // The build holds `Mesh&` from Builder::MeshFor across later meshes' creation (the dressing
+    // keeps a face mesh while it makes its decal mesh, say): the mesh list must never move while
+    // the world is built. Room for far more meshes than a plan within PlanLimits makes (a
+    // generated building has about 250), refused below if ever exceeded; shrunk at the end.
+    b_.world.meshes.reserve(kMaxBuildMeshes);
     b_.world.name = plan_.name;
     b_.seed = static_cast<uint64_t>(plan_.seed);
     b_.world.ambient = static_cast<float>(plan_.ambient);
@@ -495,8 +500,15 @@ class PlanBuilder {
     // written (the worlds built before surface classes keep their bytes).
     if (!plan_.dressed)
       for (Mesh& m : b_.world.meshes) m.surface = InferSurfaceClass(m, b_.world.materials);
+    if (b_.world.meshes.size() > kMaxBuildMeshes) {
+      throw common::InputError(plan_.source, "meshes", std::to_string(b_.world.meshes.size()),
+                               "more meshes than a world may hold (" + std::to_string(kMaxBuildMeshes) + ")");
+    }
+    b_.world.meshes.shrink_to_fit();
     return std::move(b_.world);
   }
+
+  static constexpr size_t kMaxBuildMeshes = 1 << 16;
 
  private:
   // A build error: "key = value: problem" at the line of `key` in the plan.
