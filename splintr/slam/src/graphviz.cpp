@@ -88,11 +88,15 @@ std::string MapToDot(const SlamState& state) {
 
 void WriteDot(const SlamState& state, const std::string& dot_path) { common::WriteFileAtomic(dot_path, MapToDot(state)); }
 
-void RenderDot(const std::string& dot_path, const std::string& out_path, const std::string& format) {
-  // dot -Tsvg map.dot -o out.tmp, then rename into place.
-  const std::string tmp = out_path + ".tmp." + std::to_string(::getpid());
-  const std::string fmt = "-T" + format;
-  std::vector<std::string> args = {"dot", fmt, dot_path, "-o", tmp};
+namespace {
+
+// One `dot -Tformat [extra] dot_path -o tmp`; false when it could not start (errno-like
+// message in *error) or did not exit 0 (its first stderr line in *error).
+bool RunDot(const std::string& dot_path, const std::string& tmp, const std::string& format,
+            const std::vector<std::string>& extra, bool* started, std::string* error) {
+  std::vector<std::string> args = {"dot", "-T" + format};
+  args.insert(args.end(), extra.begin(), extra.end());
+  for (const std::string& a : {dot_path, std::string("-o"), tmp}) args.push_back(a);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -104,9 +108,10 @@ void RenderDot(const std::string& dot_path, const std::string& out_path, const s
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, "dot", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) {
+  *started = spawned == 0;
+  if (!*started) {
     std::remove(err_path.c_str());
-    throw common::InputError(out_path, "", "", "cannot run Graphviz 'dot' (is graphviz installed?)");
+    return false;
   }
   int status = 0;
   const bool ok = waitpid(pid, &status, 0) >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
@@ -118,9 +123,30 @@ void RenderDot(const std::string& dot_path, const std::string& out_path, const s
   }
   std::remove(err_path.c_str());
   if (!first_line.empty() && first_line.back() == '\n') first_line.pop_back();
-  if (!ok) {
-    std::remove(tmp.c_str());
-    throw common::InputError(dot_path, "", "", "Graphviz 'dot' failed to render " + format + (first_line.empty() ? "" : ": " + first_line));
+  if (!ok && first_line.empty() && WIFSIGNALED(status)) first_line = "killed by signal " + std::to_string(WTERMSIG(status));
+  *error = first_line;
+  if (!ok) std::remove(tmp.c_str());
+  return ok;
+}
+
+}  // namespace
+
+void RenderDot(const std::string& dot_path, const std::string& out_path, const std::string& format) {
+  // dot -Tsvg map.dot -o out.tmp, then rename into place.
+  const std::string tmp = out_path + ".tmp." + std::to_string(::getpid());
+  bool started = false;
+  std::string error;
+  if (!RunDot(dot_path, tmp, format, {}, &started, &error)) {
+    if (!started) throw common::InputError(out_path, "", "", "cannot run Graphviz 'dot' (is graphviz installed?)");
+    // Graphviz 2.43 (Debian 12) aborts in neato's spline router on some maps ("free():
+    // invalid next size", found on a generated building's keypoint_only map): the same layout
+    // with straight edges, said on stderr, before giving up.
+    std::string retry_error;
+    if (!RunDot(dot_path, tmp, format, {"-Gsplines=line"}, &started, &retry_error)) {
+      throw common::InputError(dot_path, "", "", "Graphviz 'dot' failed to render " + format + (error.empty() ? "" : ": " + error));
+    }
+    std::fprintf(stderr, "splintr: warning: %s: Graphviz 'dot' failed with curved edges (%s); drawn with straight ones\n",
+                 dot_path.c_str(), error.c_str());
   }
   if (std::rename(tmp.c_str(), out_path.c_str()) != 0) {
     std::remove(tmp.c_str());

@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -49,6 +50,23 @@ TEST_CASE("DOT in the thesis's style: red diamond, blue SLL candidates, dashed l
   svg << in.rdbuf();
   CHECK(svg.str().find("<svg") != std::string::npos);
   CHECK_THROWS_AS(RenderDot(dir / "missing.dot", dir / "x.svg", "svg"), common::InputError);
+}
+
+TEST_CASE("a map Graphviz cannot route with curved edges is drawn with straight ones", "[slam][graphviz]") {
+  // A generated building's keypoint_only map (79 edges) on which Debian 12's Graphviz 2.43
+  // aborts in neato's spline router (heap corruption) whatever the seed of the run.
+  const std::string dot = std::string(SPLINTR_SOURCE_DIR) + "/tests/data/graphviz/neato_spline_abort.dot";
+  ::splintr::testing::TempDir dir;
+  RenderDot(dot, dir / "map.svg", "svg");
+  std::ifstream in(dir / "map.svg");
+  std::stringstream svg;
+  svg << in.rdbuf();
+  CHECK(svg.str().find("<svg") != std::string::npos);
+  CHECK(svg.str().find("<title>63&#45;&gt;64</title>") != std::string::npos);  // its last edge is drawn
+  // Nothing but the SVG is left beside it (the temporary and dot's stderr are removed).
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
+  CHECK(files == 1);
 }
 
 }  // namespace
