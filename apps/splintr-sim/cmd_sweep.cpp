@@ -14,6 +14,7 @@
 #include "common/file.h"
 #include "common/json.h"
 #include "common/lock.h"
+#include "common/options.h"
 #include "common/process.h"
 #include "testbed/sweep.h"
 #include "testbed/sweep_aggregate.h"
@@ -106,8 +107,17 @@ void AddAggregateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("aggregate", "summarise a sweep's finished tasks per configuration (DIR/sweep.json)");
   auto dir = std::make_shared<std::string>();
   cmd->add_option("dir", *dir, "the sweep's directory (splintr-sim sweep --out)")->required();
-  cmd->callback([dir] {
-    const testbed::SweepAggregate a = testbed::AggregateSweep(*dir);
+  auto within = std::make_shared<int>(-1);
+  cmd->add_option("--relocalize-within", *within,
+                  "a kidnap counts as relocalized in time within this many steps of its landing, [0, 1000] "
+                  "(default: the sweep file's aggregate.relocalize_within_steps, else 3)");
+  cmd->callback([dir, within] {
+    testbed::AggregateOptions options = testbed::AggregateOptionsOf(*dir);
+    if (*within != -1) {
+      options.relocalize_within_steps = *within;
+      common::ThrowIfInvalid(options.Validate(), "aggregate --relocalize-within", "");
+    }
+    const testbed::SweepAggregate a = testbed::AggregateSweep(*dir, options);
     common::WriteJsonFile(*dir + "/sweep.json", nlohmann::json(a));
     common::WriteFileAtomic(*dir + "/sweep.html", testbed::SweepHtml(a));
     std::printf("%s", testbed::AggregateTable(a).c_str());

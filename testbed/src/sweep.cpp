@@ -193,6 +193,16 @@ void LocalBackendOptions::Visit(common::OptionsVisitor& v) {
 
 std::string LocalBackendOptions::Validate() const { return common::CheckRange("jobs", jobs, 0, 1024); }
 
+void AggregateOptions::Visit(common::OptionsVisitor& v) {
+  v.Field("relocalize_within_steps", &relocalize_within_steps,
+          "a kidnap counts as relocalized in time when its first correct match comes at most this many steps "
+          "after the landing step (0 = the landing step), [0, 1000]");
+}
+
+std::string AggregateOptions::Validate() const {
+  return common::CheckRange("relocalize_within_steps", relocalize_within_steps, 0, 1000);
+}
+
 void SlurmBackendOptions::Visit(common::OptionsVisitor& v) {
   v.Field("partition", &partition, "#SBATCH --partition, \"\" = the cluster's default");
   v.Field("account", &account, "#SBATCH --account, \"\" = the user's default");
@@ -239,11 +249,14 @@ void SweepSpec::Visit(common::OptionsVisitor& v) {
   v.Field("scenarios", &scenarios, "scenario files, relative to the sweep file");
   v.Section("local", "the local backend", [this](common::OptionsVisitor& s) { local.Visit(s); });
   v.Section("slurm", "the Slurm backend", [this](common::OptionsVisitor& s) { slurm.Visit(s); });
+  v.Section("aggregate", "how splintr-sim aggregate summarises the tasks",
+            [this](common::OptionsVisitor& s) { aggregate.Visit(s); });
 }
 
 std::string SweepSpec::Validate() const {
   if (scenarios.empty() && generated.empty()) return "scenarios = []: must list a scenario (or generated: worlds)";
-  return common::FirstError({common::Prefixed("local", local.Validate()), common::Prefixed("slurm", slurm.Validate())});
+  return common::FirstError({common::Prefixed("local", local.Validate()), common::Prefixed("slurm", slurm.Validate()),
+                             common::Prefixed("aggregate", aggregate.Validate())});
 }
 
 // ---------------------------------------------------------------------------------------
@@ -509,10 +522,23 @@ std::vector<SweepTask> ReadTasks(const std::string& dir) {
 std::string TaskDir(const std::string& dir, const SweepTask& t) { return (fs::path(dir) / "tasks" / t.id).string(); }
 std::string TaskScorePath(const std::string& dir, const SweepTask& t) { return TaskDir(dir, t) + "/score.json"; }
 std::string TaskLogPath(const std::string& dir, const SweepTask& t) { return TaskDir(dir, t) + "/log.txt"; }
+std::string TaskStatusPath(const std::string& dir, const SweepTask& t) { return TaskDir(dir, t) + "/exit_status"; }
+
+void WriteTaskStatus(const std::string& dir, const SweepTask& t, int exit_code) {
+  common::WriteFileAtomic(TaskStatusPath(dir, t), std::to_string(exit_code) + "\n");
+}
 
 bool TaskFinished(const std::string& dir, const SweepTask& t) {
-  const std::string path = TaskScorePath(dir, t);
   std::error_code ec;
+  const std::string status = TaskStatusPath(dir, t);
+  if (!fs::is_regular_file(status, ec)) return false;
+  try {
+    const std::string code = common::ReadFile(status);
+    if (code != "0\n" && code != "1\n") return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  const std::string path = TaskScorePath(dir, t);
   if (!fs::is_regular_file(path, ec)) return false;
   try {
     common::ReadJsonFile(path).get<Score>();

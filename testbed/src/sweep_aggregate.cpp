@@ -9,9 +9,11 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "common/errors.h"
 #include "common/json.h"
+#include "common/options.h"
 
 namespace testbed {
 namespace fs = std::filesystem;
@@ -51,6 +53,15 @@ std::string Cell(const MeasureStats& m, int decimals) {
   } else {
     std::snprintf(buf, sizeof buf, "%.*f ± %.*f (%.*f)", decimals, m.mean, decimals, m.stddev, decimals, m.worst);
   }
+  return buf;
+}
+
+// "k/n (share)" of the kidnaps onto mapped ground relocalized in time, "-" without any.
+std::string InTimeCell(const MethodAggregate& m) {
+  if (m.kidnaps_onto_mapped == 0) return "-";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%d/%d (%.2f)", m.relocalized_in_time, m.kidnaps_onto_mapped,
+                static_cast<double>(m.relocalized_in_time) / m.kidnaps_onto_mapped);
   return buf;
 }
 
@@ -123,15 +134,29 @@ const std::vector<MeasureDef>& SweepMeasures() {
   return kMeasures;
 }
 
-SweepAggregate AggregateSweep(const std::string& dir) {
+AggregateOptions AggregateOptionsOf(const std::string& dir) {
+  AggregateOptions o;
+  const std::string path = dir + "/sweep.yaml";
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return o;
+  const YAML::Node root = common::ReadYamlMapping(path);
+  common::LoadValidated(root["aggregate"], path, "aggregate", [&o](common::OptionsVisitor& v) { o.Visit(v); },
+                        [&o] { return o.Validate(); });
+  return o;
+}
+
+SweepAggregate AggregateSweep(const std::string& dir, const AggregateOptions& options) {
   const std::vector<SweepTask> tasks = ReadTasks(dir);
   SweepAggregate a;
+  a.options = options;
   a.tasks = static_cast<int>(tasks.size());
   // Values per configuration: method -> measure -> values; run measures apart.
   struct Values {
     std::vector<std::string> methods;  // first-seen order
     std::map<std::string, std::vector<std::vector<double>>> by_method;
     std::map<std::string, std::vector<std::vector<PrPoint>>> curves;
+    std::map<std::string, std::vector<double>> in_time;  // per task: share relocalized in time
+    std::map<std::string, std::pair<int, int>> pooled;  // kidnaps onto mapped ground, in time
     std::vector<double> wall, per_step;
   };
   std::map<std::string, size_t> index;
@@ -168,6 +193,15 @@ SweepAggregate AggregateSweep(const std::string& dir) {
         if (defs[i].get(s, &x)) v.by_method[method][i].push_back(x);
       }
       v.curves[method].push_back(s.pr_curve);
+      int n = 0, ok = 0;
+      for (const KidnapScore& k : s.kidnaps) {
+        if (!k.onto_mapped) continue;
+        ++n;
+        ok += k.relocalized && k.steps_to_relocalize <= options.relocalize_within_steps ? 1 : 0;
+      }
+      if (n > 0) v.in_time[method].push_back(static_cast<double>(ok) / n);
+      v.pooled[method].first += n;
+      v.pooled[method].second += ok;
     }
     const std::string timing = TaskDir(dir, t) + "/timing.json";
     std::error_code ec;
@@ -188,6 +222,10 @@ SweepAggregate AggregateSweep(const std::string& dir) {
       for (size_t i = 0; i < defs.size(); ++i) {
         m.measures.push_back(Summarize(defs[i].name, v.by_method.at(method)[i], defs[i].higher_is_better));
       }
+      m.measures.push_back(Summarize("kidnaps_relocalized_in_time",
+                                     v.in_time.count(method) ? v.in_time.at(method) : std::vector<double>{}, true));
+      m.kidnaps_onto_mapped = v.pooled.at(method).first;
+      m.relocalized_in_time = v.pooled.at(method).second;
       c.methods.push_back(std::move(m));
     }
   }
@@ -195,11 +233,14 @@ SweepAggregate AggregateSweep(const std::string& dir) {
 }
 
 std::string AggregateTable(const SweepAggregate& a) {
+  const std::string within = std::to_string(a.options.relocalize_within_steps);
   std::string out = "sweep: " + std::to_string(a.finished) + " of " + std::to_string(a.tasks) +
-                    " tasks finished; cells: mean ± std (worst) over the seeds\n\n";
+                    " tasks finished; cells: mean ± std (worst) over the tasks; relocalized: the share of a task's "
+                    "kidnaps onto mapped ground relocalized before the next; within " + within +
+                    ": relocalized within " + within + " steps of the landing, pooled over the tasks\n\n";
   out += "| scenario | overrides | method | tasks | R@100P | PR AUC | edge precision | places/node | "
-         "loop closures ok | false loop closures | relocalized | s/step |\n";
-  out += "|---|---|---|---:|---|---|---|---|---|---|---|---|\n";
+         "loop closures ok | false loop closures | relocalized | within " + within + " | s/step |\n";
+  out += "|---|---|---|---:|---|---|---|---|---|---|---|---|---|\n";
   for (const ConfigAggregate& c : a.configs) {
     std::string overrides;
     for (const std::string& o : c.overrides) overrides += (overrides.empty() ? "" : ", ") + o;
@@ -207,7 +248,7 @@ std::string AggregateTable(const SweepAggregate& a) {
     const MeasureStats* per_step = Find(c.run, "seconds_per_step");
     const std::string tasks = std::to_string(c.finished) + (c.finished < c.tasks ? "/" + std::to_string(c.tasks) : "");
     if (c.methods.empty()) {
-      out += "| " + c.scenario + " | " + overrides + " | - | " + tasks + " | - | - | - | - | - | - | - | - |\n";
+      out += "| " + c.scenario + " | " + overrides + " | - | " + tasks + " | - | - | - | - | - | - | - | - | - |\n";
       continue;
     }
     for (size_t i = 0; i < c.methods.size(); ++i) {
@@ -220,7 +261,7 @@ std::string AggregateTable(const SweepAggregate& a) {
              cell("recall_at_100p", 3) + " | " + cell("pr_auc", 3) + " | " + cell("edge_precision", 3) + " | " +
              cell("places_per_node", 2) + " | " + cell("loop_closures_correct", 1) + " | " +
              cell("false_loop_closures", 1) + " | " + cell("kidnaps_relocalized", 2) + " | " +
-             (i == 0 && per_step ? Cell(*per_step, 2) : std::string("-")) + " |\n";
+             InTimeCell(c.methods[i]) + " | " + (i == 0 && per_step ? Cell(*per_step, 2) : std::string("-")) + " |\n";
     }
   }
   return out;
@@ -288,7 +329,8 @@ std::string SweepHtml(const SweepAggregate& a) {
   // The table.
   h << "<h2>Per configuration and method (mean ± std, worst)</h2>\n<table id=\"table\"><tr><th>scenario</th><th>overrides"
        "</th><th>method</th><th>tasks</th><th>R@100P</th><th>PR AUC</th><th>edge precision</th><th>places/node</th>"
-       "<th>loop closures ok</th><th>false loop closures</th><th>relocalized</th></tr>\n";
+       "<th>loop closures ok</th><th>false loop closures</th><th>relocalized</th><th>within "
+    << a.options.relocalize_within_steps << " steps (pooled)</th></tr>\n";
   for (const ConfigAggregate& c : a.configs) {
     std::string overrides;
     for (const std::string& o : c.overrides) overrides += (overrides.empty() ? "" : ", ") + o;
@@ -301,7 +343,8 @@ std::string SweepHtml(const SweepAggregate& a) {
         << Esc(m.method) << "</td><td>" << c.finished << "/" << c.tasks << "</td><td>" << Esc(cell("recall_at_100p", 3))
         << "</td><td>" << Esc(cell("pr_auc", 3)) << "</td><td>" << Esc(cell("edge_precision", 3)) << "</td><td>"
         << Esc(cell("places_per_node", 2)) << "</td><td>" << Esc(cell("loop_closures_correct", 1)) << "</td><td>"
-        << Esc(cell("false_loop_closures", 1)) << "</td><td>" << Esc(cell("kidnaps_relocalized", 2)) << "</td></tr>\n";
+        << Esc(cell("false_loop_closures", 1)) << "</td><td>" << Esc(cell("kidnaps_relocalized", 2)) << "</td><td>"
+        << Esc(InTimeCell(m)) << "</td></tr>\n";
     }
   }
   h << "</table>\n";
@@ -431,7 +474,10 @@ void to_json(nlohmann::json& j, const MeasureStats& m) {
 }
 
 void to_json(nlohmann::json& j, const MethodAggregate& m) {
-  j = nlohmann::json{{"method", m.method}, {"measures", m.measures}};
+  j = nlohmann::json{{"method", m.method},
+                     {"measures", m.measures},
+                     {"kidnaps_onto_mapped", m.kidnaps_onto_mapped},
+                     {"relocalized_in_time", m.relocalized_in_time}};
 }
 
 void to_json(nlohmann::json& j, const ConfigAggregate& c) {
@@ -441,7 +487,10 @@ void to_json(nlohmann::json& j, const ConfigAggregate& c) {
 }
 
 void to_json(nlohmann::json& j, const SweepAggregate& a) {
-  j = nlohmann::json{{"tasks", a.tasks}, {"finished", a.finished}, {"configs", a.configs}};
+  j = nlohmann::json{{"options", {{"relocalize_within_steps", a.options.relocalize_within_steps}}},
+                     {"tasks", a.tasks},
+                     {"finished", a.finished},
+                     {"configs", a.configs}};
 }
 
 }  // namespace testbed

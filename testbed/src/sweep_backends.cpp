@@ -89,16 +89,19 @@ SweepOutcome RunSweepLocal(const std::string& dir, const std::vector<SweepTask>&
     running.erase(it);
     ++done;
     const int code = common::ExitCodeOf(status);
+    WriteTaskStatus(dir, t, code);
     const std::string progress = " (" + std::to_string(done) + "/" + std::to_string(pending.size()) + ")";
     if (TaskFinished(dir, t)) {
-      // A run whose expectations fail exits 1 with its score written: finished, noted.
+      // A run whose expectations fail exits 1 with every output written: finished, noted.
       Say(log, "task " + t.id + " finished in " + std::to_string(static_cast<int>(secs + 0.5)) + " s" +
                    (code != 0 ? ", exit " + std::to_string(code) + " (expectations not met)" : "") + progress);
       return;
     }
-    FailedTask f{t.id, TaskLogPath(dir, t),
-                 "exit " + std::to_string(code) + ", no complete score.json; the log ends:\n" +
-                     common::TailOfFile(TaskLogPath(dir, t), kLogTailLines)};
+    std::string why = "exit " + std::to_string(code);
+    if (code == 0 || code == 1) why += ", no complete score.json";
+    why += "; the log ends:\n";
+    why += common::TailOfFile(TaskLogPath(dir, t), kLogTailLines);
+    FailedTask f{t.id, TaskLogPath(dir, t), why};
     Say(log, "task " + t.id + " FAILED: exit " + std::to_string(code) + ", log " + f.log + progress);
     out.failed.push_back(std::move(f));
   };
@@ -108,6 +111,8 @@ SweepOutcome RunSweepLocal(const std::string& dir, const std::vector<SweepTask>&
     fs::create_directories(TaskDir(dir, t));
     const std::string log_path = TaskLogPath(dir, t);
     AppendLine(log_path, "=== splintr-sim sweep: local, started " + Now());
+    std::error_code ec;
+    fs::remove(TaskStatusPath(dir, t), ec);  // a stale status of an earlier attempt
     const pid_t pid = common::SpawnLogged(TaskCommand(binary, dir, t), log_path, {"OMP_THREAD_LIMIT=1"});
     running.emplace(pid, Running{t, Clock::now()});
     ++out.ran;
@@ -172,9 +177,15 @@ std::string SbatchScript(const SlurmBackendOptions& o, const std::string& dir, c
   s << "cmd=${line#*$'\\t'}\n";
   s << "log=" << ShellQuote((fs::path(dir) / "tasks").string()) << "/\"$id\"/log.txt\n";
   s << "mkdir -p \"$(dirname \"$log\")\"\n";
+  s << "rm -f \"${log%/log.txt}/exit_status\"\n";
   s << "echo \"=== splintr-sim sweep: slurm job ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID} on $(hostname), "
        "started $(date +%Y-%m-%dT%H:%M:%S%z)\" >>\"$log\"\n";
-  s << "eval \"$cmd\" >>\"$log\" 2>&1\n";
+  // The run's exit status beside its log (TaskFinished reads it), written even when it fails.
+  s << "status=0\n";
+  s << "eval \"$cmd\" >>\"$log\" 2>&1 || status=$?\n";
+  s << "echo \"$status\" >\"${log%/log.txt}/exit_status.tmp\" && mv -f \"${log%/log.txt}/exit_status.tmp\" "
+       "\"${log%/log.txt}/exit_status\"\n";
+  s << "exit \"$status\"\n";
   return s.str();
 }
 

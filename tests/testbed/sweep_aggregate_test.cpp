@@ -92,6 +92,7 @@ TEST_CASE("a sweep's scores are grouped by configuration and summarised per meth
     b.recall_at_100p = baseline_r100[i];
     common::WriteJsonFile(td + "/baselines/keypoint_only/score.json", nlohmann::json(b));
     common::WriteJsonFile(td + "/timing.json", nlohmann::json{{"wall_seconds", wall[i]}, {"steps", steps[i]}});
+    WriteTaskStatus(out, tasks[i], 0);
   }
   // A partial score (a killed writer) in the unfinished task does not count.
   fs::create_directories(TaskDir(out, tasks[5]));
@@ -164,6 +165,62 @@ TEST_CASE("a sweep's scores are grouped by configuration and summarised per meth
   CHECK(table.find(cell) != std::string::npos);
   CHECK(table.find("5 of 6 tasks finished") != std::string::npos);
   CHECK(table.find("| 2/3 |") != std::string::npos);
+  // Relocalized within the default 3 steps, pooled: task 0's kidnap (2 steps) of two.
+  CHECK(a.options.relocalize_within_steps == 3);
+  CHECK(c0.methods[0].kidnaps_onto_mapped == 2);
+  CHECK(c0.methods[0].relocalized_in_time == 1);
+  CHECK(table.find("| 1/2 (0.50) |") != std::string::npos);
+  CHECK(j["configs"][0]["methods"][0]["relocalized_in_time"] == 1);
+  CHECK(j["options"]["relocalize_within_steps"] == 3);
+}
+
+TEST_CASE("kidnaps relocalized in time: the bound, pooled counts and kidnaps off the map", "[sweep][aggregate]") {
+  TempDir dir;
+  const std::string out = dir.path();
+  std::vector<SweepTask> tasks;
+  for (int seed = 1; seed <= 2; ++seed) {
+    SweepTask t;
+    t.id = "k-s" + std::to_string(seed);
+    t.scenario = "/s/k.yaml";
+    t.scenario_entry = "k.yaml";
+    t.seed = seed;
+    t.config = "k";
+    tasks.push_back(t);
+  }
+  WriteTasks(out, tasks);
+  // Task 1: relocalized after 0, 3 and 4 steps, one not, one carried off the map (relocalized
+  // at once, but not counted); task 2: after 1 step.
+  Score s1;
+  for (int steps : {0, 3, 4}) s1.kidnaps.push_back(KidnapScore{.step = 10, .relocalized = true, .steps_to_relocalize = steps});
+  s1.kidnaps.push_back(KidnapScore{.step = 20, .relocalized = false});
+  s1.kidnaps.push_back(KidnapScore{.step = 30, .relocalized = true, .steps_to_relocalize = 0, .onto_mapped = false});
+  Score s2;
+  s2.kidnaps.push_back(KidnapScore{.step = 5, .relocalized = true, .steps_to_relocalize = 1});
+  for (size_t i = 0; i < 2; ++i) {
+    fs::create_directories(TaskDir(out, tasks[i]));
+    common::WriteJsonFile(TaskScorePath(out, tasks[i]), nlohmann::json(i == 0 ? s1 : s2));
+    WriteTaskStatus(out, tasks[i], 1);
+  }
+  const auto in_time = [&](const SweepAggregate& a) { return a.configs.at(0).methods.at(0); };
+  const MethodAggregate m3 = in_time(AggregateSweep(out));  // default: within 3
+  CHECK(m3.kidnaps_onto_mapped == 5);
+  CHECK(m3.relocalized_in_time == 3);  // 0, 3 and 1 steps
+  const MeasureStats& share = Get(m3.measures, "kidnaps_relocalized_in_time");
+  CHECK(share.values == std::vector<double>{2.0 / 4.0, 1.0});
+  CHECK(Get(m3.measures, "kidnaps_relocalized").values == std::vector<double>{3.0 / 4.0, 1.0});
+  const MethodAggregate m0 = in_time(AggregateSweep(out, AggregateOptions{.relocalize_within_steps = 0}));
+  CHECK(m0.relocalized_in_time == 1);
+
+  // The bound from the sweep file's copy; a bad value names the file and the key.
+  CHECK(AggregateOptionsOf(out).relocalize_within_steps == 3);  // no sweep.yaml: the default
+  std::ofstream(out + "/sweep.yaml") << "scenarios: [k.yaml]\naggregate: {relocalize_within_steps: 4}\n";
+  CHECK(AggregateOptionsOf(out).relocalize_within_steps == 4);
+  CHECK(in_time(AggregateSweep(out, AggregateOptionsOf(out))).relocalized_in_time == 4);
+  std::ofstream(out + "/sweep.yaml") << "aggregate: {relocalize_within_steps: -1}\n";
+  CHECK_THROWS_WITH(AggregateOptionsOf(out), Catch::Contains("sweep.yaml") && Catch::Contains("relocalize_within_steps") &&
+                                                 Catch::Contains("-1"));
+  std::ofstream(out + "/sweep.yaml") << "aggregate: {within: 3}\n";
+  CHECK_THROWS_WITH(AggregateOptionsOf(out), Catch::Contains("aggregate.within"));
 }
 
 }  // namespace

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
       common::WriteJsonFile(file, nlohmann::json(s));
     }
     common::WriteJsonFile(td + "/timing.json", nlohmann::json{{"wall_seconds", 10.0 + static_cast<double>(i)}, {"steps", 4}});
+    testbed::WriteTaskStatus(out, tasks[i], 0);
   }
   std::printf("%s\n", out.c_str());
   return 0;

@@ -99,14 +99,14 @@ TEST_CASE("a sweep killed with SIGKILL resumes by running the same command again
   TempDir dir;
   const std::string out = dir / "sweep";
   fs::create_directories(out);
-  // One task at a time, so the kill after the first score leaves three to do.
+  // One task at a time, so the kill after the first run ended leaves three to do.
   const pid_t pid = common::SpawnLogged({kSim, "sweep", kSweep, "--out", out, "--backend", "local", "--jobs", "1"},
                                         dir / "first.log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
   auto finished = [&] {
     int n = 0;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(out + "/tasks", ec)) n += fs::exists(e.path() / "score.json");
+    for (const auto& e : fs::directory_iterator(out + "/tasks", ec)) n += fs::exists(e.path() / "exit_status");
     return n;
   };
   while (finished() == 0 && std::chrono::steady_clock::now() < deadline) {

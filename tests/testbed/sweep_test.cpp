@@ -36,12 +36,14 @@ common::InputError SweepError(const TempDir& dir, const std::string& yaml) {
   return splintr::testing::InputErrorOf([&] { LoadSweep(path); }, yaml);
 }
 
-// Writes a score.json for task `t` of sweep dir `dir` (a default Score with `recall_at_100p`).
-void WriteScore(const std::string& dir, const SweepTask& t, double recall_at_100p = 0.5) {
+// Writes a score.json for task `t` of sweep dir `dir` (a default Score with `recall_at_100p`)
+// and, as a backend does when the run has ended, its exit status (none when `status` < 0).
+void WriteScore(const std::string& dir, const SweepTask& t, double recall_at_100p = 0.5, int status = 0) {
   fs::create_directories(TaskDir(dir, t));
   Score s;
   s.recall_at_100p = recall_at_100p;
   common::WriteJsonFile(TaskScorePath(dir, t), nlohmann::json(s));
+  if (status >= 0) WriteTaskStatus(dir, t, status);
 }
 
 TEST_CASE("a sweep file expands into the Cartesian product of scenarios, grid values and seeds", "[sweep]") {
@@ -207,12 +209,31 @@ TEST_CASE("tasks.jsonl round-trips and a task is finished only with a score.json
   std::ofstream(TaskLogPath(out, tasks[2])) << "step 3/4\n";
   fs::create_directories(TaskDir(out, tasks[3]));
   std::ofstream(TaskScorePath(out, tasks[3])) << "{\"steps\": \"many\"}\n";
+  for (int i : {1, 2, 3}) WriteTaskStatus(out, tasks[i], 0);
   CHECK(TaskFinished(out, tasks[0]));
   CHECK_FALSE(TaskFinished(out, tasks[1]));
   CHECK_FALSE(TaskFinished(out, tasks[2]));
   CHECK_FALSE(TaskFinished(out, tasks[3]));
   const std::vector<SweepTask> pending = PendingTasks(out, tasks);
   REQUIRE(pending.size() == 3);
+  // The exit status decides with the score: 1 (expectations not met, every output written) is
+  // finished; 2 (an error after score.json, e.g. in a baseline), a signal or no status (the
+  // run still going, or killed with its backend) is not.
+  {
+    TempDir d2;
+    const std::string o2 = d2 / "out";
+    WriteScore(o2, tasks[0], 0.5, 1);
+    WriteScore(o2, tasks[1], 0.5, 2);
+    WriteScore(o2, tasks[2], 0.5, 137);
+    WriteScore(o2, tasks[3], 0.5, -1);
+    CHECK(TaskFinished(o2, tasks[0]));
+    CHECK_FALSE(TaskFinished(o2, tasks[1]));
+    CHECK_FALSE(TaskFinished(o2, tasks[2]));
+    CHECK_FALSE(TaskFinished(o2, tasks[3]));
+    CHECK(splintr::testing::Slurp(TaskStatusPath(o2, tasks[1])) == "2\n");
+    std::ofstream(TaskStatusPath(o2, tasks[0])) << "0";  // no newline: not what a backend writes
+    CHECK_FALSE(TaskFinished(o2, tasks[0]));
+  }
   CHECK(pending[0].id == tasks[1].id);
   // A corrupt tasks.jsonl names its file and line.
   std::ofstream(out + "/tasks.jsonl", std::ios::app) << "{\"id\": \"../x\", \"scenario\": \"a\", \"scenario_entry\": "
@@ -280,9 +301,11 @@ TEST_CASE("the job-array script asks for what the options say and runs line i + 
   const std::string log0 = splintr::testing::Slurp(dir / "tasks/first/log.txt");
   CHECK(log0.find("=== splintr-sim sweep: slurm job 9_0") != std::string::npos);
   CHECK(log0.find("ran first\n") != std::string::npos);
+  CHECK(splintr::testing::Slurp(dir / "tasks/first/exit_status") == "0\n");
   const common::ProcessResult r1 = common::RunProcess({"bash", script}, {"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_JOB_ID=9"});
   CHECK(r1.exit_code == 3);  // the task's exit status is the array task's
   CHECK(splintr::testing::Slurp(dir / "tasks/second/log.txt").find("it's second's\n") != std::string::npos);
+  CHECK(splintr::testing::Slurp(dir / "tasks/second/exit_status") == "3\n");  // recorded even when it fails
   const common::ProcessResult r2 = common::RunProcess({"bash", script}, {"SLURM_ARRAY_TASK_ID=2", "SLURM_ARRAY_JOB_ID=9"});
   CHECK(r2.exit_code == 2);
 }

@@ -38,6 +38,17 @@ struct LocalBackendOptions {
   std::string Validate() const;
 };
 
+// How `splintr-sim aggregate` summarises the tasks (the sweep file's `aggregate:` section).
+struct AggregateOptions {
+  int relocalize_within_steps = 3;  // a kidnap onto mapped ground counts as relocalized in
+                                    // time when its first correct match (a node within the
+                                    // scorer's tolerance of the true pose) comes at most this
+                                    // many steps after the landing step (0 = at the landing
+                                    // step itself), [0, 1000] (issue 16: "within 3 steps")
+  void Visit(common::OptionsVisitor& v);
+  std::string Validate() const;
+};
+
 // The Slurm backend: one job array per submission, one array task per sweep task.
 struct SlurmBackendOptions {
   std::string partition;      // #SBATCH --partition, "" = the cluster's default
@@ -104,9 +115,10 @@ struct SweepSpec {
   std::vector<GeneratedWorlds> generated;  // `generated:` (a mapping or a list of them)
   LocalBackendOptions local;
   SlurmBackendOptions slurm;
+  AggregateOptions aggregate;
   std::string source;         // the sweep file
 
-  // scenarios, local and slurm (seeds and grid are read by LoadSweep).
+  // scenarios, local, slurm and aggregate (seeds and grid are read by LoadSweep).
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -154,11 +166,19 @@ SweepTask TaskFromJson(const nlohmann::json& j, const std::string& file, int lin
 void WriteTasks(const std::string& dir, const std::vector<SweepTask>& tasks);
 std::vector<SweepTask> ReadTasks(const std::string& dir);
 
-// DIR/tasks/ID, DIR/tasks/ID/score.json, DIR/tasks/ID/log.txt.
+// DIR/tasks/ID, DIR/tasks/ID/score.json, DIR/tasks/ID/log.txt, DIR/tasks/ID/exit_status.
 std::string TaskDir(const std::string& dir, const SweepTask& t);
 std::string TaskScorePath(const std::string& dir, const SweepTask& t);
 std::string TaskLogPath(const std::string& dir, const SweepTask& t);
-// Finished: its score.json exists and parses as a score (testbed::Score).
+std::string TaskStatusPath(const std::string& dir, const SweepTask& t);
+// The run's exit status, written (atomically) by the backend once the run has ended: "0\n"
+// (passed) or "1\n" (its expectations failed, every output written); anything else is a run
+// that stopped early (e.g. 2: an error after score.json was written, so its profiles' and
+// baselines' scores are missing; 128 + N: killed by signal N).
+void WriteTaskStatus(const std::string& dir, const SweepTask& t, int exit_code);
+// Finished: the run ended with status 0 or 1 (TaskStatusPath) and its score.json parses as
+// a score (testbed::Score). A score.json alone is not enough: the run writes it before its
+// further profiles, baselines and report.
 bool TaskFinished(const std::string& dir, const SweepTask& t);
 // The tasks that are not finished, in order.
 std::vector<SweepTask> PendingTasks(const std::string& dir, const std::vector<SweepTask>& tasks);

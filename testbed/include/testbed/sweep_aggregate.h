@@ -42,8 +42,16 @@ const std::vector<MeasureDef>& SweepMeasures();
 // (profiles/NAME/score.json) and each baseline (baselines/NAME/score.json).
 struct MethodAggregate {
   std::string method;
-  std::vector<MeasureStats> measures;  // SweepMeasures() order
+  std::vector<MeasureStats> measures;  // SweepMeasures() order, then
+                                       // "kidnaps_relocalized_in_time" (per task: the share of
+                                       // its kidnaps onto mapped ground relocalized within
+                                       // AggregateOptions::relocalize_within_steps)
   std::vector<std::vector<PrPoint>> pr_curves;  // each finished task's PR sweep (score.json)
+  // Pooled over the finished tasks: kidnaps onto mapped ground, and those relocalized within
+  // AggregateOptions::relocalize_within_steps (the benchmark's "share relocalized within 3
+  // steps" is relocalized_in_time / kidnaps_onto_mapped).
+  int kidnaps_onto_mapped = 0;
+  int relocalized_in_time = 0;
 };
 
 struct ConfigAggregate {
@@ -58,13 +66,18 @@ struct ConfigAggregate {
 };
 
 struct SweepAggregate {
+  AggregateOptions options;
   int tasks = 0, finished = 0;
   std::vector<ConfigAggregate> configs;  // in the order of tasks.jsonl
 };
 
 // Reads DIR/tasks.jsonl and every finished task's scores (score.json and those of its
 // profiles and baselines) and timing.json. Throws common::InputError on a malformed file.
-SweepAggregate AggregateSweep(const std::string& dir);
+SweepAggregate AggregateSweep(const std::string& dir, const AggregateOptions& options = {});
+
+// The `aggregate:` section of DIR/sweep.yaml (the sweep file's copy), or the defaults when
+// the copy has none; a malformed or out-of-range value throws common::InputError.
+AggregateOptions AggregateOptionsOf(const std::string& dir);
 
 // A Markdown table: one row per configuration and method, mean ± std (worst) of the main
 // measures and the number of tasks.
