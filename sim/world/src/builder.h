@@ -41,6 +41,7 @@ struct MeshKey {
 
 struct Builder {
   const Plan* plan = nullptr;         // not owned
+  std::string source = "<plan>";      // the plan file, for errors
   uint64_t seed = 1;
   World world;
   std::map<std::string, int> material_index;
@@ -86,9 +87,9 @@ struct Builder {
     m.collides = collides;
     m.door = door;
     m.surface = label > 0 && surface == SurfaceClass::kOther ? SurfaceClass::kProp : surface;
-    world.meshes.push_back(std::move(m));
+    Mesh& added = PushBuildMesh(&world, std::move(m), source);
     mesh_index[key] = static_cast<int>(world.meshes.size()) - 1;
-    return world.meshes.back();
+    return added;
   }
 };
 

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/rng.h"
+#include "internal.h"
 
 namespace fs = std::filesystem;
 
@@ -240,7 +241,7 @@ PlacedFurniture AddFurniture(const Catalog& catalog, const CatalogModel& model, 
       m.material = ModelMaterialIndex(catalog, model, mat, static_cast<size_t>(mm.material), world);
       m.label = label;
       m.collides = false;
-      world->meshes.push_back(std::move(m));
+      PushBuildMesh(world, std::move(m), pl.prop_name);
       found = mesh_of_material.emplace(mm.material, world->meshes.size() - 1).first;
     }
     Mesh& m = world->meshes[found->second];
@@ -264,7 +265,7 @@ PlacedFurniture AddFurniture(const Catalog& catalog, const CatalogModel& model, 
     hull.collides = true;
     hull.visible = false;
     AddPrism(hull, ConvexHull(footprint), z0, z0 + size.y);
-    world->meshes.push_back(std::move(hull));
+    PushBuildMesh(world, std::move(hull), pl.prop_name);
   }
   // Ground truth.
   Prop p;

@@ -71,7 +71,8 @@ struct PlacedFurniture {
 
 // Adds the model to `world`: one mesh per kept material (labelled, not colliding), the convex
 // prism of its footprint from base to top (collides, invisible), the prop (kind "model",
-// centre of its box, facing, width x height, depth, catalog id) and its attribution.
+// centre of its box, facing, width x height, depth, catalog id) and its attribution. Only
+// within a build (`world` reserved as internal::PushBuildMesh requires).
 PlacedFurniture AddFurniture(const Catalog& catalog, const CatalogModel& model, const LoadedModel& geometry,
                              const FurniturePlacement& placement, World* world);
 

@@ -115,4 +115,21 @@ inline constexpr const char* kGenerator = "splintr-sim build-world";
 // A third-party message made safe to print: printable ASCII only, at most 200 characters.
 std::string Printable(const std::string& message);
 
+// ---- The mesh list of a world being built (plan.cpp, dressing.cpp, furniture.cpp). ----
+// The build holds `Mesh&` into world.meshes across later meshes' creation (the dressing keeps
+// a face mesh while it makes its decal mesh; a door's leaf, hardware and glass meshes are
+// fetched together), so the list must never reallocate while a world is built: the build
+// reserves kMaxBuildMeshes, and every mesh goes in through PushBuildMesh, which refuses (an
+// InputError naming `source`) the one that would not fit instead of moving the others. A
+// generated building makes about 250 meshes; a plan within PlanLimits far fewer than this.
+inline constexpr size_t kMaxBuildMeshes = size_t{1} << 16;
+inline Mesh& PushBuildMesh(World* world, Mesh&& m, const std::string& source) {
+  if (world->meshes.size() >= world->meshes.capacity() || world->meshes.size() >= kMaxBuildMeshes) {
+    throw common::InputError(source, "meshes", std::to_string(world->meshes.size() + 1),
+                             "more meshes than a world may hold (" + std::to_string(kMaxBuildMeshes) + ")");
+  }
+  world->meshes.push_back(std::move(m));
+  return world->meshes.back();
+}
+
 }  // namespace sim::internal

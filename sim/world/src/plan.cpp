@@ -475,14 +475,15 @@ using namespace internal;  // Builder, geometry helpers, segments (builder.h)
 
 class PlanBuilder {
  public:
-  explicit PlanBuilder(const Plan& plan) : plan_(plan) { b_.plan = &plan; }
+  explicit PlanBuilder(const Plan& plan) : plan_(plan) {
+    b_.plan = &plan;
+    b_.source = plan.source;
+  }
 
   World Build() {
-    // The build holds `Mesh&` from Builder::MeshFor across later meshes' creation (the dressing
-    // keeps a face mesh while it makes its decal mesh, say): the mesh list must never move while
-    // the world is built. Room for far more meshes than a plan within PlanLimits makes (a
-    // generated building has about 250), refused below if ever exceeded; shrunk at the end.
-    b_.world.meshes.reserve(kMaxBuildMeshes);
+    // The mesh list never moves while the world is built (internal::PushBuildMesh); shrunk at
+    // the end.
+    b_.world.meshes.reserve(internal::kMaxBuildMeshes);
     b_.world.name = plan_.name;
     b_.seed = static_cast<uint64_t>(plan_.seed);
     b_.world.ambient = static_cast<float>(plan_.ambient);
@@ -500,15 +501,10 @@ class PlanBuilder {
     // written (the worlds built before surface classes keep their bytes).
     if (!plan_.dressed)
       for (Mesh& m : b_.world.meshes) m.surface = InferSurfaceClass(m, b_.world.materials);
-    if (b_.world.meshes.size() > kMaxBuildMeshes) {
-      throw common::InputError(plan_.source, "meshes", std::to_string(b_.world.meshes.size()),
-                               "more meshes than a world may hold (" + std::to_string(kMaxBuildMeshes) + ")");
-    }
     b_.world.meshes.shrink_to_fit();
     return std::move(b_.world);
   }
 
-  static constexpr size_t kMaxBuildMeshes = 1 << 16;
 
  private:
   // A build error: "key = value: problem" at the line of `key` in the plan.
@@ -709,8 +705,8 @@ class PlanBuilder {
       handle.X_WM = X_WM;
       AddBox(handle, glm::vec3(kW - 0.1f, sgn * 0.03f, 1.0f), {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
              glm::vec3(0.06f, 0.05f, 0.015f));
-      b_.world.meshes.push_back(std::move(leaf));
-      b_.world.meshes.push_back(std::move(handle));
+      internal::PushBuildMesh(&b_.world, std::move(leaf), plan_.source);
+      internal::PushBuildMesh(&b_.world, std::move(handle), plan_.source);
     }
 
     // Frame trim around the opening, slightly proud of the wall.
