@@ -59,6 +59,24 @@ TEST_CASE("generate-world: every style builds a connected building with loops, d
   }
 }
 
+TEST_CASE("generate-world: the benchmark's twenty buildings build (sweeps/benchmark.yaml: seeds 1001-1020, small)",
+          "[world][generate]") {
+  // The build of three of them (hospitals 1004, 1012, 1016) once read a freed mesh (a Mesh&
+  // held across the mesh list's growth); in the sanitizer build of scripts/test that is a
+  // failure wherever the heap puts it.
+  for (int seed = 1001; seed <= 1020; ++seed) {
+    GenerateOptions o;
+    o.seed = seed;
+    o.style = static_cast<GenerateOptions::Style>((seed - 1001) % 4);  // the sweep's styles, cycled
+    o.size = GenerateOptions::Size::kSmall;
+    INFO("seed " << seed << ", " << GenerateOptions::StyleNames()[static_cast<size_t>(o.style)]);
+    const sim::World w = sim::BuildWorldFromPlanText(sim::GeneratePlanYaml(o), "generated.yaml");
+    CHECK(Graph(w).first == 1);
+    CHECK(w.meshes.size() > 50);
+    CHECK(w.meshes.size() == w.meshes.capacity());  // the build's reservation given back
+  }
+}
+
 TEST_CASE("generate-world: the same options give the same plan; another seed, size or repetitiveness another",
           "[world][generate]") {
   GenerateOptions o;
