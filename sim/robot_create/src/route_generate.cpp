@@ -105,9 +105,15 @@ Route GenerateRoute(const World& world, const RouteGenerateOptions& o) {
   }
   // Kidnaps: at seeded points of the second half, onto a place visited before that point,
   // facing along its corridor (either way); the tour goes on from there to where it was.
+  // Distinct points (a repeated draw is drawn again, so `kidnaps` is what the route holds
+  // while the second half has room; a set of draws once gave two of three).
   std::set<size_t> kidnap_at;
-  for (int k = 0; k < o.kidnaps && tour.size() > 4; ++k)
-    kidnap_at.insert(tour.size() / 2 + static_cast<size_t>(r.Below(tour.size() / 2)));
+  const size_t room = tour.size() > 4 ? tour.size() / 2 : 0;  // the second half's points
+  for (int k = 0; k < o.kidnaps && kidnap_at.size() < room; ++k) {
+    for (int tries = 0; tries < 1000; ++tries) {
+      if (kidnap_at.insert(tour.size() / 2 + static_cast<size_t>(r.Below(tour.size() / 2))).second) break;
+    }
+  }
   Route route;
   route.step_m = o.step_m;
   const Place& s0 = g.places[tour[0]];
@@ -118,7 +124,9 @@ Route GenerateRoute(const World& world, const RouteGenerateOptions& o) {
   std::vector<bool> is_kidnap;
   for (size_t k = 0; k < tour.size(); ++k) {
     if (kidnap_at.count(k) && k > 0) {
-      const int onto = tour[r.Below(k)];  // a place of the tour before now
+      // A place of the tour before now, other than this one (drawn again while it is).
+      int onto = tour[r.Below(k)];
+      for (int tries = 0; onto == tour[k] && tries < 1000; ++tries) onto = tour[r.Below(k)];
       if (onto != tour[k]) {
         kidnapped_tour.push_back(onto);
         is_kidnap.push_back(true);

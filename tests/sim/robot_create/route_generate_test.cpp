@@ -12,6 +12,8 @@
 #include "sim/robot_create/route_generate.h"
 #include "sim/world/build.h"
 #include "sim/world/generate.h"
+#include "sim/world/load.h"
+#include "../../support/temp_dir.h"
 
 namespace sim {
 namespace {
@@ -60,6 +62,40 @@ TEST_CASE("generate-route: the Create drives a generated route without a bump, p
     for (const auto& [id, k] : passes) twice += k > 1 ? 1 : 0;
     CHECK(passes.size() >= 0.9 * n);
     CHECK(twice >= 0.3 * n * 0.9);
+  }
+}
+
+TEST_CASE("generate-route: the benchmark's twenty routes drive to their end without a bump", "[integration]") {
+  // sweeps/benchmark.yaml as `splintr-sim sweep` makes its buildings: seeds 1001-1020, the
+  // styles cycled, small, named gen_<style>_<seed>; the route over the world as written and
+  // loaded again, revisit share 0.3, three kidnaps; the run's seed is the building's.
+  const auto& styles = GenerateOptions::StyleNames();
+  for (int seed = 1001; seed <= 1020; ++seed) {
+    GenerateOptions o;
+    o.seed = seed;
+    o.style = static_cast<GenerateOptions::Style>((seed - 1001) % 4);
+    o.size = GenerateOptions::Size::kSmall;
+    o.name = std::string("gen_") + styles[static_cast<size_t>(o.style)] + "_" + std::to_string(seed);
+    splintr::testing::TempDir dir;
+    WriteWorld(BuildWorldFromPlanText(GeneratePlanYaml(o), "plan.yaml"), dir.path());
+    const World world = LoadWorld(dir.path());
+    RouteGenerateOptions ro;
+    ro.seed = seed;
+    ro.revisit_share = 0.3;
+    ro.kidnaps = 3;
+    const Route route = GenerateRoute(world, ro);
+    CreateSim robot(StaticCollision(world, {}), CreateOptions{}, OdometryOptions{}, route.start,
+                    static_cast<uint64_t>(seed));
+    bool bumped = false;
+    int kidnaps = 0;
+    const RouteResult r = RunRoute(
+        robot, route, MotionOptions{}, CaptureOptions{}, [&](const RouteEvent& e) { kidnaps += e.kidnapped ? 1 : 0; },
+        [&](View, const CreateSim& c) { bumped = bumped || c.Bump().any(); });
+    INFO(o.name << ": " << r.stops << " stops");
+    CHECK(r.blocked_legs == 0);
+    CHECK_FALSE(bumped);
+    CHECK(kidnaps == 3);  // as asked (repeated draws once gave two)
+    CHECK(r.stops > 50);
   }
 }
 

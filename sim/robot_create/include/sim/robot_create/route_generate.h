@@ -16,7 +16,9 @@ namespace sim {
 struct RouteGenerateOptions {
   int seed = 1;                 // the start place, revisit targets, kidnaps, [0, 2147483647]
   double revisit_share = 0.3;   // at least this share of the places visited twice or more, [0, 1]
-  int kidnaps = 0;              // teleports onto already-visited places, in the second half, [0, 50]
+  int kidnaps = 0;              // teleports onto already-visited places, in the second half, at
+                                // distinct stops (fewer only when the tour's second half has
+                                // fewer stops), [0, 50]
   double step_m = 1.0;          // capture stops every step_m (thesis §5.2.6: about 1 m), [0.05, 20]
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
