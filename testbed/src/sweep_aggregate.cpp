@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -84,6 +86,39 @@ std::vector<std::pair<std::string, std::string>> MethodFiles(const std::string& 
     }
     std::sort(names.begin(), names.end());
     for (const std::string& n : names) out.push_back({prefix + n, task_dir + "/" + sub + "/" + n + "/score.json"});
+  }
+  return out;
+}
+
+// The task's kidnaps that landed on ground the route had passed (a step before lies within the
+// run's score.tolerance_m of the landing pose), by step: the same for every method, from
+// truth.jsonl and the run's saved scenario.yaml. nullopt when the task has no truth.jsonl
+// (then each method's own onto_mapped is used).
+std::optional<std::set<int>> KidnapsOntoVisited(const std::string& task_dir) {
+  const std::string truth_path = task_dir + "/truth.jsonl";
+  std::error_code ec;
+  if (!fs::is_regular_file(truth_path, ec)) return std::nullopt;
+  double tolerance = ScoreOptions{}.tolerance_m;
+  const std::string scenario = task_dir + "/scenario.yaml";
+  if (fs::is_regular_file(scenario, ec)) {
+    const YAML::Node root = common::ReadYamlMapping(scenario);
+    if (root["score"] && root["score"]["tolerance_m"]) {
+      tolerance = common::AsInputError(scenario, [&] { return root["score"]["tolerance_m"].as<double>(); });
+    }
+  }
+  std::vector<StepTruth> truth;
+  for (const nlohmann::json& j : common::ReadJsonLines(truth_path, true)) {
+    truth.push_back(common::AsInputError(truth_path, [&] { return j.get<StepTruth>(); }));
+  }
+  std::set<int> out;
+  for (size_t k = 0; k < truth.size(); ++k) {
+    if (!truth[k].kidnapped) continue;
+    for (size_t j = 0; j < k; ++j) {
+      if (std::hypot(truth[j].x - truth[k].x, truth[j].y - truth[k].y) <= tolerance) {
+        out.insert(truth[k].step);
+        break;
+      }
+    }
   }
   return out;
 }
@@ -182,6 +217,7 @@ SweepAggregate AggregateSweep(const std::string& dir, const AggregateOptions& op
     ++c.finished;
     ++a.finished;
     c.seeds.push_back(t.seed);
+    const std::optional<std::set<int>> onto_visited = KidnapsOntoVisited(TaskDir(dir, t));
     for (const auto& [method, file] : MethodFiles(TaskDir(dir, t))) {
       const Score s = common::AsInputError(file, [&] { return common::ReadJsonFile(file).get<Score>(); });
       if (!v.by_method.count(method)) {
@@ -193,9 +229,12 @@ SweepAggregate AggregateSweep(const std::string& dir, const AggregateOptions& op
         if (defs[i].get(s, &x)) v.by_method[method][i].push_back(x);
       }
       v.curves[method].push_back(s.pr_curve);
+      // In time: every kidnap onto visited ground counts, for every method alike (one whose
+      // map has no node there has not relocalized); without truth.jsonl, the method's own
+      // onto_mapped decides.
       int n = 0, ok = 0;
       for (const KidnapScore& k : s.kidnaps) {
-        if (!k.onto_mapped) continue;
+        if (onto_visited ? !onto_visited->count(k.step) : !k.onto_mapped) continue;
         ++n;
         ok += k.relocalized && k.steps_to_relocalize <= options.relocalize_within_steps ? 1 : 0;
       }

@@ -174,7 +174,7 @@ TEST_CASE("a sweep's scores are grouped by configuration and summarised per meth
   CHECK(j["options"]["relocalize_within_steps"] == 3);
 }
 
-TEST_CASE("kidnaps relocalized in time: the bound, pooled counts and kidnaps off the map", "[sweep][aggregate]") {
+TEST_CASE("kidnaps relocalized in time: the bound, pooled counts, the route's mapped ground", "[sweep][aggregate]") {
   TempDir dir;
   const std::string out = dir.path();
   std::vector<SweepTask> tasks;
@@ -188,12 +188,27 @@ TEST_CASE("kidnaps relocalized in time: the bound, pooled counts and kidnaps off
     tasks.push_back(t);
   }
   WriteTasks(out, tasks);
-  // Task 1: relocalized after 0, 3 and 4 steps, one not, one carried off the map (relocalized
-  // at once, but not counted); task 2: after 1 step.
+  // Task 1 (with its ground truth): steps 0..35 one metre apart along x; the kidnaps at steps
+  // 10, 12, 14 and 30 land at x = 1 (passed at step 1), the one at 20 1 m beside step 5, the
+  // one at 33 at x = 100 (never passed). Its score: relocalized after 0, 3 and 4 steps (10, 12, 14), not (20), at once but
+  // marked off this method's map (30), not and marked onto it (33).
   Score s1;
-  for (int steps : {0, 3, 4}) s1.kidnaps.push_back(KidnapScore{.step = 10, .relocalized = true, .steps_to_relocalize = steps});
-  s1.kidnaps.push_back(KidnapScore{.step = 20, .relocalized = false});
-  s1.kidnaps.push_back(KidnapScore{.step = 30, .relocalized = true, .steps_to_relocalize = 0, .onto_mapped = false});
+  s1.kidnaps = {KidnapScore{.step = 10, .relocalized = true, .steps_to_relocalize = 0},
+                KidnapScore{.step = 12, .relocalized = true, .steps_to_relocalize = 3},
+                KidnapScore{.step = 14, .relocalized = true, .steps_to_relocalize = 4},
+                KidnapScore{.step = 20, .relocalized = false},
+                KidnapScore{.step = 30, .relocalized = true, .steps_to_relocalize = 0, .onto_mapped = false},
+                KidnapScore{.step = 33, .relocalized = false}};
+  std::vector<nlohmann::json> truth;
+  for (int k = 0; k <= 35; ++k) {
+    StepTruth t;
+    t.step = t.stop = k;
+    t.kidnapped = k == 10 || k == 12 || k == 14 || k == 20 || k == 30 || k == 33;
+    t.x = k == 33 ? 100.0 : k == 20 ? 5.0 : t.kidnapped ? 1.0 : static_cast<double>(k);
+    t.y = k == 20 ? 1.0 : 0.0;  // 1 m beside step 5
+    truth.push_back(t);
+  }
+  // Task 2 (no truth.jsonl: the score's onto_mapped decides): relocalized after 1 step.
   Score s2;
   s2.kidnaps.push_back(KidnapScore{.step = 5, .relocalized = true, .steps_to_relocalize = 1});
   for (size_t i = 0; i < 2; ++i) {
@@ -201,21 +216,27 @@ TEST_CASE("kidnaps relocalized in time: the bound, pooled counts and kidnaps off
     common::WriteJsonFile(TaskScorePath(out, tasks[i]), nlohmann::json(i == 0 ? s1 : s2));
     WriteTaskStatus(out, tasks[i], 1);
   }
-  const auto in_time = [&](const SweepAggregate& a) { return a.configs.at(0).methods.at(0); };
-  const MethodAggregate m3 = in_time(AggregateSweep(out));  // default: within 3
-  CHECK(m3.kidnaps_onto_mapped == 5);
-  CHECK(m3.relocalized_in_time == 3);  // 0, 3 and 1 steps
-  const MeasureStats& share = Get(m3.measures, "kidnaps_relocalized_in_time");
-  CHECK(share.values == std::vector<double>{2.0 / 4.0, 1.0});
-  CHECK(Get(m3.measures, "kidnaps_relocalized").values == std::vector<double>{3.0 / 4.0, 1.0});
-  const MethodAggregate m0 = in_time(AggregateSweep(out, AggregateOptions{.relocalize_within_steps = 0}));
-  CHECK(m0.relocalized_in_time == 1);
+  common::WriteJsonLines(TaskDir(out, tasks[0]) + "/truth.jsonl", truth);
+  const auto method = [&](const SweepAggregate& a) { return a.configs.at(0).methods.at(0); };
+  const MethodAggregate m3 = method(AggregateSweep(out));  // default: within 3
+  CHECK(m3.kidnaps_onto_mapped == 6);  // task 1: 10, 12, 14, 20, 30 (not 33); task 2: 5
+  CHECK(m3.relocalized_in_time == 4);  // 10 (0 steps), 12 (3), 30 (0), task 2's (1)
+  CHECK(Get(m3.measures, "kidnaps_relocalized_in_time").values == std::vector<double>{3.0 / 5.0, 1.0});
+  // The method-relative share keeps its own denominator: task 1's 10, 12, 14, 20, 33.
+  CHECK(Get(m3.measures, "kidnaps_relocalized").values == std::vector<double>{3.0 / 5.0, 1.0});
+  CHECK(method(AggregateSweep(out, AggregateOptions{.relocalize_within_steps = 0})).relocalized_in_time == 2);
+  // The tolerance is the run's own (its saved scenario.yaml): at 0.5 m the landing 1 m beside
+  // step 5 (step 20's) is off the route; those at x = 1 stay on it (step 1 is exactly there).
+  std::ofstream(TaskDir(out, tasks[0]) + "/scenario.yaml") << "score: {tolerance_m: 0.5}\n";
+  CHECK(method(AggregateSweep(out)).kidnaps_onto_mapped == 5);
+  CHECK(method(AggregateSweep(out)).relocalized_in_time == 4);
+  fs::remove(TaskDir(out, tasks[0]) + "/scenario.yaml");
 
   // The bound from the sweep file's copy; a bad value names the file and the key.
   CHECK(AggregateOptionsOf(out).relocalize_within_steps == 3);  // no sweep.yaml: the default
   std::ofstream(out + "/sweep.yaml") << "scenarios: [k.yaml]\naggregate: {relocalize_within_steps: 4}\n";
   CHECK(AggregateOptionsOf(out).relocalize_within_steps == 4);
-  CHECK(in_time(AggregateSweep(out, AggregateOptionsOf(out))).relocalized_in_time == 4);
+  CHECK(method(AggregateSweep(out, AggregateOptionsOf(out))).relocalized_in_time == 5);
   std::ofstream(out + "/sweep.yaml") << "aggregate: {relocalize_within_steps: -1}\n";
   CHECK_THROWS_WITH(AggregateOptionsOf(out), Catch::Contains("sweep.yaml") && Catch::Contains("relocalize_within_steps") &&
                                                  Catch::Contains("-1"));

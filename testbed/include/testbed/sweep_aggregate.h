@@ -49,7 +49,11 @@ struct MethodAggregate {
   std::vector<std::vector<PrPoint>> pr_curves;  // each finished task's PR sweep (score.json)
   // Pooled over the finished tasks: kidnaps onto mapped ground, and those relocalized within
   // AggregateOptions::relocalize_within_steps (the benchmark's "share relocalized within 3
-  // steps" is relocalized_in_time / kidnaps_onto_mapped).
+  // steps" is relocalized_in_time / kidnaps_onto_mapped). Mapped ground is the route's: a
+  // kidnap whose landing pose lies within the run's score.tolerance_m of an earlier step's true
+  // pose (truth.jsonl), the same kidnaps for every method; a method whose map has no node there
+  // has not relocalized. (Without truth.jsonl: the score's own onto_mapped, which counts only
+  // kidnaps near one of that method's nodes, as "kidnaps_relocalized" does.)
   int kidnaps_onto_mapped = 0;
   int relocalized_in_time = 0;
 };
