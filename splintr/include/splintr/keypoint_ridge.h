@@ -81,8 +81,14 @@ struct KeypointRidgeOptions {
   // [0, 65536]; 0 = off. The same pair is compared many times in a run (retrieval, the SLAM
   // step, the baselines, the other profiles, the image-level protocol); a query's answer
   // depends only on the two descriptor sets, so the memo changes no result, only the time.
-  // Process-wide, least recently used first out; ours (a 68-step run holds about 30 MB).
-  int match_cache_mb = 256;
+  // Process-wide, least recently used first out. Ours, from the pairs a run compares (about
+  // n^2 / 2 for n steps, through the image-level protocol): a 68-step run holds about 30 MB, a
+  // 300-step generated building 500-700 MB. A memo smaller than the run's pairs is worse than
+  // a small loss: the image-level protocol's scan (each step against every older one) evicts
+  // each pair before it comes round again, and the benchmark's 274- and 310-step buildings ran
+  // their comparison stages 10-30x slower under the former 256 MB (2500 s a task, against
+  // 400-600 s); 2048 MB covers a building of about 500 steps, filled only as used.
+  int match_cache_mb = 2048;
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
