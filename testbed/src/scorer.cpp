@@ -297,6 +297,20 @@ void ScoreKidnaps(const RunTruth& rt, const std::vector<splintr::slam::Event>& e
 
 }  // namespace
 
+std::vector<int> KidnapsOntoVisitedGround(const std::vector<StepTruth>& truth, const ScoreOptions& options) {
+  std::vector<int> out;
+  for (size_t k = 0; k < truth.size(); ++k) {
+    if (!truth[k].kidnapped) continue;
+    for (const StepTruth& earlier : truth) {
+      if (earlier.step < truth[k].step && Distance(earlier, truth[k]) <= options.tolerance_m) {
+        out.push_back(truth[k].step);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 ImageScore ScoreImageLevel(const std::vector<StepTruth>& truth, const ScoreOptions& options,
                            const std::vector<ImageRetrieval>& retrievals) {
   std::map<int, const StepTruth*> by_step;

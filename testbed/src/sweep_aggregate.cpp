@@ -90,37 +90,26 @@ std::vector<std::pair<std::string, std::string>> MethodFiles(const std::string& 
   return out;
 }
 
-// The task's kidnaps that landed on ground the route had passed (a step before lies within the
-// run's score.tolerance_m of the landing pose), by step: the same for every method, from
-// truth.jsonl and the run's saved scenario.yaml. nullopt when the task has no truth.jsonl
-// (then each method's own onto_mapped is used).
+// The task's kidnaps that landed on ground the route had passed (KidnapsOntoVisitedGround, with
+// the score options of the run's saved scenario.yaml), by step: the same for every method.
+// nullopt when the task has no truth.jsonl (then each method's own onto_mapped is used).
 std::optional<std::set<int>> KidnapsOntoVisited(const std::string& task_dir) {
   const std::string truth_path = task_dir + "/truth.jsonl";
   std::error_code ec;
   if (!fs::is_regular_file(truth_path, ec)) return std::nullopt;
-  double tolerance = ScoreOptions{}.tolerance_m;
+  ScoreOptions score;
   const std::string scenario = task_dir + "/scenario.yaml";
   if (fs::is_regular_file(scenario, ec)) {
     const YAML::Node root = common::ReadYamlMapping(scenario);
-    if (root["score"] && root["score"]["tolerance_m"]) {
-      tolerance = common::AsInputError(scenario, [&] { return root["score"]["tolerance_m"].as<double>(); });
-    }
+    common::LoadValidated(root["score"], scenario, "score", [&score](common::OptionsVisitor& v) { score.Visit(v); },
+                          [&score] { return score.Validate(); });
   }
   std::vector<StepTruth> truth;
   for (const nlohmann::json& j : common::ReadJsonLines(truth_path, true)) {
     truth.push_back(common::AsInputError(truth_path, [&] { return j.get<StepTruth>(); }));
   }
-  std::set<int> out;
-  for (size_t k = 0; k < truth.size(); ++k) {
-    if (!truth[k].kidnapped) continue;
-    for (size_t j = 0; j < k; ++j) {
-      if (std::hypot(truth[j].x - truth[k].x, truth[j].y - truth[k].y) <= tolerance) {
-        out.insert(truth[k].step);
-        break;
-      }
-    }
-  }
-  return out;
+  const std::vector<int> steps = KidnapsOntoVisitedGround(truth, score);
+  return std::set<int>(steps.begin(), steps.end());
 }
 
 }  // namespace

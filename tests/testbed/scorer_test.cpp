@@ -1,4 +1,5 @@
 // The scorer's types through JSON (to_json / from_json) and its per-node verdicts.
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -250,6 +251,22 @@ TEST_CASE("The image-level protocol: each step's best older step, top-1 and the 
   const Score all = ScoreRun(st, truth, o, {}, {}, {}, nullptr, r);
   CHECK(all.image.top1_correct == 0.5);
   CHECK(json(json(all).get<Score>()) == json(all));
+}
+
+TEST_CASE("Kidnaps onto visited ground: the route's own earlier steps within tolerance, no map needed") {
+  // Steps at x = 0, 5, 10, then kidnaps landing at 0.4 (passed at step 0), at 30 (never
+  // passed) and at 31 (passed only at step 4, the kidnap before: that counts, it is earlier).
+  std::vector<StepTruth> truth;
+  for (double x : {0.0, 5.0, 10.0, 0.4, 30.0, 31.0}) truth.push_back({static_cast<int>(truth.size()), 0, x, 0, 0, 0, false});
+  truth[3].kidnapped = truth[4].kidnapped = truth[5].kidnapped = true;
+  ScoreOptions o;  // tolerance 1.5 m
+  CHECK(KidnapsOntoVisitedGround(truth, o) == std::vector<int>{3, 5});
+  o.tolerance_m = 0.3;  // 0.4 m and 1 m are now too far
+  CHECK(KidnapsOntoVisitedGround(truth, o).empty());
+  // Order of the lines does not matter: earlier means an earlier step.
+  std::reverse(truth.begin(), truth.end());
+  o.tolerance_m = 1.5;
+  CHECK(KidnapsOntoVisitedGround(truth, o) == std::vector<int>{5, 3});
 }
 
 }  // namespace

@@ -230,6 +230,10 @@ TEST_CASE("kidnaps relocalized in time: the bound, pooled counts, the route's ma
   std::ofstream(TaskDir(out, tasks[0]) + "/scenario.yaml") << "score: {tolerance_m: 0.5}\n";
   CHECK(method(AggregateSweep(out)).kidnaps_onto_mapped == 5);
   CHECK(method(AggregateSweep(out)).relocalized_in_time == 4);
+  // Read through ScoreOptions' own visitor: a value out of its range names the file and key.
+  std::ofstream(TaskDir(out, tasks[0]) + "/scenario.yaml") << "score: {tolerance_m: 50}\n";
+  CHECK_THROWS_WITH(AggregateSweep(out), Catch::Contains("scenario.yaml") && Catch::Contains("tolerance_m") &&
+                                             Catch::Contains("50"));
   fs::remove(TaskDir(out, tasks[0]) + "/scenario.yaml");
 
   // The bound from the sweep file's copy; a bad value names the file and the key.

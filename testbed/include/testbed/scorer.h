@@ -196,6 +196,12 @@ Score ScoreRun(const splintr::slam::SlamState& state, const std::vector<StepTrut
 ImageScore ScoreImageLevel(const std::vector<StepTruth>& truth, const ScoreOptions& options,
                            const std::vector<ImageRetrieval>& retrievals);
 
+// The steps of the kidnaps in `truth` that landed on ground the route had already passed: an
+// earlier step lies within options.tolerance_m of the landing. It depends on the route alone,
+// not on any map, so every method of a run is counted over the same kidnaps (`aggregate`'s
+// "within N"); a KidnapScore's onto_mapped asks instead for a node of that method's map there.
+std::vector<int> KidnapsOntoVisitedGround(const std::vector<StepTruth>& truth, const ScoreOptions& options);
+
 // One expectation of a scenario against a score.
 struct ExpectationResult {
   std::string name;           // e.g. "min_recall_at_100p"
