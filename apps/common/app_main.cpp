@@ -56,7 +56,9 @@ int RunApp(const char* program, CLI::App& app, int argc, char** argv, const std:
   } catch (const std::filesystem::filesystem_error& e) {
     return Fail(program, "error", e.what(), 2);
   } catch (const std::exception& e) {
-    return Fail(program, "internal error", e.what(), 1);
+    // Not 1: a run exits 1 only when its expectations fail with every output written, and a
+    // sweep counts such a task as finished (testbed::TaskFinished).
+    return Fail(program, "internal error", e.what(), kInternalErrorStatus);
   }
 }
 

@@ -7,7 +7,9 @@
 //   - Bad input — a common::InputError, a command-line error, or a library's own exception
 //     about its input (OpenCV, yaml-cpp, std::filesystem) — is one line
 //     "<program>: error: <message>" and exit 2.
-//   - Anything else is a broken invariant: "<program>: internal error: <message>", exit 1.
+//   - Anything else is a broken invariant: "<program>: internal error: <message>", exit 3
+//     (kInternalErrorStatus; not 1, which a run gives only when its expectations fail with
+//     every output written).
 #pragma once
 
 #include <functional>
@@ -15,6 +17,8 @@
 #include <CLI/CLI.hpp>
 
 namespace apps {
+
+constexpr int kInternalErrorStatus = 3;
 
 // Parses `argv` into `app` (whose subcommand callbacks may run), then calls `run` (may be
 // empty) and returns its status, or the error policy's.

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -66,7 +67,11 @@ void AddSweepCommand(CLI::App& app) {
       tasks = testbed::ReadTasks(dir);
     } else {
       tasks = testbed::ExpandSweep(spec, dir);
-      // Generated buildings first (DIR/worlds/NAME/), so every task finds its scenario.
+      // Generated buildings first (DIR/worlds/NAME/), so every task finds its scenario; on
+      // Slurm only once no earlier invocation's job can still be reading them.
+      if (!a->dry_run && a->backend == "slurm" && !spec.generated.empty()) {
+        testbed::WaitForEarlierSlurmJobs(dir, spec.slurm, PrintLine);
+      }
       if (!a->dry_run) testbed::GenerateSweepWorlds(spec, dir, PrintLine);
       testbed::WriteTasks(dir, tasks);
       common::WriteFileAtomic(dir + "/sweep.yaml", common::ReadFile(a->sweep));
@@ -107,14 +112,14 @@ void AddAggregateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("aggregate", "summarise a sweep's finished tasks per configuration (DIR/sweep.json)");
   auto dir = std::make_shared<std::string>();
   cmd->add_option("dir", *dir, "the sweep's directory (splintr-sim sweep --out)")->required();
-  auto within = std::make_shared<int>(-1);
+  auto within = std::make_shared<std::optional<int>>();
   cmd->add_option("--relocalize-within", *within,
                   "a kidnap counts as relocalized in time within this many steps of its landing, [0, 1000] "
                   "(default: the sweep file's aggregate.relocalize_within_steps, else 3)");
   cmd->callback([dir, within] {
     testbed::AggregateOptions options = testbed::AggregateOptionsOf(*dir);
-    if (*within != -1) {
-      options.relocalize_within_steps = *within;
+    if (within->has_value()) {
+      options.relocalize_within_steps = **within;
       common::ThrowIfInvalid(options.Validate(), "aggregate --relocalize-within", "");
     }
     const testbed::SweepAggregate a = testbed::AggregateSweep(*dir, options);

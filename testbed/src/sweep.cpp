@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -49,6 +50,18 @@ int IntOf(const YAML::Node& n, const std::string& file, const std::string& key, 
 // is already days of machine time; a typo like {from: 0, to: 1000000000} is refused).
 constexpr long kMaxSeeds = 100000;
 constexpr size_t kMaxTasks = 100000;
+
+// A task id's stem from a scenario file's stem: the characters a task id allows
+// ([A-Za-z0-9_.+-], TaskFromJson), every other byte '_' ("my corridor" -> "my_corridor").
+std::string IdStem(const std::string& stem) {
+  std::string out;
+  for (unsigned char c : stem) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '.' || c == '+' || c == '-';  // not std::isalnum: that depends on the locale
+    out += ok ? static_cast<char>(c) : '_';
+  }
+  return out.empty() ? "scenario" : out;
+}
 
 std::vector<int> SeedsOf(const YAML::Node& n, const std::string& file) {
   std::vector<int> seeds;
@@ -349,6 +362,9 @@ std::string HashHex(const std::string& text) {
 }
 
 std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, const std::string& dir) {
+  // Tasks per grid combination: every scenario x seed, and every generated building.
+  size_t runs_per_combo = spec.seeds.size() * spec.scenarios.size();
+  for (const GeneratedWorlds& g : spec.generated) runs_per_combo += g.seeds.size();
   // The grid's combinations, the first axis slowest.
   std::vector<std::vector<std::string>> combos{{}};
   for (const GridAxis& axis : spec.grid) {
@@ -360,7 +376,7 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, const std::string& dir
       }
     }
     combos = std::move(next);
-    if (combos.size() * spec.seeds.size() * spec.scenarios.size() > kMaxTasks) {
+    if (combos.size() * std::max<size_t>(runs_per_combo, 1) > kMaxTasks) {
       throw common::InputError(spec.source, "grid", "", "more than " + std::to_string(kMaxTasks) + " tasks");
     }
   }
@@ -371,7 +387,7 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, const std::string& dir
                                                             : common::ResolveBeside(spec.source, spec.scenarios[i]);
     // The scenario's content is part of its configuration: an edited scenario runs afresh.
     const std::string content = HashHex(common::ReadFile(path));
-    const std::string stem = fs::path(path).stem().string();
+    const std::string stem = IdStem(fs::path(path).stem().string());
     for (const auto& overrides : combos) {
       std::string key = "scenario=" + spec.scenarios[i] + "\ncontent=" + content + "\n";
       for (const std::string& o : overrides) key += "set=" + o + "\n";
@@ -392,10 +408,21 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, const std::string& dir
     }
   }
   // Generated buildings: one configuration per entry and grid combination, a task per building.
+  // A building's directory is named by style and seed (DIR/worlds/NAME): two entries cannot
+  // share one, or one entry's tasks would run on the other's building.
+  std::map<std::string, std::string> building_entry;
   for (size_t i = 0; i < spec.generated.size(); ++i) {
     const GeneratedWorlds& g = spec.generated[i];
     if (dir.empty()) throw common::InputError(spec.source, "generated", "", "needs the sweep's directory");
     const std::string entry = "generated" + (spec.generated.size() > 1 ? "[" + std::to_string(i) + "]" : std::string());
+    for (size_t k = 0; k < g.seeds.size(); ++k) {
+      const auto [it, fresh] = building_entry.emplace(g.Name(k), entry);
+      if (!fresh) {
+        throw common::InputError(spec.source, entry + ".seeds", g.Name(k),
+                                 "is also a building of " + it->second + " (same style and seed): give the entries "
+                                 "different seeds");
+      }
+    }
     const std::string content = HashHex(common::ReadFile(g.scenario_path));
     for (const auto& overrides : combos) {
       std::string key = entry + "=" + g.text + "\nscenario=" + g.scenario + "\ncontent=" + content + "\n";
@@ -430,6 +457,7 @@ int GenerateSweepWorlds(const SweepSpec& spec, const std::string& dir, const std
   int made = 0;
   for (const GeneratedWorlds& g : spec.generated) {
     const YAML::Node scenario = common::ReadYamlMapping(g.scenario_path);
+    const std::string scenario_text = common::ReadFile(g.scenario_path);
     for (size_t k = 0; k < g.seeds.size(); ++k) {
       const std::string name = g.Name(k);
       sim::GenerateOptions wo = g.world;
@@ -440,9 +468,15 @@ int GenerateSweepWorlds(const SweepSpec& spec, const std::string& dir, const std
           std::find(styles.begin(), styles.end(), g.Style(k)) - styles.begin());
       const std::string plan = sim::GeneratePlanYaml(wo);
       const fs::path final_dir = fs::path(dir) / "worlds" / name;
+      // What the building's files are made from: the entry (world and route options), the
+      // entry's scenario file and the plan. An earlier invocation's building is kept only when
+      // all three are the same (an edited route option or scenario makes it again).
+      const std::string source = "# what this building was made from (splintr-sim sweep)\nentry: " +
+                                 HashHex(g.text) + "\nscenario: " + HashHex(scenario_text) +
+                                 "\nplan: " + HashHex(plan) + "\n";
       std::error_code ec;
-      if (fs::is_regular_file(final_dir / "scenario.yaml", ec) && fs::is_regular_file(final_dir / "plan.yaml", ec) &&
-          common::ReadFile((final_dir / "plan.yaml").string()) == plan) {
+      if (fs::is_regular_file(final_dir / "scenario.yaml", ec) && fs::is_regular_file(final_dir / "source.txt", ec) &&
+          common::ReadFile((final_dir / "source.txt").string()) == source) {
         continue;  // made by an earlier invocation
       }
       const fs::path tmp = fs::path(dir) / "worlds" / ("." + name + ".tmp");
@@ -466,6 +500,7 @@ int GenerateSweepWorlds(const SweepSpec& spec, const std::string& dir, const std
       common::WriteFileAtomic((tmp / "scenario.yaml").string(),
                               "# " + name + ": " + g.scenario + " on a generated building (splintr-sim sweep, issue 16)\n" +
                                   e.c_str() + "\n");
+      common::WriteFileAtomic((tmp / "source.txt").string(), source);  // last: the building is whole
       fs::remove_all(final_dir, ec);
       fs::rename(tmp, final_dir, ec);
       if (ec) throw common::InputError(final_dir.string(), "", "", "cannot rename the generated building: " + ec.message());

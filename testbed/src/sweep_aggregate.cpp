@@ -309,6 +309,18 @@ std::string Esc(const std::string& s) {
   return o;
 }
 
+// The first `chars` UTF-8 characters of `s` (a label cut before it is escaped, so neither an
+// entity nor a multi-byte character such as "·" is split), "…" when cut.
+std::string Clip(const std::string& s, size_t chars) {
+  size_t i = 0, n = 0;
+  while (i < s.size() && n < chars) {
+    ++i;
+    while (i < s.size() && (static_cast<unsigned char>(s[i]) & 0xC0) == 0x80) ++i;  // continuation bytes
+    ++n;
+  }
+  return i < s.size() ? s.substr(0, i) + "\u2026" : s;
+}
+
 std::string Num(double x, int decimals = 3) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", decimals, x);
@@ -417,7 +429,7 @@ std::string SweepHtml(const SweepAggregate& a) {
     for (const ConfigAggregate& c : a.configs)
       for (const MethodAggregate& m : c.methods) {
         const double y = 28 + row * rowh;
-        h << "<text x=\"4\" y=\"" << Num(y + 4, 1) << "\" font-size=\"11\">" << Esc(ConfigLabel(c) + " · " + m.method).substr(0, 60)
+        h << "<text x=\"4\" y=\"" << Num(y + 4, 1) << "\" font-size=\"11\">" << Esc(Clip(ConfigLabel(c) + " · " + m.method, 60))
           << "</text>";
         if (const MeasureStats* s = Find(m.measures, p.name)) {
           for (double v : s->values)
@@ -436,7 +448,7 @@ std::string SweepHtml(const SweepAggregate& a) {
   for (const ConfigAggregate& c : a.configs) {
     const int S = 300, m0 = 36;
     h << "<svg class=\"pr\" width=\"" << S + m0 + 10 << "\" height=\"" << S + m0 + 24 << "\"><text x=\"" << m0 << "\" y=\"14\" font-size=\"11\">"
-      << Esc(ConfigLabel(c)).substr(0, 70) << "</text>";
+      << Esc(Clip(ConfigLabel(c), 70)) << "</text>";
     h << "<rect x=\"" << m0 << "\" y=\"20\" width=\"" << S << "\" height=\"" << S << "\" fill=\"none\" stroke=\"#999\"/>"
       << "<text x=\"" << m0 + S / 2 << "\" y=\"" << S + 50 << "\" font-size=\"11\" text-anchor=\"middle\">recall</text>"
       << "<text x=\"10\" y=\"" << 20 + S / 2 << "\" font-size=\"11\" transform=\"rotate(-90 10 " << 20 + S / 2
@@ -474,7 +486,7 @@ std::string SweepHtml(const SweepAggregate& a) {
         auto X = [&](double t) { return m0 + (W - m0 - 10) * (t - lo) / (hi - lo); };
         auto Y = [&](double v) { return 20 + (H - 50) * (1 - v); };
         h << "<svg class=\"threshold\" data-measure=\"" << measure << "\" width=\"" << W << "\" height=\"" << H << "\"><text x=\"" << m0
-          << "\" y=\"14\" font-size=\"11\">" << measure << " · " << Esc(group).substr(0, 40) << "</text>";
+          << "\" y=\"14\" font-size=\"11\">" << measure << " · " << Esc(Clip(group, 40)) << "</text>";
         for (const double t : {lo, hi})
           h << "<text x=\"" << Num(X(t), 1) << "\" y=\"" << H - 12 << "\" font-size=\"11\" text-anchor=\"middle\">" << Num(t, 2) << "</text>";
         for (const auto& [method, pts0] : by_method) {

@@ -152,6 +152,12 @@ std::string ParseSbatchJobId(const std::string& output) {
 std::string SbatchScript(const SlurmBackendOptions& o, const std::string& dir, const std::string& list_file,
                          int count) {
   const std::string slurm_dir = (fs::path(dir) / "slurm").string();
+  // sbatch splits an #SBATCH line at whitespace, and expands '%' in --output as a pattern.
+  if (slurm_dir.find_first_of(" \t\n'\"%\\") != std::string::npos) {
+    throw common::InputError("--out", "", dir,
+                             "the slurm backend needs a sweep directory without whitespace, quotes, '\\' or '%' "
+                             "(the job script's #SBATCH --output line)");
+  }
   std::ostringstream s;
   s << "#!/bin/bash\n";
   s << "# A splintr-sim sweep's job array (written by `splintr-sim sweep`; array task i runs line\n";
@@ -168,7 +174,6 @@ std::string SbatchScript(const SlurmBackendOptions& o, const std::string& dir, c
   s << "#SBATCH --output=" << slurm_dir << "/%A_%a.out\n";
   for (const std::string& l : o.extra_sbatch_lines) s << l << "\n";
   s << "set -euo pipefail\n";
-  for (const std::string& l : o.setup_lines) s << l << "\n";
   s << "export OMP_THREAD_LIMIT=1\n";
   s << "list=" << ShellQuote(list_file) << "\n";
   s << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" \"$list\")\n";
@@ -182,7 +187,18 @@ std::string SbatchScript(const SlurmBackendOptions& o, const std::string& dir, c
        "started $(date +%Y-%m-%dT%H:%M:%S%z)\" >>\"$log\"\n";
   // The run's exit status beside its log (TaskFinished reads it), written even when it fails.
   s << "status=0\n";
-  s << "eval \"$cmd\" >>\"$log\" 2>&1 || status=$?\n";
+  // The setup lines (module loads, ...) in this shell, so what they export reaches the run;
+  // `set -u` off for them (module scripts use unset variables), their output into the log.
+  // A failing line stops the rest: the task's status is then 2 (an error), never 1.
+  if (!o.setup_lines.empty()) {
+    s << "set +u\n";
+    for (const std::string& l : o.setup_lines) {
+      s << "if [ \"$status\" -eq 0 ]; then { " << l << "\n} >>\"$log\" 2>&1 || { echo \"=== setup line failed "
+           "(exit $?): \"" << ShellQuote(l) << " >>\"$log\"; status=2; }; fi\n";
+    }
+    s << "set -u\n";
+  }
+  s << "if [ \"$status\" -eq 0 ]; then eval \"$cmd\" >>\"$log\" 2>&1 || status=$?; fi\n";
   s << "echo \"$status\" >\"${log%/log.txt}/exit_status.tmp\" && mv -f \"${log%/log.txt}/exit_status.tmp\" "
        "\"${log%/log.txt}/exit_status\"\n";
   s << "exit \"$status\"\n";
@@ -266,6 +282,26 @@ std::map<int, std::string> SacctStates(const CommandRunner& run, const std::stri
 
 }  // namespace
 
+void WaitForEarlierSlurmJobs(const std::string& dir, const SlurmBackendOptions& o, const SweepLog& log,
+                             const CommandRunner& runner) {
+  const CommandRunner run = runner ? runner : [](const std::vector<std::string>& argv) {
+    return common::RunProcess(argv);
+  };
+  std::ifstream in((fs::path(dir) / "slurm" / "jobs.txt").string());
+  std::string job;
+  while (std::getline(in, job)) {
+    if (job.empty()) continue;
+    // Not only when squeue answers: an unanswered query may hide a queued job (FollowJob keeps
+    // polling through failures, and gives up with an error after kMaxSqueueFailures).
+    const QueueState q = Squeue(run, job);
+    if (!q.ok || q.queued > 0) {
+      Say(log, "job " + job + " of an earlier invocation " + (q.ok ? "is still queued" : "may still be queued (squeue failed)") +
+                   ": waiting for it");
+      FollowJob(run, job, o, log, [] { return std::string("earlier job"); });
+    }
+  }
+}
+
 SweepOutcome RunSweepSlurm(const std::string& dir, const std::vector<SweepTask>& tasks, const std::string& binary,
                            const SlurmBackendOptions& o, const SweepLog& log, const CommandRunner& runner) {
   const Clock::time_point start = Clock::now();
@@ -285,18 +321,7 @@ SweepOutcome RunSweepSlurm(const std::string& dir, const std::vector<SweepTask>&
   const std::string jobs_file = (slurm_dir / "jobs.txt").string();
 
   // Jobs an earlier invocation submitted may still run: wait for them before resubmitting.
-  {
-    std::ifstream in(jobs_file);
-    std::string job;
-    while (std::getline(in, job)) {
-      if (job.empty()) continue;
-      const QueueState q = Squeue(run, job);
-      if (q.ok && q.queued > 0) {
-        Say(log, "job " + job + " of an earlier invocation is still queued: waiting for it");
-        FollowJob(run, job, o, log, [] { return std::string("earlier job"); });
-      }
-    }
-  }
+  WaitForEarlierSlurmJobs(dir, o, log, run);
 
   SweepOutcome out;
   out.tasks = static_cast<int>(tasks.size());

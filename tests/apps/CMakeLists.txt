@@ -34,3 +34,7 @@ splintr_add_test(splintr_score_cli_tests integration
   LIBS splintr_slam splintr_synthetic nlohmann_json::nlohmann_json yaml-cpp ${OpenCV_LIBS})
 target_compile_definitions(splintr_score_cli_tests PRIVATE SPLINTR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(splintr_score_cli_tests splintr)
+# The apps' shared error policy (exit 2 for bad input, 3 for a broken invariant).
+splintr_add_test(splintr_app_tests unit
+  SOURCES app_main_test.cpp
+  LIBS splintr_app splintr_common)

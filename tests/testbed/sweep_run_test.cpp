@@ -198,6 +198,18 @@ TEST_CASE("generated buildings: made once in DIR/worlds, each run as a task, one
   REQUIRE(a.configs.size() == 1);
   CHECK(a.configs[0].finished == 2);
   CHECK(a.configs[0].seeds == std::vector<int>{5, 6});
+  // An edited route option makes the buildings again (same plan, another route), once.
+  std::string edited = Slurp(sweep);
+  const std::string from = "kidnaps: 1}", to = "kidnaps: 0}";
+  REQUIRE(edited.find(from) != std::string::npos);
+  edited.replace(edited.find(from), from.size(), to);
+  edited.replace(edited.find("scenario: tiny_generated.yaml"), std::string("scenario: tiny_generated.yaml").size(),
+                 "scenario: " + std::string(SPLINTR_SOURCE_DIR) + "/tests/data/sweep/tiny_generated.yaml");
+  const SweepSpec no_kidnaps = LoadSweep(dir.Write("no_kidnaps.yaml", edited));
+  const std::string route_before = Slurp(out + "/worlds/gen_lab_6/route.yaml");
+  CHECK(GenerateSweepWorlds(no_kidnaps, out) == 2);
+  CHECK(Slurp(out + "/worlds/gen_lab_6/route.yaml") != route_before);
+  CHECK(GenerateSweepWorlds(no_kidnaps, out) == 0);
 }
 
 TEST_CASE("bad sweep input is one stderr line and exit 2", "[sweep][integration]") {
@@ -223,6 +235,20 @@ TEST_CASE("bad sweep input is one stderr line and exit 2", "[sweep][integration]
   CHECK(Count(g.err, "\n") == 1);
   CHECK(g.err.find("generated.styles[1]") != std::string::npos);
   CHECK(g.err.find("castle") != std::string::npos);
+  // Two generated entries sharing a building (same style and seed).
+  const std::string shared = dir.Write("shared.yaml", "generated:\n  - {seeds: [1], scenario: " + std::string(SPLINTR_SOURCE_DIR) +
+                                                          "/tests/data/sweep/tiny_generated.yaml}\n  - {seeds: [1, 2], scenario: " +
+                                                          std::string(SPLINTR_SOURCE_DIR) + "/tests/data/sweep/tiny_generated.yaml}\n");
+  const auto sh = RunTool(kSim + " sweep " + shared + " --out " + dir / "sh", dir);
+  CHECK(sh.code == 2);
+  CHECK(Count(sh.err, "\n") == 1);
+  CHECK(sh.err.find("gen_office_1") != std::string::npos);
+  // aggregate --relocalize-within out of range (also -1, which once meant "the default").
+  for (const char* n : {"-1", "1001"}) {
+    const auto w = RunTool(kSim + " aggregate " + dir / "nothing" + " --relocalize-within " + n, dir);
+    CHECK(w.code == 2);
+    CHECK(w.err.find("relocalize") != std::string::npos);
+  }
   // aggregate of a directory that is no sweep.
   const auto a = RunTool(kSim + " aggregate " + dir / "nothing", dir);
   CHECK(a.code == 2);

@@ -59,8 +59,19 @@ done <"$WORK/slurm/tasks.jsonl"
 cmp "$WORK/local/tasks.jsonl" "$WORK/slurm/tasks.jsonl" || fail "the backends expanded different tasks"
 grep -q -- "--array=0-3" "$WORK/slurm/slurm/sweep.sbatch" || fail "the job script is not a 4-task array"
 
-# Stop: exactly the daemons started above, none left.
+# A job still running at stop is cancelled with it: no job step outlives the cluster.
+marker="$((3000 + RANDOM % 900))"
+job="$(sbatch --parsable --output=/dev/null --wrap "exec sleep $marker.5")" || fail "sbatch of the stop probe failed"
+for _ in $(seq 60); do
+  [ "$(squeue -h -j "$job" -o %T 2>/dev/null)" = RUNNING ] && break
+  sleep 0.5
+done
+[ "$(squeue -h -j "$job" -o %T 2>/dev/null)" = RUNNING ] || fail "the stop probe job $job never ran"
+pgrep -f "sleep $marker.5" >/dev/null || fail "the stop probe's process is not visible"
+
+# Stop: exactly the daemons started above, none left, and no job's process.
 "$SRC/scripts/slurm-local" stop
+if pgrep -f "sleep $marker.5" >/dev/null; then fail "job $job's process outlived slurm-local stop"; fi
 stopped=1
 for d in munged slurmctld slurmd; do
   p="${pids[$d]}"

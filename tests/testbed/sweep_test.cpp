@@ -126,6 +126,39 @@ TEST_CASE("task ids are stable across expansions and change with the task's cont
   CHECK(first[0].id.substr(first[0].id.size() - 8) != first[1].id.substr(first[1].id.size() - 8));
   CHECK(HashHex("a") != HashHex("b"));
   CHECK(HashHex("a").size() == 16);
+
+  // A scenario file name a task id cannot hold: its other characters become '_', and the task
+  // list reads back (TaskFromJson checks the id).
+  dir.Write("my corridor+1.yaml", kScenario);
+  const std::vector<SweepTask> spaced =
+      ExpandSweep(LoadSweep(dir.Write("spaced.yaml", "scenarios: [\"my corridor+1.yaml\"]\n")));
+  REQUIRE(spaced.size() == 1);
+  CHECK(spaced[0].id.rfind("my_corridor+1-s1-", 0) == 0);
+  CHECK(TaskFromJson(TaskToJson(spaced[0]), "tasks.jsonl", 1).id == spaced[0].id);
+}
+
+TEST_CASE("generated entries: no two share a building, and their tasks count toward the limit", "[sweep][hostile]") {
+  TempDir dir;
+  dir.Write("g.yaml", kScenario);
+  // Seed 3 is an office in both entries (the k-th seed takes styles[k mod n]).
+  const std::string twice = dir.Write("twice.yaml",
+                                      "generated:\n  - {seeds: [3, 4], styles: [office, lab], scenario: g.yaml}\n"
+                                      "  - {seeds: [3], world: {size: medium}, scenario: g.yaml}\n");
+  const common::InputError e = splintr::testing::InputErrorOf([&] { ExpandSweep(LoadSweep(twice), dir / "out"); }, twice);
+  CHECK_THAT(std::string(e.what()), Catch::Contains("generated[1].seeds") && Catch::Contains("gen_office_3") &&
+                                        Catch::Contains("generated[0]"));
+  // Different styles for the same seed are different buildings: allowed.
+  const std::string apart = dir.Write("apart.yaml",
+                                      "generated:\n  - {seeds: [3], styles: [office], scenario: g.yaml}\n"
+                                      "  - {seeds: [3], styles: [lab], scenario: g.yaml}\n");
+  CHECK(ExpandSweep(LoadSweep(apart), dir / "out").size() == 2);
+  // 1000 buildings x 101 grid values is over 10^5 tasks: refused while the grid is expanded.
+  std::string big = "generated: {seeds: {from: 1, to: 1000}, scenario: g.yaml}\ngrid:\n  max_stops: [";
+  for (int i = 1; i <= 101; ++i) big += (i > 1 ? ", " : "") + std::to_string(i);
+  big += "]\n";
+  const std::string many = dir.Write("many.yaml", big);
+  const common::InputError m = splintr::testing::InputErrorOf([&] { ExpandSweep(LoadSweep(many), dir / "out"); }, many);
+  CHECK_THAT(std::string(m.what()), Catch::Contains("100000"));
 }
 
 TEST_CASE("bad sweep files are one InputError naming file:line, key and value", "[sweep][hostile]") {
@@ -279,7 +312,7 @@ TEST_CASE("the job-array script asks for what the options say and runs line i + 
   CHECK(has("#SBATCH --account=lab42"));
   CHECK(has("#SBATCH --output=/shared/sw/slurm/%A_%a.out"));
   CHECK(has("#SBATCH --qos=low"));
-  CHECK(has("module load gcc/12"));
+  CHECK(s.find("{ module load gcc/12\n}") != std::string::npos);  // in the job's shell, after the log is known
   CHECK(has("export OMP_THREAD_LIMIT=1"));
   // Every #SBATCH line comes before the first command (sbatch stops reading them there).
   CHECK(s.rfind("#SBATCH") < s.find("set -euo pipefail"));
@@ -308,6 +341,33 @@ TEST_CASE("the job-array script asks for what the options say and runs line i + 
   CHECK(splintr::testing::Slurp(dir / "tasks/second/exit_status") == "3\n");  // recorded even when it fails
   const common::ProcessResult r2 = common::RunProcess({"bash", script}, {"SLURM_ARRAY_TASK_ID=2", "SLURM_ARRAY_JOB_ID=9"});
   CHECK(r2.exit_code == 2);
+
+  // Setup lines run in the job's shell with `set -u` off (module scripts read unset
+  // variables), what they export reaches the task, their output goes to its log; a failing
+  // one skips the rest and the run, and the status is 2 (never 1, "finished").
+  SlurmBackendOptions with_setup;
+  with_setup.setup_lines = {"echo \"setup sees '${UNSET_IN_SETUP}'\"", "export FROM_SETUP=42  # a comment"};
+  std::ofstream(list) << "env\t" << ShellQuote("/bin/sh") << " -c " << ShellQuote("echo \"task sees $FROM_SETUP\"") << "\n";
+  const std::string ok_script = dir.Write("job_setup.sh", SbatchScript(with_setup, dir.path(), list, 1));
+  CHECK(common::RunProcess({"bash", ok_script}, {"SLURM_ARRAY_TASK_ID=0", "SLURM_ARRAY_JOB_ID=9"}).exit_code == 0);
+  const std::string log_env = splintr::testing::Slurp(dir / "tasks/env/log.txt");
+  CHECK(log_env.find("setup sees ''\n") != std::string::npos);
+  CHECK(log_env.find("task sees 42\n") != std::string::npos);
+  CHECK(splintr::testing::Slurp(dir / "tasks/env/exit_status") == "0\n");
+  with_setup.setup_lines = {"false", "echo never"};
+  const std::string bad_script = dir.Write("job_bad_setup.sh", SbatchScript(with_setup, dir.path(), list, 1));
+  CHECK(common::RunProcess({"bash", bad_script}, {"SLURM_ARRAY_TASK_ID=0", "SLURM_ARRAY_JOB_ID=9"}).exit_code == 2);
+  const std::string log_bad = splintr::testing::Slurp(dir / "tasks/env/log.txt");
+  CHECK(log_bad.find("=== setup line failed (exit 1): false") != std::string::npos);
+  CHECK(log_bad.find("never") == std::string::npos);
+  CHECK(log_bad.rfind("task sees") == log_env.rfind("task sees"));  // the run did not run again
+  CHECK(splintr::testing::Slurp(dir / "tasks/env/exit_status") == "2\n");
+
+  // A directory sbatch's #SBATCH --output line cannot carry is refused, naming it.
+  for (const std::string bad_dir : {"/shared/my sweep", "/shared/%u", "/shared/it's"}) {
+    CHECK_THROWS_WITH(SbatchScript(o, bad_dir, bad_dir + "/slurm/pending-0.txt", 1),
+                      Catch::Contains(bad_dir) && Catch::Contains("--output"));
+  }
 }
 
 TEST_CASE("sbatch --parsable output gives the job id", "[sweep][slurm]") {
@@ -402,6 +462,46 @@ TEST_CASE("the Slurm backend submits the pending tasks, resubmits the failed one
   int squeue_of_old = 0;
   for (const auto& c : again.calls) squeue_of_old += c[0] == "squeue" && c.size() > 4 && c[4] == "100";
   CHECK(squeue_of_old == 1);
+}
+
+TEST_CASE("earlier jobs are waited for, also while squeue fails; 30 failures in a row are an error", "[sweep][slurm]") {
+  TempDir dir;
+  const std::string out = dir / "out";
+  fs::create_directories(out + "/slurm");
+  std::ofstream(out + "/slurm/jobs.txt") << "77\n";
+  SlurmBackendOptions o;
+  o.poll_interval_s = 0.001;
+  // squeue fails twice (a busy controller), then shows the job running once, then not at all.
+  int calls = 0;
+  auto flaky = [&calls](const std::vector<std::string>& argv) {
+    common::ProcessResult r;
+    r.started = true;
+    REQUIRE(argv[0] == "squeue");
+    ++calls;
+    if (calls <= 2) {
+      r.exit_code = 1;
+      r.output = "slurm_load_jobs error: Socket timed out on send/recv operation\n";
+    } else if (calls == 3) {
+      r.output = "77_1 PENDING\n";
+    } else if (calls == 4) {
+      r.output = "77_0 RUNNING\n";
+    }  // 5 and on: the job has left the queue
+    return r;
+  };
+  std::vector<std::string> said;
+  WaitForEarlierSlurmJobs(out, o, [&](const std::string& m) { said.push_back(m); }, flaky);
+  CHECK(calls == 5);  // kept asking until the queue held none of job 77
+  REQUIRE(!said.empty());
+  CHECK_THAT(said[0], Catch::Contains("77") && Catch::Contains("squeue failed"));
+  // A controller that never answers: an error naming squeue and the job, not a hang.
+  auto down = [](const std::vector<std::string>&) {
+    common::ProcessResult r;
+    r.started = true;
+    r.exit_code = 1;
+    r.output = "slurm_load_jobs error: Unable to contact slurm controller\n";
+    return r;
+  };
+  CHECK_THROWS_WITH(WaitForEarlierSlurmJobs(out, o, {}, down), Catch::Contains("squeue") && Catch::Contains("77"));
 }
 
 TEST_CASE("more pending tasks than the cluster's MaxArraySize go in several arrays", "[sweep][slurm]") {

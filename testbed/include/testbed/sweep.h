@@ -1,7 +1,8 @@
 // Scenario sweeps (issue 16): a sweep file lists scenarios, seeds and a grid of scenario
 // overrides; it expands into tasks, each one `splintr-sim run SCENARIO --out DIR/tasks/ID
 // --set seed=S --set KEY=VALUE... --quiet --no-frames`, run locally (N child processes) or
-// as a Slurm job array. A task is finished when DIR/tasks/ID/score.json exists and parses;
+// as a Slurm job array. A task is finished when the backend recorded its run's exit status
+// as 0 or 1 (DIR/tasks/ID/exit_status) and DIR/tasks/ID/score.json parses (TaskFinished);
 // finished tasks are skipped, so a killed sweep resumes by running the same command again.
 //
 //   scenarios: [../scenarios/aliasing_corridor.yaml]    # relative to the sweep file
@@ -67,7 +68,9 @@ struct SlurmBackendOptions {
                               // score.json, [0, 100]
   double poll_interval_s = 10;  // seconds between squeue polls, (0, 3600]
   std::vector<std::string> extra_sbatch_lines;  // more "#SBATCH ..." lines, as written
-  std::vector<std::string> setup_lines;         // shell lines run before the task, e.g.
+  std::vector<std::string> setup_lines;         // shell lines run before the task in the job's
+                                                // shell (set -u off, output into the task's
+                                                // log; a failing line: status 2, no run), e.g.
                                                 // "module load gcc" (one command each)
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
@@ -84,7 +87,8 @@ struct GridAxis {
 // (sim/world/generate.h, sim/robot_create/route_generate.h), each building run with one
 // scenario whose world and route it replaces. `splintr-sim sweep` makes every building's files
 // in DIR/worlds/NAME/ (plan.yaml, the built world, route.yaml, scenario.yaml) before any task
-// runs (GenerateSweepWorlds; a building already there with the same plan is kept). The
+// runs (GenerateSweepWorlds; a building already there made from the same entry, scenario and
+// plan is kept; two entries may not share a building, i.e. a style and seed). The
 // buildings of one entry are ONE configuration, the building's seed being the task's seed, so
 // aggregation summarises across buildings.
 //
@@ -150,9 +154,10 @@ std::vector<SweepTask> ExpandSweep(const SweepSpec& spec, const std::string& dir
 std::string GeneratedScenarioPath(const std::string& dir, const std::string& name);
 // Makes every generated building of the sweep in DIR/worlds/NAME/: the plan, the world built
 // from it, the route, and the scenario (the entry's scenario with `world` and `route` set,
-// `name` NAME). Deterministic; a building whose plan.yaml already holds the same plan and whose
-// scenario.yaml exists is kept (a resumed sweep). Each building is written into a temporary
-// folder and renamed. Returns the buildings made (not kept).
+// `name` NAME), and source.txt last (hashes of the entry's text, its scenario file and the
+// plan). Deterministic; a building whose source.txt is the same and whose scenario.yaml exists
+// is kept (a resumed sweep); any other is made again. Each building is written into a
+// temporary folder and renamed. Returns the buildings made (not kept).
 int GenerateSweepWorlds(const SweepSpec& spec, const std::string& dir, const std::function<void(const std::string&)>& log = {});
 
 // A 64-bit FNV-1a hash of `text`, mixed by SplitMix64's finaliser, as 16 hex digits (task ids
@@ -216,13 +221,23 @@ using CommandRunner = std::function<common::ProcessResult(const std::vector<std:
 
 // The job-array script for `count` pending tasks listed in `list_file` (one line per task:
 // its id, a tab, its shell-quoted command). Array task i runs line i + 1, its output
-// appended to the task's log.txt.
+// appended to the task's log.txt (the setup lines' output too: a failed setup line is exit
+// status 2 in the task's folder). Throws common::InputError when `dir` holds whitespace, a
+// quote or '%' (the script's #SBATCH --output line cannot carry them).
 std::string SbatchScript(const SlurmBackendOptions& o, const std::string& dir, const std::string& list_file,
                          int count);
 // `s` quoted for a POSIX shell ('...' with embedded quotes escaped).
 std::string ShellQuote(const std::string& s);
 // The job id of `sbatch --parsable` output ("123" or "123;cluster"), or "" when there is none.
 std::string ParseSbatchJobId(const std::string& output);
+
+// Waits until no job listed in DIR/slurm/jobs.txt (those of earlier invocations) is queued or
+// running: their array tasks read pending lists and write task folders this invocation is
+// about to rewrite. Also when squeue fails (a busy or unreachable controller): it keeps
+// polling, and throws common::InputError after 30 failures in a row. `splintr-sim sweep`
+// calls it before making generated buildings; RunSweepSlurm calls it again.
+void WaitForEarlierSlurmJobs(const std::string& dir, const SlurmBackendOptions& o, const SweepLog& log = {},
+                             const CommandRunner& run = {});
 
 // Submits the pending tasks as job arrays through sbatch (at most `o.max_array_size` tasks an
 // array: a larger sweep is submitted as several arrays, each its own pending list and script),
