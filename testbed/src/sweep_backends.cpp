@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cctype>
 #include <chrono>
 #include <cstring>
 #include <ctime>
@@ -207,7 +208,9 @@ std::string SbatchScript(const SlurmBackendOptions& o, const std::string& dir, c
 
 namespace {
 
-// Array tasks of `job` still queued or running, by state ("PENDING" 3, "RUNNING" 2);
+// Array tasks of `job` still queued or running, by state ("PENDING (Priority)" 3,
+// "RUNNING" 2: a pending task's reason, as squeue's %r gives it, so a user sees why a job
+// does not start, e.g. "ReqNodeNotAvail" or "AssocGrpCpuLimit");
 // nullopt-like: `ok` false when squeue failed for another reason than a finished job.
 struct QueueState {
   bool ok = false;
@@ -217,7 +220,7 @@ struct QueueState {
 
 QueueState Squeue(const CommandRunner& run, const std::string& job) {
   QueueState q;
-  const common::ProcessResult r = run({"squeue", "-h", "-r", "-j", job, "-o", "%i %T"});
+  const common::ProcessResult r = run({"squeue", "-h", "-r", "-j", job, "-o", "%i %T %r"});
   if (!r.started) throw common::InputError("squeue", "", "", r.error + ": install the Slurm clients");
   if (r.exit_code != 0) {
     // A job that left the queue long ago: "Invalid job id specified".
@@ -226,10 +229,15 @@ QueueState Squeue(const CommandRunner& run, const std::string& job) {
   }
   q.ok = true;
   std::istringstream in(r.output);
-  std::string id, state;
-  while (in >> id >> state) {
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string id, state, reason;
+    if (!(fields >> id >> state)) continue;
+    std::getline(fields >> std::ws, reason);
+    while (!reason.empty() && std::isspace(static_cast<unsigned char>(reason.back()))) reason.pop_back();
     ++q.queued;
-    ++q.by_state[state];
+    ++q.by_state[state == "PENDING" && !reason.empty() && reason != "None" ? state + " (" + reason + ")" : state];
   }
   return q;
 }
@@ -250,8 +258,8 @@ void FollowJob(const CommandRunner& run, const std::string& job, const SlurmBack
       failures = 0;
       if (q.queued == 0) return;
       std::string line = "job " + job + ":";
-      for (const auto& [state, n] : q.by_state) line += " " + std::to_string(n) + " " + state;
-      line += ", " + progress();
+      for (const auto& [state, n] : q.by_state) line += " " + std::to_string(n) + " " + state + ",";
+      line += " " + progress();
       if (line != last) Say(log, line);
       last = line;
     }

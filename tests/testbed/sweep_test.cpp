@@ -482,9 +482,9 @@ TEST_CASE("earlier jobs are waited for, also while squeue fails; 30 failures in 
       r.exit_code = 1;
       r.output = "slurm_load_jobs error: Socket timed out on send/recv operation\n";
     } else if (calls == 3) {
-      r.output = "77_1 PENDING\n";
+      r.output = "77_1 PENDING ReqNodeNotAvail, UnavailableNodes:n1\n77_2 PENDING None\n";
     } else if (calls == 4) {
-      r.output = "77_0 RUNNING\n";
+      r.output = "77_0 RUNNING None\n";
     }  // 5 and on: the job has left the queue
     return r;
   };
@@ -493,6 +493,15 @@ TEST_CASE("earlier jobs are waited for, also while squeue fails; 30 failures in 
   CHECK(calls == 5);  // kept asking until the queue held none of job 77
   REQUIRE(!said.empty());
   CHECK_THAT(said[0], Catch::Contains("77") && Catch::Contains("squeue failed"));
+  // The progress lines give a pending task's reason (squeue's %r), none for "None".
+  bool reason = false, running = false;
+  for (const std::string& m : said) {
+    reason = reason || m.find(": 1 PENDING, 1 PENDING (ReqNodeNotAvail, UnavailableNodes:n1), earlier job") !=
+                                  std::string::npos;
+    running = running || m.find("1 RUNNING") != std::string::npos;
+  }
+  CHECK(reason);
+  CHECK(running);
   // A controller that never answers: an error naming squeue and the job, not a hang.
   auto down = [](const std::vector<std::string>&) {
     common::ProcessResult r;
