@@ -208,6 +208,12 @@ std::string SbatchScript(const SlurmBackendOptions& o, const std::string& dir, c
 
 namespace {
 
+// `runner`, or common::RunProcess when it is empty (the real Slurm tools).
+CommandRunner OrRunProcess(const CommandRunner& runner) {
+  if (runner) return runner;
+  return [](const std::vector<std::string>& argv) { return common::RunProcess(argv); };
+}
+
 // Array tasks of `job` still queued or running, by state ("PENDING (Priority)" 3,
 // "RUNNING" 2: a pending task's reason, as squeue's %r gives it, so a user sees why a job
 // does not start, e.g. "ReqNodeNotAvail" or "AssocGrpCpuLimit");
@@ -292,9 +298,7 @@ std::map<int, std::string> SacctStates(const CommandRunner& run, const std::stri
 
 void WaitForEarlierSlurmJobs(const std::string& dir, const SlurmBackendOptions& o, const SweepLog& log,
                              const CommandRunner& runner) {
-  const CommandRunner run = runner ? runner : [](const std::vector<std::string>& argv) {
-    return common::RunProcess(argv);
-  };
+  const CommandRunner run = OrRunProcess(runner);
   std::ifstream in((fs::path(dir) / "slurm" / "jobs.txt").string());
   std::string job;
   while (std::getline(in, job)) {
@@ -313,9 +317,7 @@ void WaitForEarlierSlurmJobs(const std::string& dir, const SlurmBackendOptions& 
 SweepOutcome RunSweepSlurm(const std::string& dir, const std::vector<SweepTask>& tasks, const std::string& binary,
                            const SlurmBackendOptions& o, const SweepLog& log, const CommandRunner& runner) {
   const Clock::time_point start = Clock::now();
-  const CommandRunner run = runner ? runner : [](const std::vector<std::string>& argv) {
-    return common::RunProcess(argv);
-  };
+  const CommandRunner run = OrRunProcess(runner);
   if (!runner) {
     for (const char* tool : {"sbatch", "squeue"}) {
       if (common::FindExecutable(tool).empty()) {
