@@ -26,6 +26,7 @@
 #include "splintr/keypoint_ridge.h"
 #include "splintr/object_ridge.h"
 #include "splintr/scene.h"
+#include "splintr/text/ocr.h"
 #include "splintr/text/pipeline.h"
 #include "splintr/text/validation.h"
 #include "splintr/text_ridge.h"
@@ -45,7 +46,7 @@ double Quantile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  common::LimitOpenMpThreads();
+  splintr::text::ConfigureTesseractProcess();  // OpenMP limited, Leptonica's messages to the log
   const std::string path = argc > 1 ? argv[1] : std::string(SPLINTR_SOURCE_DIR) + "/scenarios/boyd_floor1.yaml";
   int stops = 10;
   if (argc > 2) {
@@ -117,8 +118,12 @@ int main(int argc, char** argv) {
     }
     // The text ridge's own stages on the same scenes: blobs, OCR calls' time.
     std::vector<double> blobs, detect, focus, ocr, sentences;
+    // ... and with Tesseract's layout as a second source (ridges.text.layout, issue 17).
+    std::vector<double> layout_total, layout_ms, layout_blocks, layout_sentences;
     if (const splintr::Ridge* ridge = s.splintr.core.FindRidge("text")) {
       const splintr::TextRidgeOptions& to = static_cast<const splintr::TextRidge&>(*ridge).options();
+      splintr::TextRidgeOptions with_layout = to;
+      with_layout.layout.enabled = true;
       const auto dictionary = splintr::text::Dictionary::Load(to.validation.dictionary, to.validation.user_words);
       for (const splintr::FusedScene& fused : fused_scenes) {
         const auto r = splintr::text::RunTextPipeline(fused.bgr, fused.bgr_hi, static_cast<int>(fused.views.size()), to,
@@ -128,6 +133,13 @@ int main(int argc, char** argv) {
         focus.push_back(r.focus_ms);
         ocr.push_back(r.ocr_ms);
         sentences.push_back(static_cast<double>(r.sentences.size()));
+        const auto t = std::chrono::steady_clock::now();
+        const auto l = splintr::text::RunTextPipeline(fused.bgr, fused.bgr_hi, static_cast<int>(fused.views.size()),
+                                                      with_layout, *dictionary);
+        layout_total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
+        layout_ms.push_back(l.layout_ms);
+        layout_blocks.push_back(l.layout_blocks);
+        layout_sentences.push_back(static_cast<double>(l.sentences.size()));
       }
     }
     // The object ridge's two halves alone: recognition against the database (on the scene's
@@ -162,6 +174,12 @@ int main(int argc, char** argv) {
                   Quantile(blobs, 0.5), Quantile(blobs, 0.95), Quantile(detect, 0.5), Quantile(detect, 0.95),
                   Quantile(focus, 0.5), Quantile(focus, 0.95), Quantile(ocr, 0.5), Quantile(ocr, 0.95),
                   Quantile(sentences, 0.5), Quantile(sentences, 0.95));
+    if (!layout_total.empty())
+      std::printf("text pipeline with ridges.text.layout on (median / p95): whole %.1f / %.1f ms, of which layout analysis "
+                  "and its blocks %.1f / %.1f ms; blocks read %.0f / %.0f, sentences %.0f / %.0f\n",
+                  Quantile(layout_total, 0.5), Quantile(layout_total, 0.95), Quantile(layout_ms, 0.5),
+                  Quantile(layout_ms, 0.95), Quantile(layout_blocks, 0.5), Quantile(layout_blocks, 0.95),
+                  Quantile(layout_sentences, 0.5), Quantile(layout_sentences, 0.95));
     if (!recognition.empty())
       std::printf("object ridge per scene (median / p95): recognition (%zu objects, SIFT not counted) %.1f / %.1f ms, "
                   "cascades (%zu) %.1f / %.1f ms\n",

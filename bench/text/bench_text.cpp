@@ -4,7 +4,8 @@
 //   bench_text [--signs N] [--walls N] [--seed S] [--verbose] [--no-baseline] [--dump DIR]
 //              [--median-factor X] [--min-feature X] [--no-equalize]   (ablations)
 //   bench_text --classes [--split train|report|all] [--scales N] [--keep-large] [--deskew]
-//              [--verbose]
+//              [--layout | --layout-only] [--layout-scale X] [--layout-min-lines N] [--layout-merge X] [--layout-deskew]
+//              [--layout-psm N] [--layout-line-px X] [--verbose] [--dump DIR]
 //     issue 17: per image class (real photographs of tests/data/text_real, issue 5's signs
 //     at plate widths 5-90%, a notice board, the no-text sets), word recall, number recall,
 //     false words per image and ms, for the thesis defaults, the ridge with the options given
@@ -21,6 +22,7 @@
 
 #include "real_set.h"
 #include "sign_scenes.h"
+#include "splintr/text/ocr.h"
 #include "splintr/text/pipeline.h"
 #include "splintr/text_ridge.h"
 
@@ -53,11 +55,21 @@ struct Mode {
 void DumpScene(const std::string& prefix, const SignScene& sc, const TextRidgeOptions& o) {
   cv::Mat gray, pre;
   cv::cvtColor(sc.lo, gray, cv::COLOR_BGR2GRAY);
-  cv::equalizeHist(gray, pre);
+  if (o.equalize) {
+    cv::equalizeHist(gray, pre);
+  } else {
+    pre = gray.clone();
+  }
   cv::GaussianBlur(pre, pre, {o.gaussian_kernel, o.gaussian_kernel}, 0);
-  const TextDetection det = DetectText(pre, o.detector, gray.total());
+  const TextDetection det = DetectText(pre, o.detector, static_cast<double>(gray.total()));
   cv::Mat vis = sc.lo.clone();
   for (const TextBlob& b : det.blobs) cv::rectangle(vis, b.box, {0, 0, 255}, 1);
+  if (o.layout.enabled) {
+    for (const LayoutBlock& b : LayoutTextBlocks(gray, o.ocr)) {
+      cv::rectangle(vis, b.box, {0, 200, 0}, 1);
+      cv::putText(vis, std::to_string(b.lines), b.box.tl() + cv::Point(2, 10), cv::FONT_HERSHEY_PLAIN, 0.8, {0, 160, 0});
+    }
+  }
   cv::imwrite(prefix + "_det.png", vis);
   cv::Mat f8;
   det.feature.convertTo(f8, CV_8U, 128.0 / std::max(1.0, det.threshold));
@@ -65,7 +77,7 @@ void DumpScene(const std::string& prefix, const SignScene& sc, const TextRidgeOp
   cv::imwrite(prefix + "_pre.png", pre);
   std::printf("%s threshold %.1f\n", prefix.c_str(), det.threshold);
   cv::Mat hig;
-  cv::cvtColor(sc.hi, hig, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(sc.hi.empty() ? sc.lo : sc.hi, hig, cv::COLOR_BGR2GRAY);
   for (size_t b = 0; b < det.blobs.size(); ++b) {
     const FocusImages f = FocusOfAttention(hig, gray.size(), det, static_cast<int>(b), o.focus);
     if (!f.unrotated.empty()) cv::imwrite(prefix + "_b" + std::to_string(b) + ".png", f.unrotated);
@@ -90,12 +102,22 @@ struct Sample {
 int ClassTables(int argc, char** argv) {
   std::string split = "all";
   bool verbose = false;
+  std::string dump;
   TextRidgeOptions ours;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--split") && i + 1 < argc) split = argv[++i];
+    else if (!std::strcmp(argv[i], "--dump") && i + 1 < argc) dump = argv[++i];
     else if (!std::strcmp(argv[i], "--scales") && i + 1 < argc) ours.detector.scales = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--keep-large")) ours.detector.keep_large_blobs = true;
     else if (!std::strcmp(argv[i], "--deskew")) ours.focus.deskew = true;
+    else if (!std::strcmp(argv[i], "--layout")) ours.layout.enabled = true;
+    else if (!std::strcmp(argv[i], "--layout-only")) ours.layout.enabled = true, ours.layout.detector = false;
+    else if (!std::strcmp(argv[i], "--layout-scale") && i + 1 < argc) ours.layout.analysis_scale = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--layout-min-lines") && i + 1 < argc) ours.layout.min_lines = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--layout-merge") && i + 1 < argc) ours.layout.merge_gap_lines = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--layout-deskew")) ours.layout.deskew = true;
+    else if (!std::strcmp(argv[i], "--layout-psm") && i + 1 < argc) ours.layout.page_seg_mode = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--layout-line-px") && i + 1 < argc) ours.layout.line_height_px = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
   }
   if (const std::string m = ours.Validate(); !m.empty()) {
@@ -142,11 +164,31 @@ int ClassTables(int argc, char** argv) {
     for (const SignSpec& s : ScaleSet({0.35, 0.6, 0.8}, 12)) {
       samples.push_back({"rendered large sign (seed 12)", RenderSign(s), KeepableWords(s, *dict), Join(s.lines)});
     }
-    std::vector<std::string> lines;
-    SignScene sc = RenderNoticeBoard(31, &lines);
-    SignSpec spec;
-    spec.lines = lines;
-    samples.push_back({"rendered notice board (seed 31)", sc, KeepableWords(spec, *dict), "board"});
+    // The training page turned by +-6 degrees (a slanted page: what layout.deskew is for).
+    const cv::Mat page = cv::imread(RealSetDir() + "/page.png", cv::IMREAD_COLOR);
+    const RealImage* page_truth = nullptr;
+    const std::vector<RealImage> set = LoadRealSet(RealSetDir());
+    for (const RealImage& im : set) page_truth = im.name == "page" ? &im : page_truth;
+    if (!page.empty() && page_truth) {
+      for (double angle : {6.0, -6.0}) {
+        const cv::Point2f c(page.cols / 2.0f, page.rows / 2.0f);
+        cv::Mat r = cv::getRotationMatrix2D(c, angle, 1.0), turned;
+        const cv::Rect2f bb = cv::RotatedRect(c, page.size(), static_cast<float>(angle)).boundingRect2f();
+        r.at<double>(0, 2) += bb.width / 2.0 - c.x;
+        r.at<double>(1, 2) += bb.height / 2.0 - c.y;
+        cv::warpAffine(page, turned, r, cv::Size(cvCeil(bb.width), cvCeil(bb.height)), cv::INTER_CUBIC,
+                       cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+        samples.push_back({"page turned 6 degrees (train)", AsScene(turned), KeepableWordsOf(page_truth->words, *dict),
+                           "page turned"});
+      }
+    }
+    for (uint64_t seed : {31, 32, 33, 34, 35}) {
+      std::vector<std::string> lines;
+      SignScene sc = RenderNoticeBoard(seed, &lines);
+      SignSpec spec;
+      spec.lines = lines;
+      samples.push_back({"rendered notice board (seeds 31-35)", sc, KeepableWords(spec, *dict), "board"});
+    }
     for (const SignScene& s : NoTextSet(3, 9)) samples.push_back({"rendered no text (seed 9)", s, {}, "wall"});
   }
 
@@ -154,7 +196,13 @@ int ClassTables(int argc, char** argv) {
   const char* names[3] = {"SPLINTR, thesis defaults", "SPLINTR, options given", "Tesseract whole image (baseline)"};
   std::vector<std::string> classes;
   std::map<std::string, ClassRow> rows[3];
-  for (const Sample& s : samples) {
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    if (!dump.empty()) {
+      char prefix[32];
+      std::snprintf(prefix, sizeof prefix, "/%03zu", i);
+      DumpScene(dump + prefix, s.scene, ours);
+    }
     if (std::find(classes.begin(), classes.end(), s.klass) == classes.end()) classes.push_back(s.klass);
     for (int m = 0; m < 3; ++m) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -172,8 +220,12 @@ int ClassTables(int argc, char** argv) {
       if (verbose) std::printf("%-28.28s %-26.26s %-10.10s [%s]\n", s.klass.c_str(), s.label.c_str(), names[m], Join(out).c_str());
     }
   }
-  std::printf("\nsplit %s; options given: scales %d, keep_large_blobs %s, deskew %s\n\n", split.c_str(),
-              ours.detector.scales, ours.detector.keep_large_blobs ? "on" : "off", ours.focus.deskew ? "on" : "off");
+  std::printf("\nsplit %s; options given: scales %d, keep_large_blobs %s, deskew %s, layout %s\n\n", split.c_str(),
+              ours.detector.scales, ours.detector.keep_large_blobs ? "on" : "off", ours.focus.deskew ? "on" : "off",
+              !ours.layout.enabled ? "off"
+              : (std::string(ours.layout.detector ? "with the detector" : "alone") + ", analysis scale " + std::to_string(ours.layout.analysis_scale).substr(0, 4) +
+                 (ours.layout.deskew ? ", deskew" : ", no deskew") + std::string(", merge ") + std::to_string(ours.layout.merge_gap_lines).substr(0, 4) + ", min_lines " + std::to_string(ours.layout.min_lines) + ", psm " + std::to_string(ours.layout.page_seg_mode) +
+                 ", line " + std::to_string(static_cast<int>(ours.layout.line_height_px)) + " px").c_str());
   std::printf("| class | images | method | word recall | number recall | false words / image | ms / image |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const std::string& k : classes) {
@@ -196,6 +248,7 @@ int ClassTables(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ConfigureTesseractProcess();  // OpenMP limited, Leptonica's messages to the log
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--classes")) return ClassTables(argc, argv);
   }

@@ -31,6 +31,8 @@ void TextRidgeOptions::Visit(common::OptionsVisitor& v) {
   v.Section("ocr", "Tesseract 5 LSTM recognition (thesis 3.4.3)", [this](common::OptionsVisitor& s) { ocr.Visit(s); });
   v.Section("validation", "garbage detector, dictionary and word rules (thesis 3.4.3)",
             [this](common::OptionsVisitor& s) { validation.Visit(s); });
+  v.Section("layout", "ours (issue 17): Tesseract's layout analysis as a second proposal source, blocks read whole",
+            [this](common::OptionsVisitor& s) { layout.Visit(s); });
   v.Field("identifiers_exact", &identifiers_exact,
           "ours (thesis: off): a sentence pair whose identifiers (room numbers) differ counts as entirely different");
   v.Field("identifier_min_digits", &identifier_min_digits,
@@ -46,6 +48,7 @@ std::string TextRidgeOptions::Validate() const {
   if (std::string m = focus.Validate(); !m.empty()) return "focus." + m;
   if (std::string m = ocr.Validate(); !m.empty()) return "ocr." + m;
   if (std::string m = validation.Validate(); !m.empty()) return "validation." + m;
+  if (std::string m = layout.Validate(); !m.empty()) return "layout." + m;
   return common::CheckRange("identifier_min_digits", identifier_min_digits, 1, 20);
 }
 

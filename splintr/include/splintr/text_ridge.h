@@ -11,6 +11,7 @@
 #include "splintr/ridge.h"
 #include "splintr/text/detector.h"
 #include "splintr/text/focus.h"
+#include "splintr/text/layout.h"
 #include "splintr/text/ocr.h"
 #include "splintr/text/validation.h"
 
@@ -27,6 +28,7 @@ struct TextRidgeOptions {
   text::FocusOptions focus{};
   text::OcrOptions ocr{};
   text::TextValidationOptions validation{};
+  text::LayoutOptions layout{};  // ours (issue 17): Tesseract's layout as a second proposal source
   // Comparison beyond eq. 4.3 (ours, issue 13), off by default (= the thesis):
   bool identifiers_exact = false;  // identifiers (room numbers) are names, not words: a sentence
                                    // pair whose identifiers differ counts as entirely different

@@ -148,10 +148,9 @@ int CountLines(std::vector<Component> comps) {
   return lines;
 }
 
-// The rotation (degrees, getRotationMatrix2D's sense) that best aligns the text lines of
-// the binary `ink` with the rows: the largest variance of the row sums (projection profile),
-// on a copy at most 320 px wide; the smaller angle on ties.
-double SkewAngle(const cv::Mat& ink, double max_deg) {
+}  // namespace
+
+double ProjectionSkew(const cv::Mat& ink, double max_deg) {
   cv::Mat small = ink;
   if (ink.cols > 320) cv::resize(ink, small, cv::Size(), 320.0 / ink.cols, 320.0 / ink.cols, cv::INTER_AREA);
   const cv::Point2f c(small.cols / 2.0f, small.rows / 2.0f);
@@ -176,8 +175,6 @@ double SkewAngle(const cv::Mat& ink, double max_deg) {
   }
   return best_angle;
 }
-
-}  // namespace
 
 FocusImages FocusOfAttention(const cv::Mat& gray, cv::Size low_size, const TextDetection& detection, int index,
                              const FocusOptions& o) {
@@ -252,7 +249,7 @@ FocusImages FocusOfAttention(const cv::Mat& gray, cv::Size low_size, const TextD
   out.unrotated = Finish(clean, kept, o);
 
   // Rotated copy, correcting the blob's orientation (rotation about the centre, canvas grown).
-  const double angle = o.deskew ? SkewAngle(clean, o.deskew_max_deg) : blob.orientation_deg;
+  const double angle = o.deskew ? ProjectionSkew(clean, o.deskew_max_deg) : blob.orientation_deg;
   if (std::fabs(angle) <= o.max_rotation_deg && std::fabs(angle) >= o.min_rotation_deg) {
     const cv::Point2f c(clean.cols / 2.0f, clean.rows / 2.0f);
     cv::Mat r = cv::getRotationMatrix2D(c, angle, 1.0);

@@ -131,6 +131,38 @@ std::string Recognize(const cv::Mat& image, int psm, const OcrOptions& o) {
   return Normalize(RawText(image, psm, o));
 }
 
+std::vector<LayoutBlock> LayoutTextBlocks(const cv::Mat& image, const OcrOptions& o) {
+  CV_Assert(image.empty() || image.type() == CV_8UC1);
+  std::vector<LayoutBlock> blocks;
+  if (image.empty()) return blocks;
+  tesseract::TessBaseAPI& api = ThreadEngine(o);
+  api.SetPageSegMode(tesseract::PSM_AUTO_ONLY);
+  const cv::Mat img = image.isContinuous() ? image : image.clone();
+  api.SetImage(img.data, img.cols, img.rows, 1, static_cast<int>(img.step));
+  api.SetSourceResolution(300);
+  std::unique_ptr<tesseract::PageIterator> it(api.AnalyseLayout());
+  if (it) {
+    bool more = true;
+    while (more) {
+      const bool text = PTIsTextType(it->BlockType());
+      int l = 0, t = 0, r = 0, b = 0;
+      const bool boxed = it->BoundingBox(tesseract::RIL_BLOCK, &l, &t, &r, &b);
+      // Count the block's lines, leaving the iterator on its last line.
+      int lines = 0;
+      while (true) {
+        ++lines;
+        if (it->IsAtFinalElement(tesseract::RIL_BLOCK, tesseract::RIL_TEXTLINE)) break;
+        if (!it->Next(tesseract::RIL_TEXTLINE)) break;
+      }
+      if (text && boxed && r > l && b > t) blocks.push_back({cv::Rect(l, t, r - l, b - t), lines});
+      more = it->Next(tesseract::RIL_BLOCK);
+    }
+  }
+  it.reset();
+  api.Clear();
+  return blocks;
+}
+
 std::vector<std::string> RecognizeLines(const cv::Mat& image, int psm, const OcrOptions& o) {
   std::vector<std::string> lines;
   const std::string text = RawText(image, psm, o);

@@ -1,9 +1,12 @@
 #include "splintr/text/pipeline.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
+#include "splintr/text/focus.h"
 #include "splintr/text_ridge.h"
 
 namespace splintr::text {
@@ -26,6 +29,148 @@ std::vector<std::string> Validated(const std::string& raw, const Dictionary& d, 
   return s.empty() ? std::vector<std::string>{} : std::vector<std::string>{s};
 }
 
+// Is at least `fraction` of `box` inside one of `blocks`?
+bool Covered(const cv::Rect& box, const std::vector<cv::Rect>& blocks, double fraction) {
+  for (const cv::Rect& k : blocks) {
+    if ((box & k).area() >= fraction * box.area() && box.area() > 0) return true;
+  }
+  return false;
+}
+
+// The layout blocks of `analysed` with enough lines, merged where closer than
+// merge_gap_lines line heights (in reading order: the earlier block absorbs the later one).
+std::vector<LayoutBlock> AnalysedBlocks(const cv::Mat& analysed, double to_lo, const TextRidgeOptions& o) {
+  const LayoutOptions& lo = o.layout;
+  std::vector<LayoutBlock> blocks;
+  for (const LayoutBlock& b : LayoutTextBlocks(analysed, o.ocr)) {
+    if (b.lines >= lo.min_lines && b.box.height * to_lo >= lo.min_block_height_px) blocks.push_back(b);
+  }
+  for (bool merged = lo.merge_gap_lines > 0; merged;) {
+    merged = false;
+    for (size_t i = 0; i < blocks.size() && !merged; ++i) {
+      for (size_t j = i + 1; j < blocks.size() && !merged; ++j) {
+        const double line_h = std::min(static_cast<double>(blocks[i].box.height) / blocks[i].lines,
+                                       static_cast<double>(blocks[j].box.height) / blocks[j].lines);
+        const int g = cvRound(lo.merge_gap_lines * line_h);
+        const cv::Rect grown(blocks[i].box.x - g, blocks[i].box.y - g, blocks[i].box.width + 2 * g, blocks[i].box.height + 2 * g);
+        if ((grown & blocks[j].box).area() == 0) continue;
+        blocks[i].box |= blocks[j].box;
+        blocks[i].lines += blocks[j].lines;
+        blocks.erase(blocks.begin() + static_cast<std::ptrdiff_t>(j));
+        merged = true;
+      }
+    }
+  }
+  return blocks;
+}
+
+int Lines(const std::vector<LayoutBlock>& blocks) {
+  int n = 0;
+  for (const LayoutBlock& b : blocks) n += b.lines;
+  return n;
+}
+
+// `image` turned by `angle` degrees about its centre (getRotationMatrix2D's sense), the same
+// size, uncovered corners white; identity for angle 0.
+cv::Mat Turned(const cv::Mat& image, double angle) {
+  if (angle == 0) return image;
+  const cv::Mat r = cv::getRotationMatrix2D(cv::Point2f(image.cols / 2.0f, image.rows / 2.0f), angle, 1.0);
+  cv::Mat out;
+  cv::warpAffine(image, out, r, image.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
+  return out;
+}
+
+// The bounding box, in the unturned image, of `box` of the image turned by `angle`.
+cv::Rect Unturned(const cv::Rect& box, cv::Size size, double angle) {
+  if (angle == 0) return box;
+  cv::Mat r = cv::getRotationMatrix2D(cv::Point2f(size.width / 2.0f, size.height / 2.0f), angle, 1.0), inv;
+  cv::invertAffineTransform(r, inv);
+  std::vector<cv::Point2f> corners = {cv::Point2f(box.x, box.y), cv::Point2f(box.x + box.width, box.y),
+                                      cv::Point2f(box.x, box.y + box.height),
+                                      cv::Point2f(box.x + box.width, box.y + box.height)},
+                           back;
+  cv::transform(corners, back, inv);
+  return cv::boundingRect(back);
+}
+
+// Tesseract's layout blocks of the scene (AnalysedBlocks), at most max_blocks, the largest
+// first; with deskew, also on the scene turned by its projection-profile skew, the analysis
+// with more text lines kept. Each block is cut from `focus_gray` (turned alike), scaled to
+// the option's line height and read as a block; every line is validated into r->raw /
+// r->sentences. Returns the boxes of the blocks read, in low-res px of the unturned scene.
+std::vector<cv::Rect> ReadLayoutBlocks(const cv::Mat& gray, const cv::Mat& focus_gray, const TextRidgeOptions& o,
+                                       const Dictionary& dictionary, TextPipelineResult* r) {
+  const LayoutOptions& lo = o.layout;
+  // The analysed image: the low-resolution image, or the scene at analysis_scale times its
+  // size (from the companion when there is one).
+  cv::Mat analysed = gray;
+  if (lo.analysis_scale > 1.0 + 1e-9) {
+    const cv::Size size(cvRound(gray.cols * lo.analysis_scale), cvRound(gray.rows * lo.analysis_scale));
+    if (focus_gray.cols == size.width && focus_gray.rows == size.height) {
+      analysed = focus_gray;
+    } else if (focus_gray.cols > size.width) {
+      cv::resize(focus_gray, analysed, size, 0, 0, cv::INTER_AREA);
+    } else {
+      cv::resize(focus_gray, analysed, size, 0, 0, cv::INTER_CUBIC);
+    }
+  }
+  // Analysed px to low-res px, and to focus px.
+  const double to_lo = static_cast<double>(gray.cols) / analysed.cols;
+  const double to_focus = static_cast<double>(focus_gray.cols) / analysed.cols;
+  std::vector<LayoutBlock> blocks = AnalysedBlocks(analysed, to_lo, o);
+  double angle = 0;
+  if (lo.deskew) {
+    // The skew of the dark ink (Otsu) by its horizontal projection profile (focus.h).
+    cv::Mat ink;
+    cv::threshold(analysed, ink, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+    const double skew = ProjectionSkew(ink, lo.deskew_max_deg);
+    if (std::fabs(skew) >= lo.deskew_min_deg) {
+      std::vector<LayoutBlock> turned = AnalysedBlocks(Turned(analysed, skew), to_lo, o);
+      if (Lines(turned) > Lines(blocks)) {
+        blocks = std::move(turned);
+        angle = skew;
+      }
+    }
+  }
+  r->layout_skew_deg = angle;
+  // The largest first (ties: Tesseract's reading order), at most max_blocks, then read in
+  // reading order.
+  std::vector<size_t> order(blocks.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return blocks[a].box.area() > blocks[b].box.area(); });
+  if (order.size() > static_cast<size_t>(lo.max_blocks)) order.resize(lo.max_blocks);
+  std::sort(order.begin(), order.end());
+
+  std::vector<cv::Rect> read;
+  const cv::Mat source = Turned(focus_gray, angle);
+  const cv::Rect whole(0, 0, source.cols, source.rows);
+  for (size_t i : order) {
+    const LayoutBlock& b = blocks[i];
+    const double line_h = static_cast<double>(b.box.height) / b.lines * to_focus;  // focus px
+    const int pad = cvRound(0.5 * line_h);
+    const cv::Rect box = cv::Rect(cvRound(b.box.x * to_focus) - pad, cvRound(b.box.y * to_focus) - pad,
+                                  cvRound(b.box.width * to_focus) + 2 * pad, cvRound(b.box.height * to_focus) + 2 * pad) &
+                         whole;
+    if (box.width < 2 || box.height < 2) continue;
+    const double scale = std::clamp(lo.line_height_px / std::max(1.0, line_h), 0.25, 4.0);
+    cv::Mat cut;
+    if (std::abs(scale - 1.0) < 0.05) {
+      cut = source(box).clone();
+    } else {
+      cv::resize(source(box), cut, {}, scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
+    }
+    for (const std::string& line : RecognizeLines(cut, lo.page_seg_mode, o.ocr)) {
+      r->raw.push_back(line);
+      std::string s = ValidateSentence(line, dictionary, o.validation);
+      if (!s.empty()) r->sentences.push_back(std::move(s));
+    }
+    const cv::Rect in_analysed = Unturned(b.box, analysed.size(), angle);
+    read.push_back(cv::Rect(cvRound(in_analysed.x * to_lo), cvRound(in_analysed.y * to_lo), cvRound(in_analysed.width * to_lo),
+                            cvRound(in_analysed.height * to_lo)));
+  }
+  return read;
+}
+
 }  // namespace
 
 TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi, int views,
@@ -44,7 +189,8 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
   }
   if (o.gaussian_kernel > 0) cv::GaussianBlur(pre, pre, {o.gaussian_kernel, o.gaussian_kernel}, 0);
   const double view_area = static_cast<double>(gray.total()) / std::max(1, views);
-  const TextDetection det = DetectText(pre, o.detector, view_area);
+  const bool detect = !o.layout.enabled || o.layout.detector;
+  const TextDetection det = detect ? DetectText(pre, o.detector, view_area) : TextDetection{};
   r.blobs = static_cast<int>(det.blobs.size());
   r.detect_ms = MsSince(t0);
 
@@ -52,7 +198,19 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
   const cv::Mat focus_gray = (o.use_high_resolution && !bgr_hi.empty()) ? Gray(bgr_hi) : gray;
 
   const double sx = static_cast<double>(focus_gray.cols) / gray.cols, sy = static_cast<double>(focus_gray.rows) / gray.rows;
+  // The second proposal source (ridges.text.layout, issue 17): blocks read whole.
+  std::vector<cv::Rect> read_blocks;  // low-res px
+  if (o.layout.enabled) {
+    t0 = std::chrono::steady_clock::now();
+    read_blocks = ReadLayoutBlocks(gray, focus_gray, o, dictionary, &r);
+    r.layout_blocks = static_cast<int>(read_blocks.size());
+    r.layout_ms = MsSince(t0);
+  }
   for (int b = 0; b < r.blobs; ++b) {
+    if (Covered(det.blobs[b].box, read_blocks, o.layout.cover_fraction)) {
+      ++r.blobs_covered;
+      continue;
+    }
     // A text block (kept by keep_large_blobs, issue 17): Tesseract's own layout analysis on
     // the block's grey pixels, each line validated as a sentence, as the whole-image baseline
     // does on the whole image.

@@ -24,13 +24,27 @@ const Dictionary& Cmu() {
   return *Dictionary::Load(o.dictionary, o.user_words);
 }
 
-// The options of issue 17 that the tables of docs/text_ridge.md measure.
+// The options of issue 17 that the tables of docs/text_ridge.md measure: the image pyramid,
+// large blocks and deskew (the first attempt), and Tesseract's layout as a second proposal
+// source (assets/configs/real_photos.yaml).
 TextRidgeOptions Issue17Options() {
   TextRidgeOptions o;
   o.detector.scales = 3;
   o.detector.keep_large_blobs = true;
   o.focus.deskew = true;
   return o;
+}
+TextRidgeOptions LayoutOptions() {
+  TextRidgeOptions o;
+  o.layout.enabled = true;
+  return o;
+}
+
+// Word recall of `sentences` against a transcription.
+double WordRecall(const testing::TruthWords& truth, const std::vector<std::string>& sentences) {
+  testing::RecallCount r;
+  r.Add(truth, sentences);
+  return r.words > 0 ? static_cast<double>(r.words_found) / r.words : 0.0;
 }
 
 TEST_CASE("The real-photo set's sidecars parse and every image is readable", "[unit]") {
@@ -68,8 +82,8 @@ TEST_CASE("A bad sidecar is an input error naming the file and the field", "[uni
 
 TEST_CASE("No-text photographs: the defaults within one false word per ten, the same words twice", "[integration]") {
   const Dictionary& d = Cmu();
-  const TextRidgeOptions thesis, ours = Issue17Options();
-  int photos = 0, false_thesis = 0, false_ours = 0;
+  const TextRidgeOptions thesis, ours = Issue17Options(), layout = LayoutOptions();
+  int photos = 0, false_thesis = 0, false_ours = 0, false_layout = 0;
   for (const RealImage& im : testing::LoadRealSet(testing::RealSetDir())) {
     if (im.klass != "no_text") continue;
     const testing::SignScene sc = testing::AsScene(cv::imread(im.file, cv::IMREAD_COLOR));
@@ -77,11 +91,17 @@ TEST_CASE("No-text photographs: the defaults within one false word per ten, the 
     INFO(im.name << ": " << a.size() << " sentences");
     false_ours += testing::FalseWords({}, a);
     false_thesis += testing::FalseWords({}, RunTextPipeline(sc.lo, sc.hi, 1, thesis, d).sentences);
+    const auto l = RunTextPipeline(sc.lo, sc.hi, 1, layout, d).sentences;
+    false_layout += testing::FalseWords({}, l);
     ++photos;
     // Determinism: the same image gives the same sentences.
     CHECK(RunTextPipeline(sc.lo, sc.hi, 1, ours, d).sentences == a);
+    CHECK(RunTextPipeline(sc.lo, sc.hi, 1, layout, d).sentences == l);
   }
-  INFO("false words: thesis " << false_thesis << ", issue 17 options " << false_ours << " on " << photos << " photos");
+  INFO("false words: thesis " << false_thesis << ", issue 17 options " << false_ours << ", layout " << false_layout
+                              << " on " << photos << " photos");
+  // The layout source meets the bound too (measured: 1 on 13, the detector's own).
+  CHECK(false_layout * 10 <= photos);
   // The issue's bound, at most one false word per ten no-text photographs, holds for the
   // defaults (measured: 1 on 13).
   CHECK(false_thesis * 10 <= photos);
@@ -101,6 +121,67 @@ TEST_CASE("A dense page is read the same way twice", "[integration]") {
   CHECK(a.raw == b.raw);
   // Something is read (the thesis defaults read nothing here, issue 17).
   CHECK(!a.sentences.empty());
+}
+
+TEST_CASE("Tesseract's layout as a proposal source reads the training pages and notice boards", "[integration]") {
+  // The training images only (the defaults of ridges.text.layout were chosen on them); the
+  // report split's figures are docs/text_ridge.md's.
+  const Dictionary& d = Cmu();
+  const TextRidgeOptions thesis, layout = LayoutOptions();
+  struct Case {
+    std::string name;
+    testing::SignScene scene;
+    testing::TruthWords truth;
+  };
+  std::vector<Case> cases;
+  for (const RealImage& im : testing::LoadRealSet(testing::RealSetDir())) {
+    if (im.klass != "dense_paragraph" || im.split != "train") continue;
+    cases.push_back({im.name, testing::AsScene(cv::imread(im.file, cv::IMREAD_COLOR)), testing::KeepableWordsOf(im.words, d)});
+  }
+  for (uint64_t seed : {31, 32}) {
+    std::vector<std::string> lines;
+    testing::SignScene sc = testing::RenderNoticeBoard(seed, &lines);
+    testing::SignSpec spec;
+    spec.lines = lines;
+    cases.push_back({"notice board " + std::to_string(seed), sc, testing::KeepableWords(spec, d)});
+  }
+  REQUIRE(cases.size() >= 4);
+  double sum_layout = 0, sum_thesis = 0;
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const TextPipelineResult with = RunTextPipeline(c.scene.lo, c.scene.hi, 1, layout, d);
+    const double ours = WordRecall(c.truth, with.sentences);
+    const double thesis_recall = WordRecall(c.truth, RunTextPipeline(c.scene.lo, c.scene.hi, 1, thesis, d).sentences);
+    const double whole =
+        WordRecall(c.truth, WholeImageBaseline(c.scene.hi.empty() ? c.scene.lo : c.scene.hi, thesis, d));
+    INFO("word recall: layout " << ours << ", thesis " << thesis_recall << ", whole image " << whole << "; "
+                                << with.layout_blocks << " blocks read, " << with.blobs_covered << " blobs inside them");
+    CHECK(with.layout_blocks >= 1);
+    // Measured (2026-12-25), layout / thesis / whole image: imageTextN 0.96 / 0 / 0.96, page
+    // 0.67 / 0.58 / 0.54, notice boards 31 and 32 1 / 0.05 / 1.
+    CHECK(ours >= 0.6);
+    CHECK(ours >= thesis_recall);
+    CHECK(ours + 0.05 >= whole);
+    sum_layout += ours;
+    sum_thesis += thesis_recall;
+    // Determinism.
+    CHECK(RunTextPipeline(c.scene.lo, c.scene.hi, 1, layout, d).sentences == with.sentences);
+  }
+  // Dense text is what the thesis's detector misses (measured: 3.63 against 0.69).
+  CHECK(sum_layout >= sum_thesis + 1.5);
+}
+
+TEST_CASE("The layout options are validated with their key", "[unit]") {
+  TextRidgeOptions o;
+  CHECK(o.Validate().empty());
+  o.layout.analysis_scale = 5;
+  CHECK(o.Validate().find("layout.analysis_scale") != std::string::npos);
+  o = TextRidgeOptions{};
+  o.layout.min_lines = 0;
+  CHECK(o.Validate().find("layout.min_lines") != std::string::npos);
+  o = TextRidgeOptions{};
+  o.layout.page_seg_mode = 2;
+  CHECK(o.Validate().find("layout.page_seg_mode") != std::string::npos);
 }
 
 }  // namespace

@@ -50,6 +50,12 @@ struct FocusImages {
 FocusImages FocusOfAttention(const cv::Mat& gray, cv::Size low_size, const TextDetection& detection,
                              int index, const FocusOptions& options);
 
+// The rotation (degrees, getRotationMatrix2D's sense, within +-max_deg by 0.5 degree steps)
+// that best aligns the text lines of the binary `ink` (CV_8U, ink 255) with the rows: the
+// largest spread of the row sums (projection profile), on a copy at most 320 px wide; the
+// smaller angle on ties.
+double ProjectionSkew(const cv::Mat& ink, double max_deg);
+
 // Otsu's threshold over the pixels of `gray` (CV_8U) where `mask` is non-zero; -1 when
 // the mask is empty.
 int MaskedOtsu(const cv::Mat& gray, const cv::Mat& mask);

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/options.h"
+#include "splintr/text/layout.h"
 
 namespace splintr::text {
 
@@ -43,7 +44,13 @@ std::string Recognize(const cv::Mat& image, int psm, const OcrOptions& options);
 // The same, one string per non-empty text line Tesseract returns.
 std::vector<std::string> RecognizeLines(const cv::Mat& image, int psm, const OcrOptions& options);
 
+// Tesseract's layout analysis of `image` (CV_8U grey, page segmentation without
+// recognition): its text blocks (flowing, heading, caption, pull-out, vertical text) with
+// their line counts, in Tesseract's reading order. This thread's engine.
+std::vector<LayoutBlock> LayoutTextBlocks(const cv::Mat& image, const OcrOptions& options);
+
 // Tesseract's page segmentation modes used here.
+constexpr int kPsmAutoOnly = 2;  // layout only, no recognition
 constexpr int kPsmAuto = 3;
 constexpr int kPsmSingleBlock = 6;
 constexpr int kPsmSingleLine = 7;

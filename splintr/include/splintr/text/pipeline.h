@@ -23,9 +23,13 @@ struct TextPipelineResult {
   std::vector<std::string> sentences;  // validated sentences (the ridge)
   std::vector<std::string> raw;        // Tesseract's sentences before validation, per sub-image kept
   int blobs = 0;                       // text blobs detected
+  int layout_blocks = 0;               // layout blocks read (ridges.text.layout)
+  int blobs_covered = 0;               // detector blobs not read again: inside a read block
+  double layout_skew_deg = 0;          // the turn of the layout analysis kept (layout.deskew)
   double detect_ms = 0;                // pre-processing + detection
   double focus_ms = 0;                 // focus of attention (all blobs)
   double ocr_ms = 0;                   // recognition + validation
+  double layout_ms = 0;                // layout analysis + reading its blocks (ridges.text.layout)
 };
 
 // Runs the pipeline. `bgr_lo`: fused low-resolution image (CV_8UC3); `bgr_hi`: its
