@@ -120,6 +120,13 @@ int main(int argc, char** argv) {
     std::vector<double> blobs, detect, focus, ocr, sentences;
     // ... and with Tesseract's layout as a second source (ridges.text.layout, issue 17).
     std::vector<double> layout_total, layout_ms, layout_blocks, layout_sentences;
+    // ... and per blob, by the character blobs its focus of attention kept: what the OCR
+    // time buys (issue 18: which regions a cheap check could spare Tesseract).
+    struct BlobClass {
+      int blobs = 0, sentences = 0, max_height = 0;
+      double ocr_ms = 0;
+    };
+    std::map<int, BlobClass> blob_classes;
     if (const splintr::Ridge* ridge = s.splintr.core.FindRidge("text")) {
       const splintr::TextRidgeOptions& to = static_cast<const splintr::TextRidge&>(*ridge).options();
       splintr::TextRidgeOptions with_layout = to;
@@ -133,6 +140,13 @@ int main(int argc, char** argv) {
         focus.push_back(r.focus_ms);
         ocr.push_back(r.ocr_ms);
         sentences.push_back(static_cast<double>(r.sentences.size()));
+        for (const splintr::text::BlobRecord& b : r.blob_records) {
+          BlobClass& c = blob_classes[std::min(b.components, 9)];
+          c.blobs += 1;
+          c.ocr_ms += b.ocr_ms;
+          c.sentences += b.sentences;
+          c.max_height = std::max(c.max_height, b.box.height);
+        }
         const auto t = std::chrono::steady_clock::now();
         const auto l = splintr::text::RunTextPipeline(fused.bgr, fused.bgr_hi, static_cast<int>(fused.views.size()),
                                                       with_layout, *dictionary);
@@ -174,6 +188,14 @@ int main(int argc, char** argv) {
                   Quantile(blobs, 0.5), Quantile(blobs, 0.95), Quantile(detect, 0.5), Quantile(detect, 0.95),
                   Quantile(focus, 0.5), Quantile(focus, 0.95), Quantile(ocr, 0.5), Quantile(ocr, 0.95),
                   Quantile(sentences, 0.5), Quantile(sentences, 0.95));
+    if (!blob_classes.empty()) {
+      std::printf("\ntext ridge blobs by the character blobs the focus of attention kept, over all %zu scenes:\n\n",
+                  fused_scenes.size());
+      std::printf("| characters kept | blobs | OCR ms (sum) | validated sentences |\n|---:|---:|---:|---:|\n");
+      for (const auto& [k, c] : blob_classes)
+        std::printf("| %s | %d | %.0f | %d |\n", k == 9 ? "9+" : std::to_string(k).c_str(), c.blobs, c.ocr_ms, c.sentences);
+      std::printf("\n");
+    }
     if (!layout_total.empty())
       std::printf("text pipeline with ridges.text.layout on (median / p95): whole %.1f / %.1f ms, of which layout analysis "
                   "and its blocks %.1f / %.1f ms; blocks read %.0f / %.0f, sentences %.0f / %.0f\n",

@@ -24,6 +24,7 @@
 #include "sign_scenes.h"
 #include "splintr/text/ocr.h"
 #include "splintr/text/pipeline.h"
+#include "splintr/text/validation.h"
 #include "splintr/text_ridge.h"
 
 using namespace splintr;
@@ -65,10 +66,9 @@ void DumpScene(const std::string& prefix, const SignScene& sc, const TextRidgeOp
   cv::Mat vis = sc.lo.clone();
   for (const TextBlob& b : det.blobs) cv::rectangle(vis, b.box, {0, 0, 255}, 1);
   if (o.layout.enabled) {
-    for (const LayoutBlock& b : LayoutTextBlocks(gray, o.ocr)) {
-      cv::rectangle(vis, b.box, {0, 200, 0}, 1);
-      cv::putText(vis, std::to_string(b.lines), b.box.tl() + cv::Point(2, 10), cv::FONT_HERSHEY_PLAIN, 0.8, {0, 160, 0});
-    }
+    // The layout blocks the pipeline read (green).
+    const auto dict = Dictionary::Load(o.validation.dictionary, o.validation.user_words);
+    for (const cv::Rect& b : RunTextPipeline(sc.lo, sc.hi, 1, o, *dict).layout_boxes) cv::rectangle(vis, b, {0, 200, 0}, 1);
   }
   cv::imwrite(prefix + "_det.png", vis);
   cv::Mat f8;

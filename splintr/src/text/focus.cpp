@@ -152,7 +152,10 @@ int CountLines(std::vector<Component> comps) {
 
 double ProjectionSkew(const cv::Mat& ink, double max_deg) {
   cv::Mat small = ink;
-  if (ink.cols > 320) cv::resize(ink, small, cv::Size(), 320.0 / ink.cols, 320.0 / ink.cols, cv::INTER_AREA);
+  if (ink.empty()) return 0;
+  if (ink.cols > 320) {
+    cv::resize(ink, small, cv::Size(320, std::max(1, cvRound(ink.rows * 320.0 / ink.cols))), 0, 0, cv::INTER_AREA);
+  }
   const cv::Point2f c(small.cols / 2.0f, small.rows / 2.0f);
   const int diag = cvCeil(std::hypot(small.cols, small.rows));
   double best = -1, best_angle = 0;
@@ -246,6 +249,7 @@ FocusImages FocusOfAttention(const cv::Mat& gray, cv::Size low_size, const TextD
   }
   if (kept.empty()) return out;
   out.text_lines = CountLines(kept);
+  out.components = static_cast<int>(kept.size());
   out.unrotated = Finish(clean, kept, o);
 
   // Rotated copy, correcting the blob's orientation (rotation about the centre, canvas grown).

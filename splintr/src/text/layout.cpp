@@ -20,7 +20,7 @@ void LayoutOptions::Visit(common::OptionsVisitor& v) {
   v.Field("line_height_px", &line_height_px,
           "a block is scaled so its lines are about this tall before reading, px, [8, 400]");
   v.Field("cover_fraction", &cover_fraction,
-          "a detector blob with at least this share of its box inside a read block is not read again, [0, 1]");
+          "a detector blob with at least this share of its box inside a block that gave a sentence is not read again, [0.01, 1]");
   v.Field("page_seg_mode", &page_seg_mode, "Tesseract page segmentation mode a block is read with, [3, 13] (6: one block)");
 }
 
@@ -33,9 +33,13 @@ std::string LayoutOptions::Validate() const {
                                common::CheckRange("max_blocks", max_blocks, 1, 1000),
                                common::CheckRange("min_block_height_px", min_block_height_px, 1, 1000),
                                common::CheckRange("line_height_px", line_height_px, 8.0, 400.0),
-                               common::CheckRange("cover_fraction", cover_fraction, 0.0, 1.0),
+                               common::CheckRange("cover_fraction", cover_fraction, 0.01, 1.0),
                                common::CheckRange("page_seg_mode", page_seg_mode, 3, 13)}) {
     if (!m.empty()) return m;
+  }
+  if (deskew_min_deg > deskew_max_deg) {
+    return "deskew_min_deg = " + std::to_string(deskew_min_deg) + ": must not exceed deskew_max_deg (" +
+           std::to_string(deskew_max_deg) + ")";
   }
   return "";
 }

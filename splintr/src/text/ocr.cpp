@@ -144,7 +144,9 @@ std::vector<LayoutBlock> LayoutTextBlocks(const cv::Mat& image, const OcrOptions
   if (it) {
     bool more = true;
     while (more) {
-      const bool text = PTIsTextType(it->BlockType());
+      // Horizontal text only: vertical text cannot be read as a block of rows.
+      const tesseract::PolyBlockType type = it->BlockType();
+      const bool text = PTIsTextType(type) && type != tesseract::PT_VERTICAL_TEXT;
       int l = 0, t = 0, r = 0, b = 0;
       const bool boxed = it->BoundingBox(tesseract::RIL_BLOCK, &l, &t, &r, &b);
       // Count the block's lines, leaving the iterator on its last line.
@@ -154,7 +156,9 @@ std::vector<LayoutBlock> LayoutTextBlocks(const cv::Mat& image, const OcrOptions
         if (it->IsAtFinalElement(tesseract::RIL_BLOCK, tesseract::RIL_TEXTLINE)) break;
         if (!it->Next(tesseract::RIL_TEXTLINE)) break;
       }
-      if (text && boxed && r > l && b > t) blocks.push_back({cv::Rect(l, t, r - l, b - t), lines});
+      if (text && boxed && r > l && b > t) {
+        blocks.push_back({cv::Rect(l, t, r - l, b - t), lines, static_cast<double>(b - t) / lines});
+      }
       more = it->Next(tesseract::RIL_BLOCK);
     }
   }

@@ -32,30 +32,33 @@ std::vector<std::string> Validated(const std::string& raw, const Dictionary& d, 
 // Is at least `fraction` of `box` inside one of `blocks`?
 bool Covered(const cv::Rect& box, const std::vector<cv::Rect>& blocks, double fraction) {
   for (const cv::Rect& k : blocks) {
-    if ((box & k).area() >= fraction * box.area() && box.area() > 0) return true;
+    if (box.area() > 0 && (box & k).area() > 0 && (box & k).area() >= fraction * box.area()) return true;
   }
   return false;
 }
 
 // The layout blocks of `analysed` with enough lines, merged where closer than
-// merge_gap_lines line heights (in reading order: the earlier block absorbs the later one).
-std::vector<LayoutBlock> AnalysedBlocks(const cv::Mat& analysed, double to_lo, const TextRidgeOptions& o) {
+// merge_gap_lines line heights (in reading order: the earlier block absorbs the later one;
+// the merged block keeps the smaller line height and counts its lines from its height, so
+// two columns side by side are not taken for twice the lines). `to_lo_y`: analysed px to
+// low-res px, vertically.
+std::vector<LayoutBlock> AnalysedBlocks(const cv::Mat& analysed, double to_lo_y, const TextRidgeOptions& o) {
   const LayoutOptions& lo = o.layout;
   std::vector<LayoutBlock> blocks;
   for (const LayoutBlock& b : LayoutTextBlocks(analysed, o.ocr)) {
-    if (b.lines >= lo.min_lines && b.box.height * to_lo >= lo.min_block_height_px) blocks.push_back(b);
+    if (b.lines >= lo.min_lines && b.box.height * to_lo_y >= lo.min_block_height_px) blocks.push_back(b);
   }
   for (bool merged = lo.merge_gap_lines > 0; merged;) {
     merged = false;
     for (size_t i = 0; i < blocks.size() && !merged; ++i) {
       for (size_t j = i + 1; j < blocks.size() && !merged; ++j) {
-        const double line_h = std::min(static_cast<double>(blocks[i].box.height) / blocks[i].lines,
-                                       static_cast<double>(blocks[j].box.height) / blocks[j].lines);
+        const double line_h = std::min(blocks[i].line_height, blocks[j].line_height);
         const int g = cvRound(lo.merge_gap_lines * line_h);
         const cv::Rect grown(blocks[i].box.x - g, blocks[i].box.y - g, blocks[i].box.width + 2 * g, blocks[i].box.height + 2 * g);
         if ((grown & blocks[j].box).area() == 0) continue;
         blocks[i].box |= blocks[j].box;
-        blocks[i].lines += blocks[j].lines;
+        blocks[i].line_height = line_h;
+        blocks[i].lines = std::max(1, static_cast<int>(std::lround(blocks[i].box.height / std::max(1.0, line_h))));
         blocks.erase(blocks.begin() + static_cast<std::ptrdiff_t>(j));
         merged = true;
       }
@@ -93,39 +96,62 @@ cv::Rect Unturned(const cv::Rect& box, cv::Size size, double angle) {
   return cv::boundingRect(back);
 }
 
+// Images handed to Tesseract stay within this side and pixel count (Tesseract refuses sides
+// over 32767 px; a fused scene may be 16384 px wide): a larger scale is reduced to fit.
+constexpr int kMaxOcrSide = 8192;
+constexpr double kMaxOcrPixels = 32e6;
+double FitScale(cv::Size size, double scale) {
+  const double side = std::max(size.width, size.height) * scale;
+  if (side > kMaxOcrSide) scale *= kMaxOcrSide / side;
+  const double px = static_cast<double>(size.area()) * scale * scale;
+  if (px > kMaxOcrPixels) scale *= std::sqrt(kMaxOcrPixels / px);
+  return scale;
+}
+
+cv::Rect Scaled(const cv::Rect& r, double fx, double fy) {
+  return cv::Rect(cvRound(r.x * fx), cvRound(r.y * fy), cvRound(r.width * fx), cvRound(r.height * fy));
+}
+
 // Tesseract's layout blocks of the scene (AnalysedBlocks), at most max_blocks, the largest
 // first; with deskew, also on the scene turned by its projection-profile skew, the analysis
 // with more text lines kept. Each block is cut from `focus_gray` (turned alike), scaled to
 // the option's line height and read as a block; every line is validated into r->raw /
-// r->sentences. Returns the boxes of the blocks read, in low-res px of the unturned scene.
+// r->sentences, and r->layout_boxes gets every block read. Returns the boxes (low-res px of
+// the unturned scene) of the blocks that gave a validated sentence.
 std::vector<cv::Rect> ReadLayoutBlocks(const cv::Mat& gray, const cv::Mat& focus_gray, const TextRidgeOptions& o,
                                        const Dictionary& dictionary, TextPipelineResult* r) {
   const LayoutOptions& lo = o.layout;
   // The analysed image: the low-resolution image, or the scene at analysis_scale times its
-  // size (from the companion when there is one).
+  // size (from the companion when there is one), within Tesseract's limits.
   cv::Mat analysed = gray;
-  if (lo.analysis_scale > 1.0 + 1e-9) {
-    const cv::Size size(cvRound(gray.cols * lo.analysis_scale), cvRound(gray.rows * lo.analysis_scale));
-    if (focus_gray.cols == size.width && focus_gray.rows == size.height) {
+  const double scale = FitScale(gray.size(), lo.analysis_scale);
+  const cv::Size size(std::max(1, cvRound(gray.cols * scale)), std::max(1, cvRound(gray.rows * scale)));
+  if (scale > 1.0 + 1e-9) {
+    if (focus_gray.size() == size) {
       analysed = focus_gray;
-    } else if (focus_gray.cols > size.width) {
-      cv::resize(focus_gray, analysed, size, 0, 0, cv::INTER_AREA);
     } else {
-      cv::resize(focus_gray, analysed, size, 0, 0, cv::INTER_CUBIC);
+      cv::resize(focus_gray, analysed, size, 0, 0, focus_gray.cols > size.width ? cv::INTER_AREA : cv::INTER_CUBIC);
     }
+  } else if (scale < 1.0 - 1e-9) {
+    cv::resize(gray, analysed, size, 0, 0, cv::INTER_AREA);
   }
-  // Analysed px to low-res px, and to focus px.
-  const double to_lo = static_cast<double>(gray.cols) / analysed.cols;
-  const double to_focus = static_cast<double>(focus_gray.cols) / analysed.cols;
-  std::vector<LayoutBlock> blocks = AnalysedBlocks(analysed, to_lo, o);
+  // Analysed px to low-res px, and low-res px to focus px, per axis (a companion need not
+  // have the low-resolution image's aspect).
+  const double to_lo_x = static_cast<double>(gray.cols) / analysed.cols;
+  const double to_lo_y = static_cast<double>(gray.rows) / analysed.rows;
+  const double sx = static_cast<double>(focus_gray.cols) / gray.cols, sy = static_cast<double>(focus_gray.rows) / gray.rows;
+  std::vector<LayoutBlock> blocks = AnalysedBlocks(analysed, to_lo_y, o);
   double angle = 0;
-  if (lo.deskew) {
+  // Deskew turns the analysed and the focus image alike: only where both keep the low-res
+  // image's aspect (a turn does not commute with a stretch).
+  const bool same_aspect = std::abs(sx - sy) <= 0.01 * sx && std::abs(to_lo_x - to_lo_y) <= 0.01 * to_lo_x;
+  if (lo.deskew && same_aspect) {
     // The skew of the dark ink (Otsu) by its horizontal projection profile (focus.h).
     cv::Mat ink;
     cv::threshold(analysed, ink, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
     const double skew = ProjectionSkew(ink, lo.deskew_max_deg);
-    if (std::fabs(skew) >= lo.deskew_min_deg) {
-      std::vector<LayoutBlock> turned = AnalysedBlocks(Turned(analysed, skew), to_lo, o);
+    if (skew != 0 && std::fabs(skew) >= lo.deskew_min_deg) {
+      std::vector<LayoutBlock> turned = AnalysedBlocks(Turned(analysed, skew), to_lo_y, o);
       if (Lines(turned) > Lines(blocks)) {
         blocks = std::move(turned);
         angle = skew;
@@ -141,34 +167,37 @@ std::vector<cv::Rect> ReadLayoutBlocks(const cv::Mat& gray, const cv::Mat& focus
   if (order.size() > static_cast<size_t>(lo.max_blocks)) order.resize(lo.max_blocks);
   std::sort(order.begin(), order.end());
 
-  std::vector<cv::Rect> read;
+  std::vector<cv::Rect> gave;
   const cv::Mat source = Turned(focus_gray, angle);
   const cv::Rect whole(0, 0, source.cols, source.rows);
+  const double fx = to_lo_x * sx, fy = to_lo_y * sy;  // analysed px to focus px
   for (size_t i : order) {
     const LayoutBlock& b = blocks[i];
-    const double line_h = static_cast<double>(b.box.height) / b.lines * to_focus;  // focus px
+    const double line_h = b.line_height * fy;  // focus px
     const int pad = cvRound(0.5 * line_h);
-    const cv::Rect box = cv::Rect(cvRound(b.box.x * to_focus) - pad, cvRound(b.box.y * to_focus) - pad,
-                                  cvRound(b.box.width * to_focus) + 2 * pad, cvRound(b.box.height * to_focus) + 2 * pad) &
-                         whole;
+    const cv::Rect box = (Scaled(b.box, fx, fy) + cv::Size(2 * pad, 2 * pad) - cv::Point(pad, pad)) & whole;
     if (box.width < 2 || box.height < 2) continue;
-    const double scale = std::clamp(lo.line_height_px / std::max(1.0, line_h), 0.25, 4.0);
+    const double want = std::clamp(lo.line_height_px / std::max(1.0, line_h), 0.25, 4.0);
+    const double cut_scale = FitScale(box.size(), want);
     cv::Mat cut;
-    if (std::abs(scale - 1.0) < 0.05) {
+    if (std::abs(cut_scale - 1.0) < 0.05) {
       cut = source(box).clone();
     } else {
-      cv::resize(source(box), cut, {}, scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
+      const cv::Size size(std::max(1, cvRound(box.width * cut_scale)), std::max(1, cvRound(box.height * cut_scale)));
+      cv::resize(source(box), cut, size, 0, 0, cut_scale < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
     }
+    const size_t before = r->sentences.size();
     for (const std::string& line : RecognizeLines(cut, lo.page_seg_mode, o.ocr)) {
       r->raw.push_back(line);
       std::string s = ValidateSentence(line, dictionary, o.validation);
       if (!s.empty()) r->sentences.push_back(std::move(s));
     }
-    const cv::Rect in_analysed = Unturned(b.box, analysed.size(), angle);
-    read.push_back(cv::Rect(cvRound(in_analysed.x * to_lo), cvRound(in_analysed.y * to_lo), cvRound(in_analysed.width * to_lo),
-                            cvRound(in_analysed.height * to_lo)));
+    const cv::Rect in_lo = Scaled(Unturned(b.box, analysed.size(), angle), to_lo_x, to_lo_y);
+    r->layout_boxes.push_back(in_lo);
+    // Only a block that gave a sentence spares the detector's blobs inside it.
+    if (r->sentences.size() > before) gave.push_back(in_lo);
   }
-  return read;
+  return gave;
 }
 
 }  // namespace
@@ -199,11 +228,11 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
 
   const double sx = static_cast<double>(focus_gray.cols) / gray.cols, sy = static_cast<double>(focus_gray.rows) / gray.rows;
   // The second proposal source (ridges.text.layout, issue 17): blocks read whole.
-  std::vector<cv::Rect> read_blocks;  // low-res px
+  std::vector<cv::Rect> read_blocks;  // low-res px: the layout blocks that gave a sentence
   if (o.layout.enabled) {
     t0 = std::chrono::steady_clock::now();
     read_blocks = ReadLayoutBlocks(gray, focus_gray, o, dictionary, &r);
-    r.layout_blocks = static_cast<int>(read_blocks.size());
+    r.layout_blocks = static_cast<int>(r.layout_boxes.size());
     r.layout_ms = MsSince(t0);
   }
   for (int b = 0; b < r.blobs; ++b) {
@@ -231,7 +260,14 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
     t0 = std::chrono::steady_clock::now();
     const FocusImages f = FocusOfAttention(focus_gray, gray.size(), det, b, o.focus);
     r.focus_ms += MsSince(t0);
-    if (f.unrotated.empty()) continue;
+    BlobRecord rec;
+    rec.box = det.blobs[b].box;
+    rec.components = f.components;
+    rec.text_lines = f.text_lines;
+    if (f.unrotated.empty()) {
+      r.blob_records.push_back(rec);
+      continue;
+    }
 
     // Recognition of the unrotated and the rotated sub-image; keep whichever validates more.
     t0 = std::chrono::steady_clock::now();
@@ -247,8 +283,11 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
       }
     }
     if (!raw.empty()) r.raw.push_back(raw);
+    rec.sentences = static_cast<int>(best.size());
     for (std::string& s : best) r.sentences.push_back(std::move(s));
-    r.ocr_ms += MsSince(t0);
+    rec.ocr_ms = MsSince(t0);
+    r.ocr_ms += rec.ocr_ms;
+    r.blob_records.push_back(rec);
   }
   return r;
 }

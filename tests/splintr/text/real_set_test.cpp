@@ -4,9 +4,11 @@
 // deterministically.
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "common/errors.h"
 #include "real_set.h"
@@ -34,7 +36,7 @@ TextRidgeOptions Issue17Options() {
   o.focus.deskew = true;
   return o;
 }
-TextRidgeOptions LayoutOptions() {
+TextRidgeOptions WithLayout() {
   TextRidgeOptions o;
   o.layout.enabled = true;
   return o;
@@ -82,7 +84,7 @@ TEST_CASE("A bad sidecar is an input error naming the file and the field", "[uni
 
 TEST_CASE("No-text photographs: the defaults within one false word per ten, the same words twice", "[integration]") {
   const Dictionary& d = Cmu();
-  const TextRidgeOptions thesis, ours = Issue17Options(), layout = LayoutOptions();
+  const TextRidgeOptions thesis, ours = Issue17Options(), layout = WithLayout();
   int photos = 0, false_thesis = 0, false_ours = 0, false_layout = 0;
   for (const RealImage& im : testing::LoadRealSet(testing::RealSetDir())) {
     if (im.klass != "no_text") continue;
@@ -127,7 +129,7 @@ TEST_CASE("Tesseract's layout as a proposal source reads the training pages and 
   // The training images only (the defaults of ridges.text.layout were chosen on them); the
   // report split's figures are docs/text_ridge.md's.
   const Dictionary& d = Cmu();
-  const TextRidgeOptions thesis, layout = LayoutOptions();
+  const TextRidgeOptions thesis, layout = WithLayout();
   struct Case {
     std::string name;
     testing::SignScene scene;
@@ -172,16 +174,52 @@ TEST_CASE("Tesseract's layout as a proposal source reads the training pages and 
 }
 
 TEST_CASE("The layout options are validated with their key", "[unit]") {
-  TextRidgeOptions o;
-  CHECK(o.Validate().empty());
-  o.layout.analysis_scale = 5;
-  CHECK(o.Validate().find("layout.analysis_scale") != std::string::npos);
-  o = TextRidgeOptions{};
-  o.layout.min_lines = 0;
-  CHECK(o.Validate().find("layout.min_lines") != std::string::npos);
-  o = TextRidgeOptions{};
-  o.layout.page_seg_mode = 2;
-  CHECK(o.Validate().find("layout.page_seg_mode") != std::string::npos);
+  CHECK(TextRidgeOptions{}.Validate().empty());
+  CHECK(WithLayout().Validate().empty());
+  const std::vector<std::pair<std::string, std::function<void(LayoutOptions&)>>> bad = {
+      {"analysis_scale", [](LayoutOptions& l) { l.analysis_scale = 5; }},
+      {"analysis_scale", [](LayoutOptions& l) { l.analysis_scale = 0.5; }},
+      {"min_lines", [](LayoutOptions& l) { l.min_lines = 0; }},
+      {"merge_gap_lines", [](LayoutOptions& l) { l.merge_gap_lines = -1; }},
+      {"deskew_max_deg", [](LayoutOptions& l) { l.deskew_max_deg = 0; }},
+      {"deskew_min_deg", [](LayoutOptions& l) { l.deskew_min_deg = 50; }},
+      {"deskew_min_deg", [](LayoutOptions& l) { l.deskew_min_deg = 8, l.deskew_max_deg = 5; }},
+      {"max_blocks", [](LayoutOptions& l) { l.max_blocks = 0; }},
+      {"min_block_height_px", [](LayoutOptions& l) { l.min_block_height_px = 0; }},
+      {"line_height_px", [](LayoutOptions& l) { l.line_height_px = 4; }},
+      {"cover_fraction", [](LayoutOptions& l) { l.cover_fraction = 0; }},
+      {"page_seg_mode", [](LayoutOptions& l) { l.page_seg_mode = 2; }},
+  };
+  for (const auto& [key, edit] : bad) {
+    TextRidgeOptions o = WithLayout();
+    edit(o.layout);
+    INFO(key);
+    CHECK(o.Validate().find("layout." + key) != std::string::npos);
+  }
+}
+
+TEST_CASE("The layout source on degenerate scenes: empty, one pixel, a wide strip, no companion", "[integration]") {
+  const Dictionary& d = Cmu();
+  TextRidgeOptions o = WithLayout();
+  o.layout.deskew = true;
+  o.layout.analysis_scale = 2;
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(1000, 1), cv::Size(1, 1000), cv::Size(3000, 2), cv::Size(7, 5)}) {
+    INFO(size.width << "x" << size.height);
+    const cv::Mat lo(size, CV_8UC3, cv::Scalar(200, 200, 200));
+    cv::Mat hi;
+    cv::resize(lo, hi, {}, 2.5, 2.5, cv::INTER_NEAREST);
+    CHECK(RunTextPipeline(lo, cv::Mat(), 1, o, d).sentences.empty());
+    CHECK(RunTextPipeline(lo, hi, 1, o, d).sentences.empty());
+  }
+  // A companion of another aspect than the image: the cut lands on the text all the same.
+  const testing::SignScene board = testing::RenderNoticeBoard(31, nullptr);
+  cv::Mat stretched;
+  cv::resize(board.hi, stretched, cv::Size(board.hi.cols, board.hi.rows * 3 / 2), 0, 0, cv::INTER_CUBIC);
+  const TextRidgeOptions plain = WithLayout();
+  const auto same = RunTextPipeline(board.lo, board.hi, 1, plain, d);
+  const auto other = RunTextPipeline(board.lo, stretched, 1, plain, d);
+  INFO("companion as rendered: " << same.sentences.size() << " sentences, stretched 1.5x: " << other.sentences.size());
+  CHECK(other.sentences.size() + 2 >= same.sentences.size());
 }
 
 }  // namespace

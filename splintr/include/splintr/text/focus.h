@@ -43,6 +43,7 @@ struct FocusImages {
   cv::Mat unrotated;        // empty when no text pixels survived
   cv::Mat rotated;          // empty when the orientation is outside the rotation range
   int text_lines = 0;       // estimated number of text lines (chooses the segmentation mode)
+  int components = 0;       // character blobs kept in the unrotated sub-image
 };
 
 // The focus of attention for blob `index` of `detection` (found on an image of

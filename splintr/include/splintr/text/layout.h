@@ -22,8 +22,8 @@ struct LayoutOptions {
   bool enabled = false;         // Tesseract's layout analysis as a second proposal source
   double analysis_scale = 1;    // the layout analyses the scene at this many times the
                                 // low-resolution size (the companion resized, or the
-                                // low-resolution image enlarged without one): finer print is
-                                // found at 2, at about 4x the cost, [1, 4]
+                                // low-resolution image enlarged without one), at about
+                                // scale^2 the cost; on the training split 1 did best, [1, 4]
   bool detector = true;         // keep the thesis's detector beside it (false: layout alone,
                                 // to measure the source by itself)
   int min_lines = 1;            // a block with at least this many text lines is read as a
@@ -41,7 +41,7 @@ struct LayoutOptions {
   double line_height_px = 40;   // scale the cut so a line is about this tall, px, [8, 400]
                                 // (Tesseract reads best with capitals of 20-40 px)
   double cover_fraction = 0.5;  // a detector blob with at least this share of its box inside
-                                // a read block is not read again, [0, 1]
+                                // a block that gave a sentence is not read again, [0.01, 1]
   int page_seg_mode = 6;        // how a block is read: 6 one uniform block, 3 automatic,
                                 // 4 a column of lines of different sizes, [3, 13]
   void Visit(common::OptionsVisitor& v);
@@ -50,8 +50,9 @@ struct LayoutOptions {
 
 // One block of text Tesseract's layout analysis found.
 struct LayoutBlock {
-  cv::Rect box;    // in the analysed image, px
-  int lines = 0;   // text lines in the block
+  cv::Rect box;            // in the analysed image, px
+  int lines = 0;           // text lines in the block
+  double line_height = 0;  // px: box height / lines (the smaller one's when blocks merge)
 };
 
 }  // namespace splintr::text

@@ -45,8 +45,9 @@ std::string Recognize(const cv::Mat& image, int psm, const OcrOptions& options);
 std::vector<std::string> RecognizeLines(const cv::Mat& image, int psm, const OcrOptions& options);
 
 // Tesseract's layout analysis of `image` (CV_8U grey, page segmentation without
-// recognition): its text blocks (flowing, heading, caption, pull-out, vertical text) with
-// their line counts, in Tesseract's reading order. This thread's engine.
+// recognition): its horizontal text blocks (PTIsTextType: flowing, heading, caption,
+// pull-out, table, inline equation; not vertical text) with their line counts, in
+// Tesseract's reading order. This thread's engine.
 std::vector<LayoutBlock> LayoutTextBlocks(const cv::Mat& image, const OcrOptions& options);
 
 // Tesseract's page segmentation modes used here.
