@@ -4,7 +4,7 @@
 //   bench_text [--signs N] [--walls N] [--seed S] [--verbose] [--no-baseline] [--dump DIR]
 //              [--median-factor X] [--min-feature X] [--no-equalize]   (ablations)
 //   bench_text --classes [--split train|report|all] [--scales N] [--keep-large] [--deskew]
-//              [--layout | --layout-only] [--layout-scale X] [--layout-min-lines N] [--layout-merge X] [--layout-deskew]
+//              [--layout | --layout-only] [--layout-scale X] [--layout-min-lines N] [--layout-merge X] [--layout-no-deskew]
 //              [--layout-psm N] [--layout-line-px X] [--verbose] [--dump DIR]
 //     issue 17: per image class (real photographs of tests/data/text_real, issue 5's signs
 //     at plate widths 5-90%, a notice board, the no-text sets), word recall, number recall,
@@ -115,7 +115,7 @@ int ClassTables(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--layout-scale") && i + 1 < argc) ours.layout.analysis_scale = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--layout-min-lines") && i + 1 < argc) ours.layout.min_lines = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--layout-merge") && i + 1 < argc) ours.layout.merge_gap_lines = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--layout-deskew")) ours.layout.deskew = true;
+    else if (!std::strcmp(argv[i], "--layout-no-deskew")) ours.layout.deskew = false;
     else if (!std::strcmp(argv[i], "--layout-psm") && i + 1 < argc) ours.layout.page_seg_mode = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--layout-line-px") && i + 1 < argc) ours.layout.line_height_px = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
@@ -181,6 +181,13 @@ int ClassTables(int argc, char** argv) {
         samples.push_back({"page turned 6 degrees (train)", AsScene(turned), KeepableWordsOf(page_truth->words, *dict),
                            "page turned"});
       }
+    }
+    for (uint64_t seed : {41, 42, 43, 44, 45}) {
+      std::vector<std::string> lines;
+      SignScene sc = RenderTurnedPage(seed, &lines);
+      SignSpec spec;
+      spec.lines = lines;
+      samples.push_back({"rendered page turned 4-9 degrees (seeds 41-45)", sc, KeepableWords(spec, *dict), "turned page"});
     }
     for (uint64_t seed : {31, 32, 33, 34, 35}) {
       std::vector<std::string> lines;

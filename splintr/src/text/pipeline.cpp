@@ -146,9 +146,12 @@ std::vector<cv::Rect> ReadLayoutBlocks(const cv::Mat& gray, const cv::Mat& focus
   // image's aspect (a turn does not commute with a stretch).
   const bool same_aspect = std::abs(sx - sy) <= 0.01 * sx && std::abs(to_lo_x - to_lo_y) <= 0.01 * to_lo_x;
   if (lo.deskew && same_aspect) {
-    // The skew of the dark ink (Otsu) by its horizontal projection profile (focus.h).
-    cv::Mat ink;
-    cv::threshold(analysed, ink, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+    // The skew of the thin dark strokes (a black-hat, closing minus image, 7 px, then Otsu:
+    // print, not the dark surroundings of a page) by their horizontal projection profile
+    // (focus.h).
+    cv::Mat strokes, ink;
+    cv::morphologyEx(analysed, strokes, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_RECT, {7, 7}));
+    cv::threshold(strokes, ink, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
     const double skew = ProjectionSkew(ink, lo.deskew_max_deg);
     if (skew != 0 && std::fabs(skew) >= lo.deskew_min_deg) {
       std::vector<LayoutBlock> turned = AnalysedBlocks(Turned(analysed, skew), to_lo_y, o);

@@ -173,6 +173,30 @@ TEST_CASE("Tesseract's layout as a proposal source reads the training pages and 
   CHECK(sum_layout >= sum_thesis + 1.5);
 }
 
+TEST_CASE("Deskew lets the layout read a turned page it otherwise misses", "[integration]") {
+  // Training renders (seeds of bench_text's training split): pages turned 4-9 degrees.
+  const Dictionary& d = Cmu();
+  TextRidgeOptions straight = WithLayout();
+  straight.layout.deskew = false;
+  double with = 0, without = 0;
+  for (uint64_t seed : {41, 42}) {
+    std::vector<std::string> lines;
+    const testing::SignScene sc = testing::RenderTurnedPage(seed, &lines);
+    testing::SignSpec spec;
+    spec.lines = lines;
+    const testing::TruthWords truth = testing::KeepableWords(spec, d);
+    const TextPipelineResult r = RunTextPipeline(sc.lo, sc.hi, 1, WithLayout(), d);
+    const double a = WordRecall(truth, r.sentences), b = WordRecall(truth, RunTextPipeline(sc.lo, sc.hi, 1, straight, d).sentences);
+    INFO("seed " << seed << ": deskew " << a << " (turned " << r.layout_skew_deg << " degrees), without " << b);
+    // Measured (2026-12-25): 1.00 and 1.00 with deskew (5.5 and 8 degrees), 1.00 and 0.08 without.
+    CHECK(r.layout_skew_deg != 0);
+    CHECK(a >= 0.9);
+    with += a;
+    without += b;
+  }
+  CHECK(with >= without + 0.5);
+}
+
 TEST_CASE("The layout options are validated with their key", "[unit]") {
   CHECK(TextRidgeOptions{}.Validate().empty());
   CHECK(WithLayout().Validate().empty());

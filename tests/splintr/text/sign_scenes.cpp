@@ -292,6 +292,48 @@ SignScene RenderNoticeBoard(uint64_t seed, std::vector<std::string>* lines) {
   return Finish(img, Uniform(rng, 0.8, 1.05), Uniform(rng, -0.2, 0.2), 0.8, 3.0, rng);
 }
 
+SignScene RenderTurnedPage(uint64_t seed, std::vector<std::string>* lines) {
+  std::mt19937_64 rng(seed);
+  // A desk: a smooth grey-brown texture.
+  cv::Mat tex = SmoothNoise(kHi, 3.0, rng) * 0.4 + SmoothNoise(kHi, 20.0, rng) * 0.4;
+  cv::Mat img = Tint(tex, cv::Scalar(95, 110, 125), 12);
+  const std::vector<std::string> text = {
+      "Meeting notes from the planning group",
+      "The new laboratory will open on the second floor",
+      "next to the library and the student lounge.",
+      "Each research team keeps one desk near the window",
+      "and shares the printer with the office staff.",
+      "Please return borrowed books before the end of",
+      "the month so that the shelves can be cleaned.",
+      "Questions about the move should be sent to the",
+      "building manager, who answers every Monday.",
+      "The kitchen stays closed during the painting work",
+      "and the main stairs will be used as the exit.",
+      "Thank you for keeping the hallways clear."};
+  auto body = Font("DejaVuSerif.ttf");
+  const int bh = 26, gap = 12, pad = 50;
+  int baseline = 0, width = 0;
+  for (const std::string& t : text) width = std::max(width, body->getTextSize(t, bh, -1, &baseline).width);
+  const int height = static_cast<int>(text.size()) * (bh + gap);
+  cv::Mat sheet(height + 2 * pad, width + 2 * pad, CV_8UC3, cv::Scalar(242, 246, 248));
+  int y = pad;
+  for (const std::string& t : text) {
+    body->putText(sheet, t, {pad, y}, bh, cv::Scalar(25, 25, 25), -1, cv::LINE_AA, false);
+    y += bh + gap;
+  }
+  const double sign = Uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0;
+  const double angle = sign * Uniform(rng, 4, 9), scale = 0.8 * kHi.width / sheet.cols;
+  cv::Mat r = cv::getRotationMatrix2D(cv::Point2f(sheet.cols / 2.0f, sheet.rows / 2.0f), angle, scale);
+  r.at<double>(0, 2) += kHi.width * 0.5 - sheet.cols / 2.0;
+  r.at<double>(1, 2) += kHi.height * 0.5 - sheet.rows / 2.0;
+  cv::Mat warped, mask;
+  cv::warpAffine(sheet, warped, r, kHi, cv::INTER_AREA);
+  cv::warpAffine(cv::Mat(sheet.size(), CV_8U, cv::Scalar(255)), mask, r, kHi, cv::INTER_LINEAR);
+  warped.copyTo(img, mask > 127);
+  if (lines) *lines = text;
+  return Finish(img, Uniform(rng, 0.8, 1.05), Uniform(rng, -0.2, 0.2), 0.8, 3.0, rng);
+}
+
 TruthWords KeepableWords(const SignSpec& spec, const Dictionary& dictionary) {
   TruthWords t;
   for (const std::string& line : spec.lines) {

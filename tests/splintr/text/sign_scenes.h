@@ -54,6 +54,11 @@ std::vector<SignSpec> ScaleSet(const std::vector<double>& widths, uint64_t seed)
 // paragraph in DejaVu Serif; `lines` receives the text lines (issue 17).
 SignScene RenderNoticeBoard(uint64_t seed, std::vector<std::string>* lines);
 
+// A printed page of small body text (twelve lines, serif) filling most of the view on a
+// desk, turned by 4-9 degrees either way (seeded): a slanted page, the case of
+// ridges.text.layout.deskew. Its lines go to `lines`.
+SignScene RenderTurnedPage(uint64_t seed, std::vector<std::string>* lines);
+
 // The measurement sets: `count` seeded variations over the sign texts of the issue
 // (room plates 515 / 412B, name plates, posters) and all backgrounds.
 std::vector<SignSpec> TextSet(int count, uint64_t seed);
