@@ -138,6 +138,15 @@ int ClassTables(int argc, char** argv) {
     }
     samples.push_back({"real " + im.klass, AsScene(bgr), KeepableWordsOf(im.words, *dict), im.name});
   }
+  // Rendered scenes of several lines (a notice board, a turned page), one per seed.
+  auto add_rendered = [&](const std::string& klass, SignScene (*render)(uint64_t, std::vector<std::string>*),
+                          std::initializer_list<uint64_t> seeds, const std::string& label) {
+    for (uint64_t seed : seeds) {
+      SignSpec spec;
+      SignScene sc = render(seed, &spec.lines);
+      samples.push_back({klass, sc, KeepableWords(spec, *dict), label});
+    }
+  };
   if (split != "train") {
     for (const SignSpec& s : TextSet(24, 5)) {
       samples.push_back({"rendered small sign (issue 5 set, 5-25%)", RenderSign(s), KeepableWords(s, *dict), Join(s.lines)});
@@ -148,13 +157,7 @@ int ClassTables(int argc, char** argv) {
       std::snprintf(k, sizeof k, "rendered sign, width %2.0f%%", s.width_frac * 100);
       samples.push_back({k, RenderSign(s), KeepableWords(s, *dict), Join(s.lines)});
     }
-    for (uint64_t seed : {21, 22, 23}) {
-      std::vector<std::string> lines;
-      SignScene sc = RenderNoticeBoard(seed, &lines);
-      SignSpec spec;
-      spec.lines = lines;
-      samples.push_back({"rendered notice board (dense flyer)", sc, KeepableWords(spec, *dict), "board"});
-    }
+    add_rendered("rendered notice board (dense flyer)", RenderNoticeBoard, {21, 22, 23}, "board");
     for (const SignScene& sc : NoTextSet(6, 6)) samples.push_back({"rendered no text (walls)", sc, {}, "wall"});
   } else {
     // Training renders: other seeds than the reported ones.
@@ -182,20 +185,8 @@ int ClassTables(int argc, char** argv) {
                            "page turned"});
       }
     }
-    for (uint64_t seed : {41, 42, 43, 44, 45}) {
-      std::vector<std::string> lines;
-      SignScene sc = RenderTurnedPage(seed, &lines);
-      SignSpec spec;
-      spec.lines = lines;
-      samples.push_back({"rendered page turned 4-9 degrees (seeds 41-45)", sc, KeepableWords(spec, *dict), "turned page"});
-    }
-    for (uint64_t seed : {31, 32, 33, 34, 35}) {
-      std::vector<std::string> lines;
-      SignScene sc = RenderNoticeBoard(seed, &lines);
-      SignSpec spec;
-      spec.lines = lines;
-      samples.push_back({"rendered notice board (seeds 31-35)", sc, KeepableWords(spec, *dict), "board"});
-    }
+    add_rendered("rendered page turned 4-9 degrees (seeds 41-45)", RenderTurnedPage, {41, 42, 43, 44, 45}, "turned page");
+    add_rendered("rendered notice board (seeds 31-35)", RenderNoticeBoard, {31, 32, 33, 34, 35}, "board");
     for (const SignScene& s : NoTextSet(3, 9)) samples.push_back({"rendered no text (seed 9)", s, {}, "wall"});
   }
 

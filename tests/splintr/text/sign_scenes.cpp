@@ -254,6 +254,19 @@ std::vector<SignSpec> ScaleSet(const std::vector<double>& widths, uint64_t seed)
   return out;
 }
 
+// `sheet` turned by `angle` degrees, scaled by `scale` and pinned on `img` (1600x1200) with its
+// centre at (cx_frac of the width, half the height); then the scene's light, blur and noise.
+static SignScene PinSheet(cv::Mat img, const cv::Mat& sheet, double angle, double scale, double cx_frac, std::mt19937_64& rng) {
+  cv::Mat r = cv::getRotationMatrix2D(cv::Point2f(sheet.cols / 2.0f, sheet.rows / 2.0f), angle, scale);
+  r.at<double>(0, 2) += kHi.width * cx_frac - sheet.cols / 2.0;
+  r.at<double>(1, 2) += kHi.height * 0.5 - sheet.rows / 2.0;
+  cv::Mat warped, mask;
+  cv::warpAffine(sheet, warped, r, kHi, cv::INTER_AREA);
+  cv::warpAffine(cv::Mat(sheet.size(), CV_8U, cv::Scalar(255)), mask, r, kHi, cv::INTER_LINEAR);
+  warped.copyTo(img, mask > 127);
+  return Finish(img, Uniform(rng, 0.8, 1.05), Uniform(rng, -0.2, 0.2), 0.8, 3.0, rng);
+}
+
 SignScene RenderNoticeBoard(uint64_t seed, std::vector<std::string>* lines) {
   std::mt19937_64 rng(seed);
   // Cork: a brown mottled texture over the whole view.
@@ -280,16 +293,9 @@ SignScene RenderNoticeBoard(uint64_t seed, std::vector<std::string>* lines) {
   for (size_t i = 1; i < text.size(); ++i, y += bh + gap) {
     body->putText(sheet, text[i], {pad, y}, bh, cv::Scalar(30, 30, 30), -1, cv::LINE_AA, false);
   }
-  const double angle = Uniform(rng, -4, 4), scale = 0.5 * kHi.width / sheet.cols;
-  cv::Mat r = cv::getRotationMatrix2D(cv::Point2f(sheet.cols / 2.0f, sheet.rows / 2.0f), angle, scale);
-  r.at<double>(0, 2) += kHi.width * 0.45 - sheet.cols / 2.0;
-  r.at<double>(1, 2) += kHi.height * 0.5 - sheet.rows / 2.0;
-  cv::Mat warped, mask;
-  cv::warpAffine(sheet, warped, r, kHi, cv::INTER_AREA);
-  cv::warpAffine(cv::Mat(sheet.size(), CV_8U, cv::Scalar(255)), mask, r, kHi, cv::INTER_LINEAR);
-  warped.copyTo(img, mask > 127);
+  const double angle = Uniform(rng, -4, 4);
   if (lines) *lines = text;
-  return Finish(img, Uniform(rng, 0.8, 1.05), Uniform(rng, -0.2, 0.2), 0.8, 3.0, rng);
+  return PinSheet(img, sheet, angle, 0.5 * kHi.width / sheet.cols, 0.45, rng);
 }
 
 SignScene RenderTurnedPage(uint64_t seed, std::vector<std::string>* lines) {
@@ -322,16 +328,9 @@ SignScene RenderTurnedPage(uint64_t seed, std::vector<std::string>* lines) {
     y += bh + gap;
   }
   const double sign = Uniform(rng, 0, 1) < 0.5 ? -1.0 : 1.0;
-  const double angle = sign * Uniform(rng, 4, 9), scale = 0.8 * kHi.width / sheet.cols;
-  cv::Mat r = cv::getRotationMatrix2D(cv::Point2f(sheet.cols / 2.0f, sheet.rows / 2.0f), angle, scale);
-  r.at<double>(0, 2) += kHi.width * 0.5 - sheet.cols / 2.0;
-  r.at<double>(1, 2) += kHi.height * 0.5 - sheet.rows / 2.0;
-  cv::Mat warped, mask;
-  cv::warpAffine(sheet, warped, r, kHi, cv::INTER_AREA);
-  cv::warpAffine(cv::Mat(sheet.size(), CV_8U, cv::Scalar(255)), mask, r, kHi, cv::INTER_LINEAR);
-  warped.copyTo(img, mask > 127);
+  const double angle = sign * Uniform(rng, 4, 9);
   if (lines) *lines = text;
-  return Finish(img, Uniform(rng, 0.8, 1.05), Uniform(rng, -0.2, 0.2), 0.8, 3.0, rng);
+  return PinSheet(img, sheet, angle, 0.8 * kHi.width / sheet.cols, 0.5, rng);
 }
 
 TruthWords KeepableWords(const SignSpec& spec, const Dictionary& dictionary) {
