@@ -184,7 +184,21 @@ void KeypointRidgeData::Serialize(ByteWriter& out) const {
     out.I32(k.octave);
     out.I32(k.class_id);
   }
-  out.Mat(descriptors_);
+  // Whole numbers in [0, 255] (every SIFT descriptor): stored as bytes, exactly (version 3).
+  bool bytes = true;
+  for (int r = 0; r < descriptors_.rows && bytes; ++r) {
+    const float* row = descriptors_.ptr<float>(r);
+    for (int c = 0; c < descriptors_.cols && bytes; ++c) {
+      bytes = row[c] >= 0.0f && row[c] <= 255.0f && row[c] == std::nearbyint(row[c]);
+    }
+  }
+  if (bytes && !descriptors_.empty()) {
+    cv::Mat b;
+    descriptors_.convertTo(b, CV_8U);
+    out.Mat(b);
+  } else {
+    out.Mat(descriptors_);
+  }
 }
 
 void KeypointRidgeData::ToJson(nlohmann::json* out) const {
@@ -401,6 +415,8 @@ std::shared_ptr<const RidgeData> KeypointRidge::Deserialize(ByteReader& in) cons
   }
   cv::Mat d = in.Mat();
   if (d.empty()) d = cv::Mat(0, 128, CV_32F);
+  // Bytes (version 3, SIFT's whole values) read back as the same floats.
+  if (d.type() == CV_8U) d.convertTo(d, CV_32F);
   if (d.type() != CV_32F || d.rows != static_cast<int>(n) || d.cols != 128) {
     throw FormatError("keypoint descriptors do not match the keypoints");
   }

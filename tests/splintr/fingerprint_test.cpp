@@ -6,6 +6,7 @@
 #include "splintr/compare.h"
 #include "common/errors.h"
 #include "splintr/fingerprint.h"
+#include "splintr/keypoint_ridge.h"
 #include "common/file.h"
 #include "splintr/scene.h"
 #include "splintr/synthetic.h"
@@ -97,7 +98,7 @@ TEST_CASE("Fingerprints carry their view layout (v2) and version-1 files still r
   const Fingerprint fp = Sample(config);
   CHECK(fp.views.widths == std::vector<int>{640, 640});
   const std::string v2 = EncodeFingerprint(fp);
-  CHECK(v2[8] == 2);
+  CHECK(v2[8] == 3);  // version 3 has version 2's header
   CHECK(DecodeFingerprint(config, v2, "mem").views == fp.views);
   // The same fingerprint as version 1 wrote it: no view block after the version.
   std::string v1 = v2.substr(0, 8) + std::string("\x01\0\0\0", 4) + v2.substr(12 + 4 + 4 * 2);
@@ -110,6 +111,64 @@ TEST_CASE("Fingerprints carry their view layout (v2) and version-1 files still r
   std::string bad = v2;
   bad[12] = '\x7f';
   CHECK_THROWS_WITH(DecodeFingerprint(config, Reseal(bad), "b.fng"), Catch::Contains("b.fng"));
+}
+
+TEST_CASE("Keypoint descriptors are stored as bytes (v3), exactly; version-2 float descriptors still read") {
+  const Config config = Config::Defaults();
+  const Fingerprint fp = Sample(config);
+  const KeypointRidgeData* kd = nullptr;
+  for (const auto& [name, data] : fp.ridges) {
+    if (name == "keypoint") kd = dynamic_cast<const KeypointRidgeData*>(data.get());
+  }
+  REQUIRE(kd != nullptr);
+  const cv::Mat& d = kd->descriptors();
+  REQUIRE(d.rows > 100);
+  // SIFT's descriptors are whole numbers in [0, 255]: the byte form loses nothing.
+  cv::Mat rounded;
+  d.convertTo(rounded, CV_8U);
+  rounded.convertTo(rounded, CV_32F);
+  CHECK(cv::norm(rounded, d, cv::NORM_INF) == 0);
+  const std::string v3 = EncodeFingerprint(fp);
+  const Fingerprint back = DecodeFingerprint(config, v3, "v3.fng");
+  const KeypointRidgeData* kb = nullptr;
+  for (const auto& [name, data] : back.ridges) {
+    if (name == "keypoint") kb = dynamic_cast<const KeypointRidgeData*>(data.get());
+  }
+  REQUIRE(kb != nullptr);
+  CHECK(kb->descriptors().type() == CV_32F);
+  CHECK(cv::norm(kb->descriptors(), d, cv::NORM_INF) == 0);
+  // The descriptors' bytes: one per value, not four.
+  ByteWriter payload;
+  kd->Serialize(payload);
+  CHECK(payload.bytes().size() < static_cast<size_t>(d.rows) * (28 + 128) + 64);
+
+  // The same ridge as version 2 wrote it (CV_32F descriptors) reads to the same data.
+  ByteWriter p2;
+  p2.U32(static_cast<uint32_t>(kd->keypoints().size()));
+  for (const cv::KeyPoint& k : kd->keypoints()) {
+    p2.F32(k.pt.x);
+    p2.F32(k.pt.y);
+    p2.F32(k.size);
+    p2.F32(k.angle);
+    p2.F32(k.response);
+    p2.I32(k.octave);
+    p2.I32(k.class_id);
+  }
+  p2.Mat(d);
+  ByteReader r2(p2.bytes());
+  const auto old = KeypointRidge(KeypointRidgeOptions{}).Deserialize(r2);
+  CHECK(cv::norm(static_cast<const KeypointRidgeData&>(*old).descriptors(), d, cv::NORM_INF) == 0);
+  CHECK(Compare(config, fp, back).total == Compare(config, fp, fp).total);
+
+  // Descriptors that are not whole bytes keep their floats.
+  cv::Mat frac = d.clone();
+  frac.at<float>(0, 0) += 0.5f;
+  const KeypointRidgeData fd(kd->keypoints(), frac, KdTreeOptions{});
+  ByteWriter pf;
+  fd.Serialize(pf);
+  ByteReader rf(pf.bytes());
+  const auto fback = KeypointRidge(KeypointRidgeOptions{}).Deserialize(rf);
+  CHECK(cv::norm(static_cast<const KeypointRidgeData&>(*fback).descriptors(), frac, cv::NORM_INF) == 0);
 }
 
 }  // namespace

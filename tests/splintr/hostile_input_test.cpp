@@ -28,7 +28,7 @@ std::string Sealed(const std::vector<std::pair<std::string, std::string>>& recor
   ByteWriter w;
   w.Raw("SPLINTRF");
   w.U32(kFingerprintVersion);
-  static_assert(kFingerprintVersion == 2, "the layout below is version 2's");
+  static_assert(kFingerprintVersion == 3, "the header below is version 2's and 3's");
   w.U32(2);    // views: the fused pair of 640 px
   w.I32(640);
   w.I32(640);

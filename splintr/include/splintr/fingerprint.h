@@ -31,13 +31,17 @@ struct Fingerprint {
 };
 
 // Current fingerprint file version.
-// Version 2: magic "SPLINTRF", u32 version, u32 view count, i32 width of each view (px in
-//   the fused low-resolution image, left to right; no views = unknown), u32 ridge count, per
-//   ridge (name, payload) as length-prefixed strings, then CRC-32 of all before it.
+// Version 3: as version 2; the keypoint ridge's descriptors are stored as 8-bit integers
+//   (CV_8U) when every value is a whole number in [0, 255], as SIFT's are (OpenCV rounds
+//   them), a quarter of the bytes; others as before. Issue 15.
+// Version 2 (read, no longer written): magic "SPLINTRF", u32 version, u32 view count, i32
+//   width of each view (px in the fused low-resolution image, left to right; no views =
+//   unknown), u32 ridge count, per ridge (name, payload) as length-prefixed strings, then
+//   CRC-32 of all before it; keypoint descriptors as CV_32F.
 // Version 1 (read, never written): the same without the views. Every version-1 file came
 //   from the robot's or the simulator's fused left|right pair of 640x480 views, so it reads
 //   as two views of 640 px (kVersion1Views).
-constexpr uint32_t kFingerprintVersion = 2;
+constexpr uint32_t kFingerprintVersion = 3;
 inline const ViewLayout kVersion1Views{{640, 640}};
 
 std::string EncodeFingerprint(const Fingerprint& fp);
