@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
     // ... and per blob, by the character blobs its focus of attention kept: what the OCR
     // time buys (issue 18: which regions a cheap check could spare Tesseract).
     struct BlobClass {
-      int blobs = 0, sentences = 0, max_height = 0;
+      int blobs = 0, sentences = 0;
       double ocr_ms = 0;
     };
     std::map<int, BlobClass> blob_classes;
@@ -145,14 +145,13 @@ int main(int argc, char** argv) {
           c.blobs += 1;
           c.ocr_ms += b.ocr_ms;
           c.sentences += b.sentences;
-          c.max_height = std::max(c.max_height, b.box.height);
         }
         const auto t = std::chrono::steady_clock::now();
         const auto l = splintr::text::RunTextPipeline(fused.bgr, fused.bgr_hi, static_cast<int>(fused.views.size()),
                                                       with_layout, *dictionary);
         layout_total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count());
         layout_ms.push_back(l.layout_ms);
-        layout_blocks.push_back(l.layout_blocks);
+        layout_blocks.push_back(static_cast<double>(l.layout_boxes.size()));
         layout_sentences.push_back(static_cast<double>(l.sentences.size()));
       }
     }

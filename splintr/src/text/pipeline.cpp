@@ -29,6 +29,19 @@ std::vector<std::string> Validated(const std::string& raw, const Dictionary& d, 
   return s.empty() ? std::vector<std::string>{} : std::vector<std::string>{s};
 }
 
+// Tesseract's lines of `image` in mode `psm`, each validated as a sentence (§3.4.3) into
+// `sentences`, the raw lines into `raw` when given. Returns how many sentences it kept.
+size_t ReadValidatedLines(const cv::Mat& image, int psm, const TextRidgeOptions& o, const Dictionary& dictionary,
+                          std::vector<std::string>* raw, std::vector<std::string>* sentences) {
+  const size_t before = sentences->size();
+  for (const std::string& line : RecognizeLines(image, psm, o.ocr)) {
+    if (raw) raw->push_back(line);
+    std::string s = ValidateSentence(line, dictionary, o.validation);
+    if (!s.empty()) sentences->push_back(std::move(s));
+  }
+  return sentences->size() - before;
+}
+
 // Is at least `fraction` of `box` inside one of `blocks`?
 bool Covered(const cv::Rect& box, const std::vector<cv::Rect>& blocks, double fraction) {
   for (const cv::Rect& k : blocks) {
@@ -182,23 +195,16 @@ std::vector<cv::Rect> ReadLayoutBlocks(const cv::Mat& gray, const cv::Mat& focus
     if (box.width < 2 || box.height < 2) continue;
     const double want = std::clamp(lo.line_height_px / std::max(1.0, line_h), 0.25, 4.0);
     const double cut_scale = FitScale(box.size(), want);
-    cv::Mat cut;
-    if (std::abs(cut_scale - 1.0) < 0.05) {
-      cut = source(box).clone();
-    } else {
+    cv::Mat cut = source(box);  // the OCR copies a non-continuous view itself
+    if (std::abs(cut_scale - 1.0) >= 0.05) {
       const cv::Size size(std::max(1, cvRound(box.width * cut_scale)), std::max(1, cvRound(box.height * cut_scale)));
       cv::resize(source(box), cut, size, 0, 0, cut_scale < 1 ? cv::INTER_AREA : cv::INTER_CUBIC);
     }
-    const size_t before = r->sentences.size();
-    for (const std::string& line : RecognizeLines(cut, lo.page_seg_mode, o.ocr)) {
-      r->raw.push_back(line);
-      std::string s = ValidateSentence(line, dictionary, o.validation);
-      if (!s.empty()) r->sentences.push_back(std::move(s));
-    }
+    const size_t kept = ReadValidatedLines(cut, lo.page_seg_mode, o, dictionary, &r->raw, &r->sentences);
     const cv::Rect in_lo = Scaled(Unturned(b.box, analysed.size(), angle), to_lo_x, to_lo_y);
     r->layout_boxes.push_back(in_lo);
     // Only a block that gave a sentence spares the detector's blobs inside it.
-    if (r->sentences.size() > before) gave.push_back(in_lo);
+    if (kept > 0) gave.push_back(in_lo);
   }
   return gave;
 }
@@ -235,7 +241,6 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
   if (o.layout.enabled) {
     t0 = std::chrono::steady_clock::now();
     read_blocks = ReadLayoutBlocks(gray, focus_gray, o, dictionary, &r);
-    r.layout_blocks = static_cast<int>(r.layout_boxes.size());
     r.layout_ms = MsSince(t0);
   }
   for (int b = 0; b < r.blobs; ++b) {
@@ -248,14 +253,8 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
     // does on the whole image.
     if (det.blobs[b].area > o.detector.max_blob_fraction * view_area) {
       t0 = std::chrono::steady_clock::now();
-      const cv::Rect& lo = det.blobs[b].box;
-      const cv::Rect hi = cv::Rect(cvRound(lo.x * sx), cvRound(lo.y * sy), cvRound(lo.width * sx), cvRound(lo.height * sy)) &
-                          cv::Rect(0, 0, focus_gray.cols, focus_gray.rows);
-      for (const std::string& line : RecognizeLines(focus_gray(hi).clone(), kPsmAuto, o.ocr)) {
-        r.raw.push_back(line);
-        std::string s = ValidateSentence(line, dictionary, o.validation);
-        if (!s.empty()) r.sentences.push_back(std::move(s));
-      }
+      const cv::Rect hi = Scaled(det.blobs[b].box, sx, sy) & cv::Rect(0, 0, focus_gray.cols, focus_gray.rows);
+      ReadValidatedLines(focus_gray(hi), kPsmAuto, o, dictionary, &r.raw, &r.sentences);
       r.ocr_ms += MsSince(t0);
       continue;
     }
@@ -264,9 +263,7 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
     const FocusImages f = FocusOfAttention(focus_gray, gray.size(), det, b, o.focus);
     r.focus_ms += MsSince(t0);
     BlobRecord rec;
-    rec.box = det.blobs[b].box;
     rec.components = f.components;
-    rec.text_lines = f.text_lines;
     if (f.unrotated.empty()) {
       r.blob_records.push_back(rec);
       continue;
@@ -299,11 +296,7 @@ std::vector<std::string> WholeImageBaseline(const cv::Mat& bgr, const TextRidgeO
                                             std::vector<std::string>* raw) {
   // Tesseract's own page layout on the whole grey image; each line is a sentence.
   std::vector<std::string> out;
-  for (const std::string& line : RecognizeLines(Gray(bgr), kPsmAuto, o.ocr)) {
-    if (raw) raw->push_back(line);
-    const std::string s = ValidateSentence(line, dictionary, o.validation);
-    if (!s.empty()) out.push_back(s);
-  }
+  ReadValidatedLines(Gray(bgr), kPsmAuto, o, dictionary, raw, &out);
   return out;
 }
 

@@ -157,8 +157,8 @@ TEST_CASE("Tesseract's layout as a proposal source reads the training pages and 
     const double whole =
         WordRecall(c.truth, WholeImageBaseline(c.scene.hi.empty() ? c.scene.lo : c.scene.hi, thesis, d));
     INFO("word recall: layout " << ours << ", thesis " << thesis_recall << ", whole image " << whole << "; "
-                                << with.layout_blocks << " blocks read, " << with.blobs_covered << " blobs inside them");
-    CHECK(with.layout_blocks >= 1);
+                                << with.layout_boxes.size() << " blocks read, " << with.blobs_covered << " blobs inside them");
+    CHECK(!with.layout_boxes.empty());
     // Measured (2026-12-25), layout / thesis / whole image: imageTextN 0.96 / 0 / 0.96, page
     // 0.67 / 0.58 / 0.54, notice boards 31 and 32 1 / 0.05 / 1.
     CHECK(ours >= 0.6);

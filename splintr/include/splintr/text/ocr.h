@@ -51,7 +51,6 @@ std::vector<std::string> RecognizeLines(const cv::Mat& image, int psm, const Ocr
 std::vector<LayoutBlock> LayoutTextBlocks(const cv::Mat& image, const OcrOptions& options);
 
 // Tesseract's page segmentation modes used here.
-constexpr int kPsmAutoOnly = 2;  // layout only, no recognition
 constexpr int kPsmAuto = 3;
 constexpr int kPsmSingleBlock = 6;
 constexpr int kPsmSingleLine = 7;

@@ -20,9 +20,7 @@ class Dictionary;
 
 // One detector blob's way through the focus of attention and the OCR (for the benchmark).
 struct BlobRecord {
-  cv::Rect box;            // low-res px
   int components = 0;      // character blobs the focus of attention kept (0: nothing to read)
-  int text_lines = 0;      // lines it estimated
   double ocr_ms = 0;       // Tesseract calls and validation for this blob
   int sentences = 0;       // validated sentences it gave
 };
@@ -33,8 +31,7 @@ struct TextPipelineResult {
   std::vector<std::string> sentences;  // validated sentences (the ridge)
   std::vector<std::string> raw;        // Tesseract's sentences before validation, per sub-image kept
   int blobs = 0;                       // text blobs detected
-  int layout_blocks = 0;               // layout blocks read (ridges.text.layout)
-  std::vector<cv::Rect> layout_boxes;  // ... their boxes, low-res px
+  std::vector<cv::Rect> layout_boxes;  // layout blocks read (ridges.text.layout), low-res px
   int blobs_covered = 0;               // detector blobs not read again: inside a block that gave a sentence
   double layout_skew_deg = 0;          // the turn of the layout analysis kept (layout.deskew)
   double detect_ms = 0;                // pre-processing + detection
