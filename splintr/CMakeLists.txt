@@ -3,6 +3,7 @@ add_library(splintr_core
   src/scene.cpp
   src/bytes.cpp
   src/kdtree.cpp
+  src/page_cache.cpp
   src/ridge.cpp
   src/view_layout.cpp
   src/compare_context.cpp

@@ -155,7 +155,7 @@ int RunSlam(const SlamArgs& args, const YAML::Node& root) {
   if (args.localize && args.resume) throw common::InputError("<arguments>", "--resume", "", "cannot be used with --localize");
   const std::string map_path = args.map_path.empty() ? (fs::path(args.out_dir) / "map.db").string() : args.map_path;
   const auto mode = args.localize ? slam::MapStore::Mode::kReadOnly : slam::MapStore::Mode::kReadWrite;
-  slam::MapStore store(map_path, mode, config.core);
+  slam::MapStore store(map_path, mode, config.core, config.slam.store);
   slam::SlamState state = store.Load();
   if (args.resume) CheckResumedSteps(store, state, steps, input_path);
   slam::SlamOptions options = config.slam;

@@ -16,8 +16,15 @@
 // candidate index's own bytes), the map.db size and the time to open it (load + index rebuild
 // from the stored BoW vectors).
 //
+// With --paged MB (issue 15, descriptors on disk) instead: each map is built place by place and
+// committed every 1,000 nodes with slam.store.descriptors_on_disk and a page cache of MB (so
+// any size fits in memory), opened again that way, and probed in index mode (the page cache
+// cold at the first probe); the table gives the open's time, the heap the opened map and its
+// index hold per node (mallinfo2: bytes allocated and not freed, so memory the allocator keeps
+// after frees does not hide it), the step, and the cache's hits and misses. No exhaustive probes.
+//
 // Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--vocabulary FILE]
-//                   [--store] [SIZES...]
+//                   [--store] [--paged MB] [--keep] [SIZES...]
 //        (defaults: 20 probes, 3 exhaustive, K = slam.index.top_k's default, the shipped
 //        vocabulary, no store; sizes 1000 10000)
 #include <algorithm>
@@ -29,10 +36,12 @@
 #include <string>
 #include <vector>
 
+#include <malloc.h>
 #include <opencv2/core.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "common/rng.h"
+#include "splintr/page_cache.h"
 #include "splintr/scene.h"
 #include "splintr/slam/engine.h"
 #include "splintr/slam/store.h"
@@ -60,10 +69,115 @@ double RssBytes() {
   return static_cast<double>(resident) * 4096.0;
 }
 
+// Heap bytes allocated and not freed (glibc).
+double HeapBytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
+}
+
 splintr::Fingerprint Extract(const splintr::Config& config, const cv::Mat& view) {
   splintr::Scene s;
   s.views.push_back({view, cv::Mat()});
   return config.Extract(s);
+}
+
+// --paged: each map built place by place and committed every 1,000 nodes with descriptors on
+// disk (each commit spills its nodes' keypoints, so memory stays bounded at any size), then
+// opened again that way and probed in index mode.
+int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& indexed,
+             const splintr::slam::NodeSimilarity& similarity, const std::vector<int>& sizes, int probes, int cache_mb,
+             bool keep) {
+  namespace syn = splintr::synthetic;
+  namespace slam = splintr::slam;
+  slam::MapStoreOptions options;
+  options.descriptors_on_disk = true;
+  options.descriptor_cache_mb = cache_mb;
+  std::printf(
+      "| map nodes | build s | map.db MB | open s | heap per node KB (opened map + index) | index step ms median / "
+      "p95 (probes) | nodes compared | page cache hits / misses | cache MB after |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  double keypoints = 0, places = 0;
+  for (int n : sizes) {
+    const std::string db =
+        (std::filesystem::temp_directory_path() / ("bench_slam_paged_" + std::to_string(n) + ".db")).string();
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+    auto t = Clock::now();
+    {
+      slam::MapStore store(db, slam::MapStore::Mode::kReadWrite, config, options);
+      slam::SlamState base;
+      slam::CandidateIndex index(indexed.index);
+      constexpr int kChunk = 1000;
+      for (int c = 0; c < n; c += kChunk) {
+        const int end = std::min(n, c + kChunk);
+        std::vector<splintr::Fingerprint> chunk(static_cast<size_t>(end - c));
+        cv::parallel_for_(cv::Range(c, end), [&](const cv::Range& r) {
+          for (int i = r.start; i < r.end; ++i) chunk[i - c] = Extract(config, syn::Place({640, 480}, 1000003ull + i));
+        });
+        for (int i = c; i < end; ++i) {
+          keypoints += chunk[i - c].Count("keypoint");
+          places += 1;
+          base.map.AddNode(chunk[i - c], i);
+          if (i > 0) base.map.AddEdge(i - 1, i, slam::EdgeKind::kTravel, i);
+          index.Add(i, index.KeysOf(chunk[i - c]));
+        }
+        base.belief.step = end - 1;
+        base.belief.current = end - 1;
+        base.belief.inputs = end;
+        base.belief.keypoint_sum = keypoints / places * end;
+        slam::Event e;
+        e.step = end - 1;
+        store.Commit(base, e, {}, &index);
+      }
+    }
+    const double build_s = Ms(t) / 1000;
+    double db_mb = 0;
+    std::error_code ec;
+    for (const char* suffix : {"", "-wal"}) {
+      if (std::filesystem::exists(db + suffix, ec))
+        db_mb += static_cast<double>(std::filesystem::file_size(db + suffix)) / 1e6;
+    }
+    // The page cache emptied (what the commits spilled into it), so the heap's growth over the
+    // open is what the opened map and index hold (the open reads no page).
+    splintr::SetPageCacheBudget(0);
+    const double heap_before = HeapBytes();
+    t = Clock::now();
+    slam::MapStore s(db, slam::MapStore::Mode::kReadOnly, config, options);
+    const slam::SlamState loaded = s.Load();
+    const auto rebuilt = slam::BuildCandidateIndex(indexed, loaded.map, s.BowRecords(), db);
+    const double open_s = Ms(t) / 1000;
+    const double heap_node = (HeapBytes() - heap_before) / n;
+    // Probes: revisits of random places, each a loop-detection step from the last node.
+    const splintr::PageCacheStats c0 = splintr::GetPageCacheStats();
+    common::SplitMix64 rng(static_cast<uint64_t>(n));
+    std::vector<double> ms;
+    double compared = 0;
+    for (int p = 0; p < probes; ++p) {
+      const int place = static_cast<int>(rng.Below(static_cast<uint64_t>(n)));
+      const cv::Mat view =
+          syn::Revisit(syn::Place({640, 480}, 1000003ull + place), rng.Uniform(-20, 20), rng.Uniform(-15, 15),
+                       rng.Uniform(-5, 5), rng.Uniform(0.95, 1.05), 3.0, rng.Next());
+      const splintr::Fingerprint probe = Extract(config, view);
+      slam::SlamState st = loaded;
+      slam::CandidateIndex copy = *rebuilt;
+      t = Clock::now();
+      compared += slam::Step(indexed, similarity, &st, probe, "", &copy).compared;
+      ms.push_back(Ms(t));
+    }
+    const splintr::PageCacheStats c1 = splintr::GetPageCacheStats();
+    std::printf("| %d | %.0f | %.0f | %.2f | %.1f | %.1f / %.1f (%d) | %.1f | %llu / %llu | %.0f |\n", n, build_s,
+                db_mb, open_s, heap_node / 1024, Percentile(ms, 0.5), Percentile(ms, 0.95), probes, compared / probes,
+                static_cast<unsigned long long>(c1.hits - c0.hits),
+                static_cast<unsigned long long>(c1.misses - c0.misses), static_cast<double>(c1.bytes) / 1e6);
+    std::fflush(stdout);
+    if (keep) {
+      std::fprintf(stderr, "kept %s\n", db.c_str());
+    } else {
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+    }
+  }
+  std::printf("\n%.0f keypoints per fingerprint on average; K = %d; page cache %d MB; %d threads\n", keypoints / places,
+              indexed.index.top_k, cache_mb, cv::getNumberOfCPUs());
+  return 0;
 }
 
 }  // namespace
@@ -72,7 +186,8 @@ int main(int argc, char** argv) {
   namespace syn = splintr::synthetic;
   namespace slam = splintr::slam;
   int probes = 20, exhaustive_probes = 3, top_k = slam::CandidateIndexOptions{}.top_k;
-  bool store = false;
+  bool store = false, keep = false;  // keep: leave the map.db files in the temporary directory
+  int paged_mb = -1;                 // < 0: descriptors in memory
   std::string vocabulary = slam::DefaultVocabularyPath();
   std::vector<int> sizes;
   for (int i = 1; i < argc; ++i) {
@@ -87,12 +202,17 @@ int main(int argc, char** argv) {
       vocabulary = argv[++i];
     } else if (a == "--store") {
       store = true;
+    } else if (a == "--keep") {
+      keep = true;
+    } else if (a == "--paged" && i + 1 < argc) {
+      paged_mb = std::atoi(argv[++i]);
     } else {
       sizes.push_back(std::atoi(argv[i]));
     }
   }
   if (sizes.empty()) sizes = {1000, 10000};
   const int largest = *std::max_element(sizes.begin(), sizes.end());
+  std::vector<std::string> written;  // map.db files
 
   // The configuration: the thesis's, text and object ridges off (extraction time).
   YAML::Node root = YAML::Load("ridges: {text: {enabled: false}, object: {enabled: false}}");
@@ -103,6 +223,7 @@ int main(int argc, char** argv) {
   indexed.index.top_k = top_k;
   indexed.index.loaded = std::make_shared<const slam::Vocabulary>(slam::Vocabulary::Load(vocabulary));
   const slam::FingerprintSimilarity similarity(config);
+  if (paged_mb >= 0) return RunPaged(config, indexed, similarity, sizes, probes, paged_mb, keep);
 
   // Every place's fingerprint, in parallel (each from its own seed: deterministic).
   const double rss0 = RssBytes();
@@ -194,9 +315,10 @@ int main(int argc, char** argv) {
         const slam::SlamState loaded = s.Load();
         const auto rebuilt = slam::BuildCandidateIndex(indexed, loaded.map, s.BowRecords(), db);
         if (rebuilt->size() != n) std::fprintf(stderr, "warning: rebuilt index has %d nodes\n", rebuilt->size());
+        open_s = Ms(t) / 1000;
       }
-      open_s = Ms(t) / 1000;
-      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+      // Removed at the end: with descriptors on disk the places' fingerprints page from it.
+      written.push_back(db);
     }
     char ex_text[64] = "-";
     if (!ms_exhaustive.empty()) {
@@ -214,5 +336,12 @@ int main(int argc, char** argv) {
   }
   std::printf("\n%.0f keypoints per fingerprint on average; K = %d; %d threads\n", keypoints / largest, top_k,
               cv::getNumberOfCPUs());
+  for (const std::string& db : written) {
+    if (keep) {
+      std::fprintf(stderr, "kept %s\n", db.c_str());
+    } else {
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+    }
+  }
   return 0;
 }

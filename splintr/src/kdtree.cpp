@@ -1,3 +1,7 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <flann/flann.hpp>
 
 #include "splintr/descriptor_index.h"
@@ -51,6 +55,52 @@ std::vector<Neighbours2> DescriptorIndex::Knn2(const cv::Mat& queries) const {
     if (k == 2) {
       out[i].second = idx[i * k + 1];
       out[i].dist2_sq = dist[i * k + 1];
+    }
+  }
+  return out;
+}
+
+bool WholeByteValues(const cv::Mat& descriptors) {
+  if (descriptors.type() != CV_32F) return false;
+  for (int r = 0; r < descriptors.rows; ++r) {
+    const float* row = descriptors.ptr<float>(r);
+    for (int c = 0; c < descriptors.cols; ++c) {
+      if (!(row[c] >= 0.0f && row[c] <= 255.0f && row[c] == std::nearbyint(row[c]))) return false;
+    }
+  }
+  return true;
+}
+
+std::vector<Neighbours2> ExactKnn2(const cv::Mat& queries, const cv::Mat& train) {
+  std::vector<Neighbours2> out(queries.rows);
+  if (queries.rows == 0 || train.rows == 0) return out;
+  CV_Assert(queries.type() == CV_32F && train.type() == CV_32F && queries.cols == train.cols);
+  constexpr int kBlock = 256;  // query rows per distance block (bounded memory)
+  cv::Mat dist;
+  for (int b = 0; b < queries.rows; b += kBlock) {
+    const int end = std::min(queries.rows, b + kBlock);
+    cv::batchDistance(queries.rowRange(b, end), train, dist, CV_32F, cv::noArray(), cv::NORM_L2SQR);
+    for (int i = b; i < end; ++i) {
+      const float* d = dist.ptr<float>(i - b);
+      float d1 = std::numeric_limits<float>::infinity(), d2 = d1;
+      int i1 = -1, i2 = -1;
+      for (int j = 0; j < train.rows; ++j) {
+        if (d[j] < d1) {
+          d2 = d1;
+          i2 = i1;
+          d1 = d[j];
+          i1 = j;
+        } else if (d[j] < d2) {
+          d2 = d[j];
+          i2 = j;
+        }
+      }
+      out[i].first = i1;
+      out[i].dist1_sq = d1;
+      if (i2 >= 0) {
+        out[i].second = i2;
+        out[i].dist2_sq = d2;
+      }
     }
   }
   return out;

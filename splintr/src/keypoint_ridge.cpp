@@ -12,7 +12,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 
+#include "byte_lru.h"
+#include "common/errors.h"
 #include "describe.h"
+#include "page_cache_internal.h"
 #include "splintr/bytes.h"
 #include "splintr/scene.h"
 
@@ -69,6 +72,9 @@ void KeypointRidgeOptions::Visit(common::OptionsVisitor& v) {
   v.Section("verification", "similarity: verified: RANSAC homography per view pair (ours, issue 13)",
             [this](common::OptionsVisitor& s) { verification.Visit(s); });
   v.Section("kdtree", "FLANN k-d tree of the descriptors", [this](common::OptionsVisitor& s) { kdtree.Visit(s); });
+  v.Field("brute_force", &brute_force,
+          "2-NN by exact SIMD brute force where it equals the k-d tree's answer (kdtree.eps 0, whole-byte "
+          "descriptors); the same similarities, faster (ours, issue 15)");
   v.Field("match_cache_mb", &match_cache_mb,
           "memo of the 2-NN queries between two fingerprints' keypoints, MB, [0, 65536]; 0 = off (results are the same)");
 }
@@ -98,75 +104,98 @@ std::atomic<uint64_t> next_uid{1};
 // The match memo: (map uid, input uid) -> the input's 2-NN among the map's keypoints, least
 // recently used first out under a byte budget. A lookup that misses computes outside the lock
 // (two threads may compute the same pair; both get equal answers).
-class MatchMemo {
- public:
-  using Value = std::shared_ptr<const std::vector<Neighbours2>>;
-  static MatchMemo& Get() {
-    static MatchMemo memo;
-    return memo;
-  }
-  Value Find(uint64_t map, uint64_t input) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = index_.find(Key{map, input});
-    if (it == index_.end()) return nullptr;
-    lru_.splice(lru_.begin(), lru_, it->second);
-    return it->second->value;
-  }
-  void Insert(uint64_t map, uint64_t input, Value value, size_t budget) {
-    const size_t bytes = value->size() * sizeof(Neighbours2) + kOverhead;
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (bytes > budget || index_.count(Key{map, input})) return;
-    lru_.push_front({Key{map, input}, std::move(value), bytes});
-    index_[lru_.front().key] = lru_.begin();
-    bytes_ += bytes;
-    while (bytes_ > budget && !lru_.empty()) {
-      bytes_ -= lru_.back().bytes;
-      index_.erase(lru_.back().key);
-      lru_.pop_back();
-    }
-  }
-
- private:
-  static constexpr size_t kOverhead = 96;  // list node, map node, vector header (about)
-  struct Key {
-    uint64_t map, input;
-    bool operator==(const Key& o) const { return map == o.map && input == o.input; }
-  };
-  struct Hash {
-    size_t operator()(const Key& k) const { return std::hash<uint64_t>()(k.map * 0x9e3779b97f4a7c15ull ^ k.input); }
-  };
-  struct Entry {
-    Key key;
-    Value value;
-    size_t bytes;
-  };
-  std::mutex mutex_;
-  std::list<Entry> lru_;
-  std::unordered_map<Key, std::list<Entry>::iterator, Hash> index_;
-  size_t bytes_ = 0;
+struct MemoKey {
+  uint64_t map, input;
+  bool operator==(const MemoKey& o) const { return map == o.map && input == o.input; }
 };
+struct MemoHash {
+  size_t operator()(const MemoKey& k) const { return std::hash<uint64_t>()(k.map * 0x9e3779b97f4a7c15ull ^ k.input); }
+};
+using MemoValue = std::shared_ptr<const std::vector<Neighbours2>>;
+constexpr size_t kMemoOverhead = 96;  // list node, map node, vector header (about)
+
+internal::ByteLru<MemoKey, MemoValue, MemoHash>& MatchMemo() {
+  static internal::ByteLru<MemoKey, MemoValue, MemoHash> memo;
+  return memo;
+}
 }  // namespace
 
-KeypointRidgeData::KeypointRidgeData(std::vector<cv::KeyPoint> keypoints, cv::Mat descriptors,
-                                     KdTreeOptions kdtree)
-    : uid_(next_uid.fetch_add(1)), keypoints_(std::move(keypoints)), descriptors_(std::move(descriptors)), kdtree_(kdtree) {
-  if (descriptors_.empty()) descriptors_ = cv::Mat(0, 128, CV_32F);
-  CV_Assert(descriptors_.type() == CV_32F && descriptors_.rows == static_cast<int>(keypoints_.size()));
+// ---- Payload --------------------------------------------------------------------------------
+KeypointPayload::KeypointPayload(std::vector<cv::KeyPoint> k, cv::Mat d, KdTreeOptions o)
+    : keypoints(std::move(k)), descriptors(std::move(d)), kdtree(o) {
+  if (descriptors.empty()) descriptors = cv::Mat(0, 128, CV_32F);
+  CV_Assert(descriptors.type() == CV_32F && descriptors.rows == static_cast<int>(keypoints.size()));
+  whole_bytes = WholeByteValues(descriptors);
 }
 
-const DescriptorIndex& KeypointRidgeData::Index() const {
-  std::call_once(index_once_, [this] { index_ = std::make_unique<DescriptorIndex>(descriptors_, kdtree_); });
+const DescriptorIndex& KeypointPayload::Index() const {
+  std::call_once(index_once_, [this] { index_ = std::make_unique<DescriptorIndex>(descriptors, kdtree); });
   return *index_;
 }
 
+size_t KeypointPayload::Bytes() const {
+  // Keypoints, descriptors, and the k-d tree's own copy of them (FLANN reorders the points
+  // into leaf order) with its index and nodes (about one per leaf).
+  const size_t n = keypoints.size();
+  const size_t descriptor_bytes = descriptors.total() * descriptors.elemSize();
+  return sizeof(KeypointPayload) + n * sizeof(cv::KeyPoint) + 2 * descriptor_bytes + n * sizeof(int) + 256;
+}
+
+// ---- Data -------------------------------------------------------------------------------------
+KeypointRidgeData::KeypointRidgeData(std::vector<cv::KeyPoint> keypoints, cv::Mat descriptors, KdTreeOptions kdtree)
+    : uid_(next_uid.fetch_add(1)),
+      count_(static_cast<int>(keypoints.size())),
+      resident_(std::make_shared<KeypointPayload>(std::move(keypoints), std::move(descriptors), kdtree)) {}
+
+KeypointRidgeData::KeypointRidgeData(int count, std::shared_ptr<const RidgeSource> source)
+    : uid_(next_uid.fetch_add(1)), count_(count), source_(std::move(source)) {
+  CV_Assert(count_ >= 0 && source_);
+}
+
+bool KeypointRidgeData::paged() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return source_ != nullptr;
+}
+
+void KeypointRidgeData::Spill(std::shared_ptr<const RidgeSource> source) const {
+  if (!source) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (source_) return;
+  source_ = std::move(source);
+  internal::PageCacheInsert(uid_, resident_, resident_->Bytes());
+  resident_.reset();
+}
+
+std::shared_ptr<const KeypointPayload> KeypointRidgeData::payload() const {
+  std::shared_ptr<const RidgeSource> source;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (resident_) return resident_;
+    source = source_;
+  }
+  if (auto hit = internal::PageCacheFind(uid_)) return std::static_pointer_cast<const KeypointPayload>(hit);
+  // A miss: read it again (outside the lock; two threads may both read, with equal results).
+  const std::shared_ptr<const RidgeData> loaded = source->Load();
+  const auto* k = dynamic_cast<const KeypointRidgeData*>(loaded.get());
+  if (!k || k->FeatureCount() != count_) {
+    throw common::InputError("page cache", "keypoint", std::to_string(count_),
+                             "the stored fingerprint's keypoint ridge is not the one that was paged out");
+  }
+  std::shared_ptr<const KeypointPayload> p = k->payload();
+  internal::PageCacheInsert(uid_, p, p->Bytes());
+  return p;
+}
+
 RetrievalKeys KeypointRidgeData::Keys() const {
+  const auto p = payload();
+  const cv::Mat& descriptors = p->descriptors;
   RetrievalKeys k;
-  k.descriptor_length = descriptors_.cols;
-  k.descriptors.resize(descriptors_.total());
-  for (int r = 0; r < descriptors_.rows; ++r) {
-    const float* row = descriptors_.ptr<float>(r);
-    for (int c = 0; c < descriptors_.cols; ++c) {
-      k.descriptors[static_cast<size_t>(r) * descriptors_.cols + c] =
+  k.descriptor_length = descriptors.cols;
+  k.descriptors.resize(descriptors.total());
+  for (int r = 0; r < descriptors.rows; ++r) {
+    const float* row = descriptors.ptr<float>(r);
+    for (int c = 0; c < descriptors.cols; ++c) {
+      k.descriptors[static_cast<size_t>(r) * descriptors.cols + c] =
           static_cast<uint8_t>(std::clamp(std::lround(row[c]), 0l, 255l));
     }
   }
@@ -174,8 +203,9 @@ RetrievalKeys KeypointRidgeData::Keys() const {
 }
 
 void KeypointRidgeData::Serialize(ByteWriter& out) const {
-  out.U32(static_cast<uint32_t>(keypoints_.size()));
-  for (const cv::KeyPoint& k : keypoints_) {
+  const auto p = payload();
+  out.U32(static_cast<uint32_t>(p->keypoints.size()));
+  for (const cv::KeyPoint& k : p->keypoints) {
     out.F32(k.pt.x);
     out.F32(k.pt.y);
     out.F32(k.size);
@@ -185,38 +215,37 @@ void KeypointRidgeData::Serialize(ByteWriter& out) const {
     out.I32(k.class_id);
   }
   // Whole numbers in [0, 255] (every SIFT descriptor): stored as bytes, exactly (version 3).
+  const cv::Mat& descriptors = p->descriptors;
   bool bytes = true;
-  for (int r = 0; r < descriptors_.rows && bytes; ++r) {
-    const float* row = descriptors_.ptr<float>(r);
-    for (int c = 0; c < descriptors_.cols && bytes; ++c) {
+  for (int r = 0; r < descriptors.rows && bytes; ++r) {
+    const float* row = descriptors.ptr<float>(r);
+    for (int c = 0; c < descriptors.cols && bytes; ++c) {
       bytes = row[c] >= 0.0f && row[c] <= 255.0f && row[c] == std::nearbyint(row[c]);
     }
   }
-  if (bytes && !descriptors_.empty()) {
+  if (bytes && !descriptors.empty()) {
     cv::Mat b;
-    descriptors_.convertTo(b, CV_8U);
+    descriptors.convertTo(b, CV_8U);
     out.Mat(b);
   } else {
-    out.Mat(descriptors_);
+    out.Mat(descriptors);
   }
 }
 
-void KeypointRidgeData::ToJson(nlohmann::json* out) const {
-  (*out)["keypoint_count"] = keypoints_.size();
-}
+void KeypointRidgeData::ToJson(nlohmann::json* out) const { (*out)["keypoint_count"] = count_; }
 
 void KeypointRidgeData::Describe(nlohmann::json* out) const {
   nlohmann::json parts = nlohmann::json::array();
-  if (!keypoints_.empty()) {
+  if (count_ > 0) {
+    const auto p = payload();
     std::vector<double> orientation(12, 0.0);
-    for (const cv::KeyPoint& k : keypoints_) {
+    for (const cv::KeyPoint& k : p->keypoints) {
       const double a = std::fmod(std::fmod(k.angle, 360.0) + 360.0, 360.0);
       orientation[std::min<size_t>(11, static_cast<size_t>(a / 30.0))] += 1;
     }
     parts.push_back(internal::BarsPart("orientations (0–360°, 30° bins)", orientation));
   }
-  internal::SetDescription(out, std::to_string(keypoints_.size()) + " SIFT keypoints", keypoints_.empty(),
-                           std::move(parts));
+  internal::SetDescription(out, std::to_string(count_) + " SIFT keypoints", count_ == 0, std::move(parts));
 }
 
 // ---- Ridge ------------------------------------------------------------------------------
@@ -254,11 +283,19 @@ std::shared_ptr<const RidgeData> KeypointRidge::Extract(const FusedScene& scene)
 
 std::shared_ptr<const std::vector<Neighbours2>> KeypointRidge::Forward(const KeypointRidgeData& input,
                                                                        const KeypointRidgeData& map) const {
-  if (options_.match_cache_mb <= 0) return std::make_shared<const std::vector<Neighbours2>>(map.Index().Knn2(input.descriptors()));
-  MatchMemo& memo = MatchMemo::Get();
-  if (auto hit = memo.Find(map.uid(), input.uid())) return hit;
-  auto value = std::make_shared<const std::vector<Neighbours2>>(map.Index().Knn2(input.descriptors()));
-  memo.Insert(map.uid(), input.uid(), value, static_cast<size_t>(options_.match_cache_mb) << 20);
+  const auto query = [&] {
+    const auto in = input.payload(), mp = map.payload();
+    if (options_.brute_force && mp->kdtree.eps == 0 && in->whole_bytes && mp->whole_bytes) {
+      return std::make_shared<const std::vector<Neighbours2>>(ExactKnn2(in->descriptors, mp->descriptors));
+    }
+    return std::make_shared<const std::vector<Neighbours2>>(mp->Index().Knn2(in->descriptors));
+  };
+  if (options_.match_cache_mb <= 0) return query();
+  const MemoKey key{map.uid(), input.uid()};
+  if (auto hit = MatchMemo().Find(key)) return hit;
+  auto value = query();
+  MatchMemo().Insert(key, value, value->size() * sizeof(Neighbours2) + kMemoOverhead,
+                     static_cast<size_t>(options_.match_cache_mb) << 20);
   return value;
 }
 
@@ -267,10 +304,11 @@ KeypointMatchCounts KeypointRidge::Match(const KeypointRidgeData& input, const K
   KeypointMatchCounts c;
   const auto forward = Forward(input, map);
   const std::vector<Neighbours2>& nn = *forward;
+  const auto in = input.payload(), mp = map.payload();
   for (size_t i = 0; i < nn.size(); ++i) {
     if (!PassesRatioTest(nn[i], options_.ratio)) continue;
     ++c.total;
-    const double d = AngleDifferenceDeg(input.keypoints()[i].angle, map.keypoints()[nn[i].first].angle);
+    const double d = AngleDifferenceDeg(in->keypoints[i].angle, mp->keypoints[nn[i].first].angle);
     if (d <= options_.orientation_tolerance_deg) ++c.good;
   }
   return c;
@@ -281,7 +319,8 @@ std::vector<KeypointMatch> KeypointRidge::MutualMatches(const KeypointRidgeData&
   const auto forward_memo = Forward(input, map);
   const std::vector<Neighbours2>& forward = *forward_memo;
   std::vector<int> candidates;  // map keypoints some input keypoint chose, in first-chosen order
-  std::vector<int> slot(map.keypoints().size(), -1);
+  const auto mp = map.payload();
+  std::vector<int> slot(mp->keypoints.size(), -1);
   for (size_t i = 0; i < forward.size(); ++i) {
     if (!PassesRatioTest(forward[i], options_.ratio)) continue;
     const int j = forward[i].first;
@@ -292,9 +331,10 @@ std::vector<KeypointMatch> KeypointRidge::MutualMatches(const KeypointRidgeData&
   }
   if (candidates.empty()) return {};
   // Backward: the chosen map keypoints' nearest neighbours among the input's (each queried once).
-  cv::Mat queries(static_cast<int>(candidates.size()), map.descriptors().cols, CV_32F);
-  for (size_t k = 0; k < candidates.size(); ++k) map.descriptors().row(candidates[k]).copyTo(queries.row(static_cast<int>(k)));
-  const std::vector<Neighbours2> backward = input.Index().Knn2(queries);
+  cv::Mat queries(static_cast<int>(candidates.size()), mp->descriptors.cols, CV_32F);
+  for (size_t k = 0; k < candidates.size(); ++k)
+    mp->descriptors.row(candidates[k]).copyTo(queries.row(static_cast<int>(k)));
+  const std::vector<Neighbours2> backward = input.payload()->Index().Knn2(queries);
   std::vector<KeypointMatch> out;
   for (size_t i = 0; i < forward.size(); ++i) {
     if (!PassesRatioTest(forward[i], options_.ratio)) continue;
@@ -315,8 +355,9 @@ int KeypointRidge::VerifiedInliers(const KeypointRidgeData& input, const Keypoin
   const int views = paired ? map_views.count() : 1;
   // The matches of each view pair (map view p, input view order[p]), in view coordinates.
   std::vector<std::vector<cv::Point2f>> src(views), dst(views);
+  const auto in = input.payload(), mp = map.payload();
   for (const KeypointMatch& m : matches) {
-    const cv::Point2f a = input.keypoints()[m.input].pt, b = map.keypoints()[m.map].pt;
+    const cv::Point2f a = in->keypoints[m.input].pt, b = mp->keypoints[m.map].pt;
     const int vi = iv.ViewAt(a.x), p = mv.ViewAt(b.x);
     if (paired && order[p] != vi) continue;
     src[p].emplace_back(a.x - static_cast<float>(iv.Offset(vi)), a.y);
@@ -377,9 +418,10 @@ std::shared_ptr<const RidgeData> KeypointRidge::Rearranged(const std::shared_ptr
                                                            const ViewLayout& layout, const ViewOrder& order) const {
   if (!layout.known() || IsIdentity(order)) return data;
   const auto& d = static_cast<const KeypointRidgeData&>(*data);
-  std::vector<cv::KeyPoint> moved = d.keypoints();
+  const auto p = d.payload();
+  std::vector<cv::KeyPoint> moved = p->keypoints;
   for (cv::KeyPoint& k : moved) k.pt.x = static_cast<float>(RearrangedX(layout, order, k.pt.x));
-  return std::make_shared<KeypointRidgeData>(std::move(moved), d.descriptors(), options_.kdtree);
+  return std::make_shared<KeypointRidgeData>(std::move(moved), p->descriptors, options_.kdtree);
 }
 
 std::vector<RidgeSimilarity> KeypointRidge::CompareArranged(const std::shared_ptr<const RidgeData>& input,
@@ -421,6 +463,11 @@ std::shared_ptr<const RidgeData> KeypointRidge::Deserialize(ByteReader& in) cons
     throw FormatError("keypoint descriptors do not match the keypoints");
   }
   return std::make_shared<KeypointRidgeData>(std::move(kps), std::move(d), options_.kdtree);
+}
+
+std::shared_ptr<const RidgeData> KeypointRidge::Paged(int feature_count,
+                                                      std::shared_ptr<const RidgeSource> source) const {
+  return std::make_shared<KeypointRidgeData>(feature_count, std::move(source));
 }
 
 }  // namespace splintr

@@ -160,7 +160,8 @@ class ScenarioRun {
     } else {
       for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db_ + suffix, ec);
     }
-    store_ = std::make_unique<splintr::slam::MapStore>(db_, splintr::slam::MapStore::Mode::kReadWrite, s_.splintr.core);
+    store_ = std::make_unique<splintr::slam::MapStore>(db_, splintr::slam::MapStore::Mode::kReadWrite, s_.splintr.core,
+                                                       s_.splintr.slam.store);
     if (o_.resume) {
       const std::optional<std::string> was = store_->Meta("scenario");
       if (!was || *was != expanded) {

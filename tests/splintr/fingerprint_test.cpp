@@ -121,7 +121,7 @@ TEST_CASE("Keypoint descriptors are stored as bytes (v3), exactly; version-2 flo
     if (name == "keypoint") kd = dynamic_cast<const KeypointRidgeData*>(data.get());
   }
   REQUIRE(kd != nullptr);
-  const cv::Mat& d = kd->descriptors();
+  const cv::Mat d = kd->payload()->descriptors;
   REQUIRE(d.rows > 100);
   // SIFT's descriptors are whole numbers in [0, 255]: the byte form loses nothing.
   cv::Mat rounded;
@@ -135,8 +135,8 @@ TEST_CASE("Keypoint descriptors are stored as bytes (v3), exactly; version-2 flo
     if (name == "keypoint") kb = dynamic_cast<const KeypointRidgeData*>(data.get());
   }
   REQUIRE(kb != nullptr);
-  CHECK(kb->descriptors().type() == CV_32F);
-  CHECK(cv::norm(kb->descriptors(), d, cv::NORM_INF) == 0);
+  CHECK(kb->payload()->descriptors.type() == CV_32F);
+  CHECK(cv::norm(kb->payload()->descriptors, d, cv::NORM_INF) == 0);
   // The descriptors' bytes: one per value, not four.
   ByteWriter payload;
   kd->Serialize(payload);
@@ -144,8 +144,8 @@ TEST_CASE("Keypoint descriptors are stored as bytes (v3), exactly; version-2 flo
 
   // The same ridge as version 2 wrote it (CV_32F descriptors) reads to the same data.
   ByteWriter p2;
-  p2.U32(static_cast<uint32_t>(kd->keypoints().size()));
-  for (const cv::KeyPoint& k : kd->keypoints()) {
+  p2.U32(static_cast<uint32_t>(kd->payload()->keypoints.size()));
+  for (const cv::KeyPoint& k : kd->payload()->keypoints) {
     p2.F32(k.pt.x);
     p2.F32(k.pt.y);
     p2.F32(k.size);
@@ -157,18 +157,18 @@ TEST_CASE("Keypoint descriptors are stored as bytes (v3), exactly; version-2 flo
   p2.Mat(d);
   ByteReader r2(p2.bytes());
   const auto old = KeypointRidge(KeypointRidgeOptions{}).Deserialize(r2);
-  CHECK(cv::norm(static_cast<const KeypointRidgeData&>(*old).descriptors(), d, cv::NORM_INF) == 0);
+  CHECK(cv::norm(static_cast<const KeypointRidgeData&>(*old).payload()->descriptors, d, cv::NORM_INF) == 0);
   CHECK(Compare(config, fp, back).total == Compare(config, fp, fp).total);
 
   // Descriptors that are not whole bytes keep their floats.
   cv::Mat frac = d.clone();
   frac.at<float>(0, 0) += 0.5f;
-  const KeypointRidgeData fd(kd->keypoints(), frac, KdTreeOptions{});
+  const KeypointRidgeData fd(kd->payload()->keypoints, frac, KdTreeOptions{});
   ByteWriter pf;
   fd.Serialize(pf);
   ByteReader rf(pf.bytes());
   const auto fback = KeypointRidge(KeypointRidgeOptions{}).Deserialize(rf);
-  CHECK(cv::norm(static_cast<const KeypointRidgeData&>(*fback).descriptors(), frac, cv::NORM_INF) == 0);
+  CHECK(cv::norm(static_cast<const KeypointRidgeData&>(*fback).payload()->descriptors, frac, cv::NORM_INF) == 0);
 }
 
 }  // namespace

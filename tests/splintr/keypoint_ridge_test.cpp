@@ -81,7 +81,7 @@ TEST_CASE("A revisited place scores far higher than a different place") {
   const auto& k1 = static_cast<const KeypointRidgeData&>(*a);
   const auto& k2 = static_cast<const KeypointRidgeData&>(*a2);
   REQUIRE(k1.FeatureCount() == k2.FeatureCount());
-  CHECK(cv::norm(k1.descriptors(), k2.descriptors(), cv::NORM_INF) == 0.0);
+  CHECK(cv::norm(k1.payload()->descriptors, k2.payload()->descriptors, cv::NORM_INF) == 0.0);
 }
 
 TEST_CASE("The match memo changes no comparison: every similarity, repeated, with and without it") {
@@ -105,21 +105,77 @@ TEST_CASE("The match memo changes no comparison: every similarity, repeated, wit
     // The memo is keyed by both sides: the reverse direction is its own query.
     CHECK(memo.Compare(*a, *b).value == plain.Compare(*a, *b).value);
   }
-  // And the memo's answer is the tree's.
+  // And the memo's answer is the tree's (the default brute force's: the same distances, the same
+  // nearest unless two are tied).
   KeypointRidge memo;
   const auto& ka = static_cast<const KeypointRidgeData&>(*a);
   const auto& kb = static_cast<const KeypointRidgeData&>(*b);
-  const std::vector<Neighbours2> direct = ka.Index().Knn2(kb.descriptors());
+  const std::vector<Neighbours2> direct = ka.payload()->Index().Knn2(kb.payload()->descriptors);
   for (int round = 0; round < 2; ++round) {
     const auto memoised = memo.Forward(kb, ka);
     REQUIRE(memoised->size() == direct.size());
     for (size_t i = 0; i < direct.size(); ++i) {
-      CHECK(memoised->at(i).first == direct[i].first);
+      if (direct[i].dist1_sq < direct[i].dist2_sq) CHECK(memoised->at(i).first == direct[i].first);
       CHECK(memoised->at(i).dist1_sq == direct[i].dist1_sq);
       CHECK(memoised->at(i).dist2_sq == direct[i].dist2_sq);
     }
   }
   CHECK(ka.uid() != kb.uid());
+}
+
+TEST_CASE("Brute-force 2-NN equals the k-d tree's: the same distances, the same similarities") {
+  KeypointRidge extractor;
+  std::vector<std::shared_ptr<const RidgeData>> scenes;
+  for (int seed = 1; seed <= 4; ++seed) {
+    const cv::Mat place = synthetic::Place({640, 480}, seed);
+    scenes.push_back(extractor.Extract(FusedOf(place)));
+    scenes.push_back(extractor.Extract(FusedOf(synthetic::Revisit(place, 10 * seed, -5, 2.0 * seed, 1.02, 3.0, seed))));
+  }
+  // SIFT's descriptors are whole byte values: the brute force applies.
+  for (const auto& d : scenes) REQUIRE(static_cast<const KeypointRidgeData&>(*d).payload()->whole_bytes);
+  int tied = 0, queries = 0;
+  for (const KeypointSimilarity sim :
+       {KeypointSimilarity::kGoodRatio, KeypointSimilarity::kMatchCount, KeypointSimilarity::kVerified}) {
+    const KeypointRidge brute(KeypointRidgeOptions{.similarity = sim, .brute_force = true, .match_cache_mb = 0});
+    const KeypointRidge tree(KeypointRidgeOptions{.similarity = sim, .brute_force = false, .match_cache_mb = 0});
+    for (const auto& in : scenes) {
+      for (const auto& map : scenes) {
+        INFO("similarity " << static_cast<int>(sim));
+        CHECK(brute.Compare(*in, *map).value == tree.Compare(*in, *map).value);
+        const auto& ki = static_cast<const KeypointRidgeData&>(*in);
+        const auto& km = static_cast<const KeypointRidgeData&>(*map);
+        if (sim != KeypointSimilarity::kGoodRatio) continue;
+        const auto b = brute.Forward(ki, km), t = tree.Forward(ki, km);
+        REQUIRE(b->size() == t->size());
+        for (size_t i = 0; i < b->size(); ++i) {
+          ++queries;
+          CHECK(b->at(i).dist1_sq == t->at(i).dist1_sq);
+          CHECK(b->at(i).dist2_sq == t->at(i).dist2_sq);
+          if (t->at(i).dist1_sq < t->at(i).dist2_sq) {
+            CHECK(b->at(i).first == t->at(i).first);
+          } else {
+            ++tied;
+            CHECK_FALSE(PassesRatioTest(b->at(i), 0.7));
+          }
+        }
+      }
+    }
+  }
+  CHECK(queries > 1000);
+  INFO(tied << " tied queries");
+  // Descriptors that are not whole byte values take the tree.
+  cv::Mat frac(3, 128, CV_32F, cv::Scalar(0.5f));
+  CHECK_FALSE(WholeByteValues(frac));
+  CHECK(WholeByteValues(cv::Mat(3, 128, CV_32F, cv::Scalar(255.0f))));
+  CHECK_FALSE(WholeByteValues(cv::Mat(3, 128, CV_32F, cv::Scalar(256.0f))));
+  // Edge sizes: no train rows, one train row (no second neighbour), no queries.
+  const cv::Mat one(1, 128, CV_32F, cv::Scalar(3.0f)), two(2, 128, CV_32F, cv::Scalar(1.0f));
+  CHECK(ExactKnn2(two, cv::Mat(0, 128, CV_32F)).at(0).first == -1);
+  const auto single = ExactKnn2(two, one);
+  CHECK(single.at(1).first == 0);
+  CHECK(single.at(1).second == -1);
+  CHECK(single.at(1).dist1_sq == 4.0f * 128);
+  CHECK(ExactKnn2(cv::Mat(0, 128, CV_32F), two).empty());
 }
 
 TEST_CASE("A blank image has no keypoints") {
@@ -211,10 +267,10 @@ TEST_CASE("Verified keypoints: a revisit keeps its geometry, a different place a
   CHECK(ridge.Compare(*c, *a).value < 0.25);
   CHECK(ridge.VerifiedInliers(kc, ka, ridge.MutualMatches(kc, ka), {}, {}, IdentityOrder(1)) < 10);
   // The same descriptors at shuffled positions: matched, but not one geometry.
-  std::vector<cv::KeyPoint> shuffled = kb.keypoints();
+  std::vector<cv::KeyPoint> shuffled = kb.payload()->keypoints;
   cv::RNG rng(5);
   for (cv::KeyPoint& k : shuffled) k.pt = {rng.uniform(0.f, 640.f), rng.uniform(0.f, 480.f)};
-  const KeypointRidgeData scrambled(shuffled, kb.descriptors(), KdTreeOptions{});
+  const KeypointRidgeData scrambled(shuffled, kb.payload()->descriptors, KdTreeOptions{});
   CHECK(ridge.MutualMatches(scrambled, ka).size() == same.size());
   CHECK(ridge.Compare(scrambled, ka).value < 0.25);
   // Deterministic.

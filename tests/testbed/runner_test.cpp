@@ -1,4 +1,6 @@
 // The runner end to end on the default world: Bullet drives, OSMesa renders, SPLINTR maps.
+#include "testbed/runner.h"
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -11,8 +13,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "../support/temp_dir.h"
+#include "splintr/page_cache.h"
 #include "splintr/slam/store.h"
-#include "testbed/runner.h"
 
 namespace testbed {
 namespace {
@@ -130,6 +132,21 @@ TEST_CASE("index mode (slam.candidates: index) maps a short run as exhaustive mo
   // The store holds every node's BoW vector.
   splintr::slam::MapStore store(dir / "ix/map.db", splintr::slam::MapStore::Mode::kReadOnly, LoadScenario(ix).splintr.core);
   CHECK(static_cast<int>(store.BowRecords().size()) == r.score.nodes);
+
+  // Descriptors on disk (issue 15) with an empty page cache, so every comparison reads its
+  // nodes' keypoints back from map.db: the same events and score, byte for byte.
+  const std::string ixd = dir.Write(
+      "ixd.yaml", common +
+                      "baselines: [bow]\nsplintr: {slam: {candidates: index, index: {top_k: 3, measure_recall: true}, "
+                      "store: {descriptors_on_disk: true, descriptor_cache_mb: 0}}}\n");
+  o.out_dir = dir / "ixd";
+  const splintr::PageCacheStats before = splintr::GetPageCacheStats();
+  RunScenario(LoadScenario(ixd), o);
+  CHECK(splintr::GetPageCacheStats().misses > before.misses);
+  CHECK(Slurp(dir / "ixd/score.json") == Slurp(dir / "ix/score.json"));
+  CHECK(Slurp(dir / "ixd/events.jsonl") == Slurp(dir / "ix/events.jsonl"));
+  CHECK(Slurp(dir / "ixd/baselines/bow/score.json") == Slurp(dir / "ix/baselines/bow/score.json"));
+  splintr::SetPageCacheBudget(splintr::kDefaultPageCacheBytes);
 }
 
 TEST_CASE("splintr-sim run: a bad scenario is one line and exit 2") {

@@ -77,6 +77,12 @@ struct KeypointRidgeOptions {
                                     // ours: 70 matches reach the 0.7 threshold
   KeypointVerificationOptions verification{};  // similarity: verified
   KdTreeOptions kdtree{};
+  // The 2-NN queries of a comparison by brute force (ExactKnn2: SIMD squared distances) where
+  // that is exact and equal to the k-d tree's answer: kdtree.eps = 0 and both sides' descriptors
+  // whole byte values (SIFT's). Ours: 4-8x faster than FLANN's exact k-d tree search in 128
+  // dimensions (280-570 keypoints a side, issue 15); no similarity changes. false = the k-d tree
+  // always.
+  bool brute_force = true;
   // A memo of the 2-nearest-neighbour queries between two fingerprints' keypoints, MB,
   // [0, 65536]; 0 = off. The same pair is compared many times in a run (retrieval, the SLAM
   // step, the baselines, the other profiles, the image-level protocol); a query's answer
@@ -93,31 +99,58 @@ struct KeypointRidgeOptions {
   std::string Validate() const;
 };
 
+// The keypoints and descriptors of one fingerprint, with their k-d tree built on first use.
+// Immutable once made; shared by the data and the page cache.
+struct KeypointPayload {
+  KeypointPayload(std::vector<cv::KeyPoint> keypoints, cv::Mat descriptors, KdTreeOptions kdtree);
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;  // CV_32F, N x 128
+  KdTreeOptions kdtree;
+  bool whole_bytes = false;  // every descriptor value a whole number in [0, 255] (SIFT's)
+  // The k-d tree over the descriptors, built on first use (thread-safe).
+  const DescriptorIndex& Index() const;
+  // Bytes it holds with its k-d tree built (the page cache's measure).
+  size_t Bytes() const;
+
+ private:
+  mutable std::once_flag index_once_;
+  mutable std::unique_ptr<DescriptorIndex> index_;
+};
+
+// The keypoint ridge's data. Resident (its payload held in memory), or paged (issue 15): the
+// payload lives on disk (a map store's fingerprint) and in the process-wide page cache while
+// it is used (page_cache.h), loaded again on a miss. Either way its value never changes.
 class KeypointRidgeData : public RidgeData {
  public:
   KeypointRidgeData(std::vector<cv::KeyPoint> keypoints, cv::Mat descriptors, KdTreeOptions kdtree);
-  int FeatureCount() const override { return static_cast<int>(keypoints_.size()); }
+  // Paged from the start: `count` keypoints, loaded from `source` when needed.
+  KeypointRidgeData(int count, std::shared_ptr<const RidgeSource> source);
+  int FeatureCount() const override { return count_; }
   void Serialize(ByteWriter& out) const override;
   void ToJson(nlohmann::json* out) const override;
   // The keypoint count and a histogram of the keypoints' orientations (30° bins).
   void Describe(nlohmann::json* out) const override;
-
-  const std::vector<cv::KeyPoint>& keypoints() const { return keypoints_; }
-  const cv::Mat& descriptors() const { return descriptors_; }  // CV_32F, N x 128
   // The descriptors as uint8 (SIFT's values are integers in [0, 255], so without loss).
   RetrievalKeys Keys() const override;
-  // The k-d tree over the descriptors, built on first use (thread-safe).
-  const DescriptorIndex& Index() const;
-  // Unique in the process (never reused), the key of the match memo.
+  bool DescriptorKeysOnly() const override { return true; }
+  // The payload is on disk too: from now on it is held by the page cache only.
+  void Spill(std::shared_ptr<const RidgeSource> source) const override;
+
+  // The keypoints, descriptors and k-d tree: resident, or from the page cache (loaded on a
+  // miss; throws common::InputError when the source cannot be read). Hold the pointer while
+  // using them.
+  std::shared_ptr<const KeypointPayload> payload() const;
+  // True when the payload lives on disk (paged or spilled).
+  bool paged() const;
+  // Unique in the process (never reused), the key of the match memo and the page cache.
   uint64_t uid() const { return uid_; }
 
  private:
   uint64_t uid_;
-  std::vector<cv::KeyPoint> keypoints_;
-  cv::Mat descriptors_;
-  KdTreeOptions kdtree_;
-  mutable std::once_flag index_once_;
-  mutable std::unique_ptr<DescriptorIndex> index_;
+  int count_ = 0;
+  mutable std::mutex mutex_;
+  mutable std::shared_ptr<const KeypointPayload> resident_;  // null once paged
+  mutable std::shared_ptr<const RidgeSource> source_;        // set once paged
 };
 
 // Counts of a keypoint comparison, for reports and tests.
@@ -149,6 +182,8 @@ class KeypointRidge : public Ridge {
   std::vector<RidgeSimilarity> CompareArranged(const std::shared_ptr<const RidgeData>& input, const RidgeData& map,
                                                const RidgeComparison& how) const override;
   std::shared_ptr<const RidgeData> Deserialize(ByteReader& in) const override;
+  bool Pageable() const override { return true; }
+  std::shared_ptr<const RidgeData> Paged(int feature_count, std::shared_ptr<const RidgeSource> source) const override;
   void DescribeOptions(common::OptionsVisitor& v) const override;
 
   // SIFT keypoints and descriptors of the fused scene's grey image, computed once per scene

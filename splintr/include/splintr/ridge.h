@@ -23,8 +23,6 @@ class ByteWriter;
 class ByteReader;
 struct FusedScene;
 
-// What a ridge extracted from one scene. Immutable once built and shared between copies
-// of a fingerprint.
 // What a map's candidate index (splintr/slam/candidate_index.h, issue 15) keys a ridge's data
 // by, so the index never needs to know the ridge. Any part may be empty.
 struct RetrievalKeys {
@@ -34,6 +32,19 @@ struct RetrievalKeys {
   std::vector<float> histogram;       // a dense vector compared by correlation (colour)
 };
 
+class RidgeData;
+
+// Where a ridge's data can be read again whole (a map store's fingerprint, issue 15): data
+// that pages drops its heavy part from memory and loads it from here when it is needed.
+class RidgeSource {
+ public:
+  virtual ~RidgeSource() = default;
+  // The data, decoded again; throws common::InputError naming the store when it cannot be read.
+  virtual std::shared_ptr<const RidgeData> Load() const = 0;
+};
+
+// What a ridge extracted from one scene. Immutable once built and shared between copies
+// of a fingerprint.
 class RidgeData {
  public:
   virtual ~RidgeData() = default;
@@ -58,6 +69,12 @@ class RidgeData {
   virtual std::vector<std::string> Terms() const { return {}; }
   // The keys a candidate index retrieves this data by. Default: none.
   virtual RetrievalKeys Keys() const { return {}; }
+  // True when Keys() holds local descriptors only (no terms, no histogram), so an index that
+  // has their words already (a stored BoW vector) need not ask (a paged ridge would load).
+  virtual bool DescriptorKeysOnly() const { return false; }
+  // The data is stored at `source` too: a ridge that pages (Ridge::Pageable) may now keep its
+  // heavy part in the page cache only (page_cache.h). Its value never changes. Default: kept.
+  virtual void Spill(std::shared_ptr<const RidgeSource> source) const { (void)source; }
 };
 
 // A ridge similarity in [0, 1] with its named sub-similarities (e.g. lines: "ori", "color").
@@ -115,6 +132,14 @@ class Ridge {
   virtual std::vector<RidgeSimilarity> CompareArranged(const std::shared_ptr<const RidgeData>& input,
                                                        const RidgeData& map, const RidgeComparison& how) const;
   virtual std::shared_ptr<const RidgeData> Deserialize(ByteReader& in) const = 0;
+  // Paging (issue 15): whether the ridge's data can live on disk, and data that does from the
+  // start, with its feature count (a map opened with descriptors on disk). Default: no.
+  virtual bool Pageable() const { return false; }
+  virtual std::shared_ptr<const RidgeData> Paged(int feature_count, std::shared_ptr<const RidgeSource> source) const {
+    (void)feature_count;
+    (void)source;
+    return nullptr;
+  }
 
   // Describes a copy of the ridge's options (for config dumps).
   virtual void DescribeOptions(common::OptionsVisitor& v) const = 0;

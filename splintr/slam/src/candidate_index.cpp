@@ -109,7 +109,7 @@ NodeKeys CandidateIndex::KeysOf(const Fingerprint& fp, bool with_words) const {
   NodeKeys k;
   std::vector<int> words;
   for (const auto& [name, data] : fp.ridges) {
-    if (!data) continue;
+    if (!data || (!with_words && data->DescriptorKeysOnly())) continue;
     RetrievalKeys r = data->Keys();
     // Local descriptors of the vocabulary's length: their words, every such ridge's together.
     if (with_words && r.descriptor_length == kVocabularyDims && !r.descriptors.empty()) {

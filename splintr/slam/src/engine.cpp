@@ -1,6 +1,7 @@
 #include "splintr/slam/engine.h"
 
 #include <algorithm>
+#include <exception>
 #include <map>
 #include <set>
 #include <sstream>
@@ -27,6 +28,7 @@ void SlamOptions::Visit(common::OptionsVisitor& v) {
                     "whole-map searches: exhaustive (thesis 5.2.2, every node) or index (issue 15: the candidate "
                     "index's top_k, then the full comparison)");
   v.Section("index", "the candidate index (slam.candidates: index)", [this](common::OptionsVisitor& s) { index.Visit(s); });
+  v.Section("store", "the map store (map.db)", [this](common::OptionsVisitor& s) { store.Visit(s); });
 }
 
 std::string SlamOptions::Validate() const {
@@ -37,6 +39,7 @@ std::string SlamOptions::Validate() const {
     if (!m.empty()) return m;
   }
   if (const std::string m = index.Validate(); !m.empty()) return "index." + m;
+  if (const std::string m = store.Validate(); !m.empty()) return "store." + m;
   return "";
 }
 
@@ -217,27 +220,44 @@ FingerprintSimilarity::FingerprintSimilarity(const Config& config) : config_(con
 std::vector<NodeScore> FingerprintSimilarity::Score(const SlamMap& map, const std::vector<int>& nodes,
                                                     const Fingerprint& input, int, const CompareContext& context) const {
   std::vector<NodeScore> out(nodes.size());
+  // An error inside the parallel loop (e.g. a paged fingerprint that cannot be read back) is
+  // rethrown as it is after it, the first node's: cv::parallel_for_ would turn it into a
+  // cv::Exception.
+  std::vector<std::exception_ptr> errors(nodes.size());
   cv::parallel_for_(cv::Range(0, static_cast<int>(nodes.size())), [&](const cv::Range& range) {
     for (int i = range.start; i < range.end; ++i) {
-      const MapNode& node = map.node(nodes[i]);
-      // The best over the node's fingerprint set (§6.2.1); a plain node has one.
-      std::optional<CompareReport> best;
-      for (const Fingerprint& fp : node.fingerprints) {
-        CompareReport r = Compare(config_, input, fp, context);
-        if (!best || r.total > best->total) best = std::move(r);
+      try {
+        ScoreOne(map, nodes[i], input, context, &out[i]);
+      } catch (...) {
+        errors[i] = std::current_exception();
       }
-      NodeScore& s = out[i];
-      s.node = nodes[i];
-      s.total = best->total;
-      s.match = best->match;
-      for (const RidgeReport& rr : best->ridges) {
-        s.ridges.emplace_back(rr.outcome.name, rr.outcome.included ? std::optional<double>(rr.outcome.similarity) : std::nullopt);
-      }
-      for (Warning w : best->warnings) s.warnings.push_back(WarningKey(w));
-      s.view_rotation = RotationOf(best->view_order);
     }
   });
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
   return out;
+}
+
+void FingerprintSimilarity::ScoreOne(const SlamMap& map, int id, const Fingerprint& input,
+                                     const CompareContext& context, NodeScore* score) const {
+  const MapNode& node = map.node(id);
+  // The best over the node's fingerprint set (§6.2.1); a plain node has one.
+  std::optional<CompareReport> best;
+  for (const Fingerprint& fp : node.fingerprints) {
+    CompareReport r = Compare(config_, input, fp, context);
+    if (!best || r.total > best->total) best = std::move(r);
+  }
+  NodeScore& s = *score;
+  s.node = id;
+  s.total = best->total;
+  s.match = best->match;
+  for (const RidgeReport& rr : best->ridges) {
+    s.ridges.emplace_back(rr.outcome.name,
+                          rr.outcome.included ? std::optional<double>(rr.outcome.similarity) : std::nullopt);
+  }
+  for (Warning w : best->warnings) s.warnings.push_back(WarningKey(w));
+  s.view_rotation = RotationOf(best->view_order);
 }
 
 // ---- The state machine ------------------------------------------------------------------------

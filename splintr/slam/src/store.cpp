@@ -1,16 +1,18 @@
 #include "splintr/slam/store.h"
 
-#include <sqlite3.h>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <algorithm>
 #include <filesystem>
+#include <mutex>
+#include <optional>
 
 #include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include "common/errors.h"
+#include "splintr/page_cache.h"
 
 namespace splintr::slam {
 namespace {
@@ -51,6 +53,7 @@ class Stmt {
     sqlite3_clear_bindings(s_);
   }
   int64_t ColInt(int c) const { return sqlite3_column_int64(s_, c); }
+  bool ColNull(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL; }
   std::string ColText(int c) const {
     const unsigned char* t = sqlite3_column_text(s_, c);
     return t ? std::string(reinterpret_cast<const char*>(t), sqlite3_column_bytes(s_, c)) : std::string();
@@ -70,6 +73,113 @@ bool ValidStep(int64_t step) { return step >= 0 && step < INT32_MAX; }
 
 }  // namespace
 
+// ---- Options ----------------------------------------------------------------------------------
+void MapStoreOptions::Visit(common::OptionsVisitor& v) {
+  v.Field("descriptors_on_disk", &descriptors_on_disk,
+          "issue 15: keypoints and descriptors stay in map.db and the page cache; the rest of each fingerprint "
+          "resident (off: every fingerprint decoded and held; results the same)");
+  v.Field("descriptor_cache_mb", &descriptor_cache_mb,
+          "page cache budget with descriptors on disk, MB, [0, 1048576] (ours: ~1,800 two-view nodes)");
+}
+
+std::string MapStoreOptions::Validate() const {
+  return common::CheckRange("descriptor_cache_mb", descriptor_cache_mb, 0, 1048576);
+}
+
+// ---- Paged ridge data -------------------------------------------------------------------------
+// The store's reader for paged ridge data: its own read-only connection (WAL: it sees every
+// committed step), opened on first use and shared by the sources it hands out, alive as long as
+// any of them (it may outlive the store; the configuration must not).
+class PageReader {
+ public:
+  PageReader(std::string path, const Config& config) : path_(std::move(path)), config_(config) {}
+  ~PageReader() {
+    if (db_) sqlite3_close(db_);
+  }
+  PageReader(const PageReader&) = delete;
+  PageReader& operator=(const PageReader&) = delete;
+  std::shared_ptr<const RidgeData> Load(int node, int step, const std::string& ridge) const {
+    const std::string where = "node " + std::to_string(node) + " step " + std::to_string(step);
+    std::string blob;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!db_) {
+        if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+          const std::string msg = db_ ? sqlite3_errmsg(db_) : "cannot open";
+          sqlite3_close(db_);
+          db_ = nullptr;
+          throw common::InputError(path_, "", "", "cannot open map for paged data: " + msg);
+        }
+        sqlite3_busy_timeout(db_, 5000);
+      }
+      Stmt f(db_, "SELECT data FROM fingerprints WHERE node_id = ? AND step = ?", path_);
+      f.Int(1, node).Int(2, step);
+      if (f.Row(path_)) {
+        blob = f.ColBlob(0);
+      } else {
+        // Dropped from its node's fingerprint set since (the store keeps it for the paged data).
+        Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='retired'", path_);
+        t.Row(path_);
+        bool found = false;
+        if (t.ColInt(0) > 0) {
+          Stmt r(db_, "SELECT data FROM retired WHERE node_id = ? AND step = ?", path_);
+          r.Int(1, node).Int(2, step);
+          if ((found = r.Row(path_))) blob = r.ColBlob(0);
+        }
+        if (!found) throw common::InputError(path_, "fingerprints", where, "a paged fingerprint is missing");
+      }
+    }
+    const Fingerprint fp = DecodeFingerprint(config_, blob, path_ + " (" + where + ")");
+    for (const auto& [name, data] : fp.ridges) {
+      if (name == ridge) return data;
+    }
+    throw common::InputError(path_, "fingerprints", where, "the stored fingerprint has no ridge " + ridge);
+  }
+
+ private:
+  std::string path_;
+  const Config& config_;
+  mutable std::mutex mutex_;
+  mutable sqlite3* db_ = nullptr;
+};
+
+namespace {
+// One paged ridge's data: the fingerprint of (node, step) in the map, that ridge of it.
+class StoredRidge : public RidgeSource {
+ public:
+  StoredRidge(std::shared_ptr<const PageReader> reader, int node, int step, std::string ridge)
+      : reader_(std::move(reader)), node_(node), step_(step), ridge_(std::move(ridge)) {}
+  std::shared_ptr<const RidgeData> Load() const override { return reader_->Load(node_, step_, ridge_); }
+
+ private:
+  std::shared_ptr<const PageReader> reader_;
+  int node_, step_;
+  std::string ridge_;
+};
+
+// A fingerprint's summary: the fingerprint without its pageable ridges (empty when it holds
+// none but those), and JSON {"views": [widths], "paged": {ridge: feature count}}.
+std::pair<std::string, std::string> Summary(const Config& config, const Fingerprint& fp) {
+  Fingerprint small;
+  small.views = fp.views;
+  nlohmann::json j;
+  j["views"] = fp.views.widths;
+  j["paged"] = nlohmann::json::object();
+  for (const auto& [name, data] : fp.ridges) {
+    const Ridge* ridge = nullptr;
+    for (const RidgeSlot& s : config.ridges) {
+      if (s.name == name) ridge = s.ridge.get();
+    }
+    if (ridge && ridge->Pageable()) {
+      j["paged"][name] = data->FeatureCount();
+    } else {
+      small.ridges.emplace_back(name, data);
+    }
+  }
+  return {j.dump(), small.ridges.empty() ? std::string() : EncodeFingerprint(small)};
+}
+}  // namespace
+
 void MapStore::Fail(const std::string& what) const { throw common::InputError(path_, "", "", what); }
 
 void MapStore::Exec(const char* sql) {
@@ -82,7 +192,12 @@ void MapStore::Exec(const char* sql) {
   }
 }
 
-MapStore::MapStore(const std::string& path, Mode mode, const Config& config) : path_(path), mode_(mode), config_(config) {
+MapStore::MapStore(const std::string& path, Mode mode, const Config& config, const MapStoreOptions& options)
+    : path_(path), mode_(mode), config_(config), options_(options) {
+  if (options_.descriptors_on_disk) {
+    SetPageCacheBudget(static_cast<size_t>(options_.descriptor_cache_mb) << 20);
+    reader_ = std::make_shared<const PageReader>(path_, config_);
+  }
   // Open, refusing to create a read-only map.
   std::error_code ec;
   const bool exists = std::filesystem::exists(path, ec);
@@ -193,24 +308,41 @@ SlamState MapStore::Load() {
 SlamState MapStore::LoadSnapshot() {
   SlamState state;
   // Nodes with their fingerprints (the first creates the node, the rest form its set).
+  bool summaries = false;
+  if (reader_) {
+    Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='summaries'", path_);
+    t.Row(path_);
+    summaries = t.ColInt(0) > 0;
+  }
   {
     Stmt n(db_, "SELECT id, created_step, thumbnail FROM nodes ORDER BY id", path_);
     while (n.Row(path_)) {
       if (n.ColInt(0) != state.map.size()) Fail("corrupt map: node ids are not dense");
-      Stmt f(db_, "SELECT step, data FROM fingerprints WHERE node_id = ? ORDER BY idx", path_);
-      f.Int(1, n.ColInt(0));
-      bool first = true;
-      while (f.Row(path_)) {
-        if (!ValidStep(f.ColInt(0))) Fail("corrupt map: node " + std::to_string(n.ColInt(0)) + " has a fingerprint of step " + std::to_string(f.ColInt(0)));
-        Fingerprint fp = DecodeFingerprint(config_, f.ColBlob(1), path_ + " (node " + std::to_string(n.ColInt(0)) + ")");
-        if (first) {
-          state.map.AddNode(std::move(fp), static_cast<int>(f.ColInt(0)), n.ColText(2));
-          first = false;
-        } else {
-          state.map.AddToSet(static_cast<int>(n.ColInt(0)), std::move(fp), static_cast<int>(f.ColInt(0)), 0);
+      const int id = static_cast<int>(n.ColInt(0));
+      // (step, fingerprint) of the node: from the summaries with descriptors on disk (their
+      // pageable ridges paged), else decoded whole (and spilled with descriptors on disk).
+      std::vector<std::pair<int, Fingerprint>> fps;
+      if (!summaries || !LoadSummaries(id, &fps)) {
+        fps.clear();
+        Stmt f(db_, "SELECT step, data FROM fingerprints WHERE node_id = ? ORDER BY idx", path_);
+        f.Int(1, id);
+        while (f.Row(path_)) {
+          if (!ValidStep(f.ColInt(0)))
+            Fail("corrupt map: node " + std::to_string(id) + " has a fingerprint of step " +
+                 std::to_string(f.ColInt(0)));
+          fps.emplace_back(static_cast<int>(f.ColInt(0)),
+                           DecodeFingerprint(config_, f.ColBlob(1), path_ + " (node " + std::to_string(id) + ")"));
+          if (reader_) Spill(id, fps.back().second, fps.back().first);
         }
       }
-      if (first) Fail("corrupt map: node " + std::to_string(n.ColInt(0)) + " has no fingerprint");
+      if (fps.empty()) Fail("corrupt map: node " + std::to_string(id) + " has no fingerprint");
+      for (size_t k = 0; k < fps.size(); ++k) {
+        if (k == 0) {
+          state.map.AddNode(std::move(fps[k].second), fps[k].first, n.ColText(2));
+        } else {
+          state.map.AddToSet(id, std::move(fps[k].second), fps[k].first, 0);
+        }
+      }
     }
   }
   {
@@ -257,6 +389,76 @@ SlamState MapStore::LoadSnapshot() {
     absorbed_persisted_.push_back(n.absorbed_steps.size());
   }
   return state;
+}
+
+bool MapStore::LoadSummaries(int id, std::vector<std::pair<int, Fingerprint>>* out) {
+  // Only the fingerprints' steps: their data (the last column) is not read.
+  Stmt f(db_,
+         "SELECT f.step, s.counts, s.data FROM fingerprints f LEFT JOIN summaries s"
+         " ON s.node_id = f.node_id AND s.step = f.step WHERE f.node_id = ? ORDER BY f.idx",
+         path_);
+  f.Int(1, id);
+  const std::string where = path_ + " (node " + std::to_string(id) + " summary)";
+  while (f.Row(path_)) {
+    if (!ValidStep(f.ColInt(0)))
+      Fail("corrupt map: node " + std::to_string(id) + " has a fingerprint of step " + std::to_string(f.ColInt(0)));
+    if (f.ColNull(1)) return false;  // written before summaries
+    const int step = static_cast<int>(f.ColInt(0));
+    const nlohmann::json j = nlohmann::json::parse(f.ColText(1), nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("views") || !j["views"].is_array() || !j.contains("paged") ||
+        !j["paged"].is_object()) {
+      throw common::InputError(where, "counts", f.ColText(1), "corrupt summary (not the expected JSON)");
+    }
+    const std::string blob = f.ColBlob(2);
+    Fingerprint small = blob.empty() ? Fingerprint{} : DecodeFingerprint(config_, blob, where);
+    ViewLayout views;
+    for (const nlohmann::json& w : j["views"]) {
+      if (!w.is_number_integer() || w.get<int64_t>() <= 0 || w.get<int64_t>() > (1 << 20)) {
+        throw common::InputError(where, "views", w.dump(), "view width out of range");
+      }
+      views.widths.push_back(w.get<int>());
+    }
+    if (!blob.empty() && views.widths != small.views.widths) {
+      throw common::InputError(where, "views", j["views"].dump(), "differ from the summary's fingerprint");
+    }
+    // The fingerprint in the configuration's ridge order, paged ridges from their sources.
+    Fingerprint fp;
+    fp.views = views;
+    for (const RidgeSlot& slot : config_.ridges) {
+      if (j["paged"].contains(slot.name)) {
+        const nlohmann::json& c = j["paged"][slot.name];
+        if (!c.is_number_integer() || c.get<int64_t>() < 0 || c.get<int64_t>() > INT32_MAX) {
+          throw common::InputError(where, "paged." + slot.name, c.dump(), "feature count out of range");
+        }
+        if (!slot.ridge) continue;  // configured but disabled
+        std::shared_ptr<const RidgeData> data =
+            slot.ridge->Paged(c.get<int>(), std::make_shared<const StoredRidge>(reader_, id, step, slot.name));
+        if (!data) throw common::InputError(where, "paged", slot.name, "this ridge does not page");
+        fp.ridges.emplace_back(slot.name, std::move(data));
+      } else if (const auto it = std::find_if(small.ridges.begin(), small.ridges.end(),
+                                              [&](const auto& p) { return p.first == slot.name; });
+                 it != small.ridges.end()) {
+        fp.ridges.push_back(*it);
+      }
+    }
+    for (const auto& item : j["paged"].items()) {
+      if (std::none_of(config_.ridges.begin(), config_.ridges.end(),
+                       [&](const RidgeSlot& r) { return r.name == item.key(); })) {
+        throw common::InputError(where, "paged", item.key(), "unknown ridge in summary");
+      }
+    }
+    out->emplace_back(step, std::move(fp));
+  }
+  return true;
+}
+
+void MapStore::Spill(int id, const Fingerprint& fp, int step) const {
+  for (const auto& [name, data] : fp.ridges) {
+    for (const RidgeSlot& s : config_.ridges) {
+      if (s.name == name && s.ridge && s.ridge->Pageable())
+        data->Spill(std::make_shared<const StoredRidge>(reader_, id, step, name));
+    }
+  }
 }
 
 void MapStore::CheckState(const SlamState& state) {
@@ -315,6 +517,7 @@ void MapStore::CheckState(const SlamState& state) {
 void MapStore::Commit(const SlamState& state, const Event& event, const Attachments& attachments,
                       const CandidateIndex* index) {
   if (mode_ == Mode::kReadOnly) Fail("map is open read-only");
+  std::vector<int> written;  // nodes whose fingerprints this step wrote
   Exec("BEGIN IMMEDIATE");
   try {
     if (!attachments.empty()) {
@@ -332,14 +535,45 @@ void MapStore::Commit(const SlamState& state, const Event& event, const Attachme
     Stmt abs(db_, "INSERT INTO absorbed(node_id, step) VALUES(?, ?)", path_);
     fingerprint_steps_persisted_.resize(map.size());
     absorbed_persisted_.resize(map.size(), 0);
+    std::optional<Stmt> summaries, summaries_del;  // with descriptors on disk, prepared on first use
     for (int id = 0; id < map.size(); ++id) {
       const MapNode& n = map.node(id);
       if (id >= nodes_persisted_) node.Int(1, id).Int(2, n.created_step).Text(3, n.thumbnail).Run(path_);
       if (fingerprint_steps_persisted_[id] != n.fingerprint_steps) {
+        if (reader_ && !fingerprint_steps_persisted_[id].empty()) {
+          // Fingerprints leaving the node's set may still be paged data elsewhere (the runner's
+          // inputs, other profiles' maps): kept in table retired for them.
+          Exec(
+              "CREATE TABLE IF NOT EXISTS retired(node_id INTEGER NOT NULL, step INTEGER NOT NULL,"
+              "  data BLOB NOT NULL, PRIMARY KEY(node_id, step))");
+          nlohmann::json kept = n.fingerprint_steps;
+          Stmt(db_,
+               "INSERT OR IGNORE INTO retired(node_id, step, data) SELECT node_id, step, data FROM fingerprints"
+               " WHERE node_id = ? AND step NOT IN (SELECT value FROM json_each(?))",
+               path_)
+              .Int(1, id)
+              .Text(2, kept.dump())
+              .Run(path_);
+        }
         del.Int(1, id).Run(path_);
         for (size_t k = 0; k < n.fingerprints.size(); ++k) {
           fp.Int(1, id).Int(2, static_cast<int64_t>(k)).Int(3, n.fingerprint_steps[k]).Blob(4, EncodeFingerprint(n.fingerprints[k])).Run(path_);
         }
+        if (reader_) {
+          if (!summaries) {
+            Exec(
+                "CREATE TABLE IF NOT EXISTS summaries(node_id INTEGER NOT NULL, step INTEGER NOT NULL,"
+                "  counts TEXT NOT NULL, data BLOB NOT NULL, PRIMARY KEY(node_id, step))");
+            summaries.emplace(db_, "INSERT INTO summaries(node_id, step, counts, data) VALUES(?, ?, ?, ?)", path_);
+            summaries_del.emplace(db_, "DELETE FROM summaries WHERE node_id = ?", path_);
+          }
+          summaries_del->Int(1, id).Run(path_);
+          for (size_t k = 0; k < n.fingerprints.size(); ++k) {
+            const auto [counts, data] = Summary(config_, n.fingerprints[k]);
+            summaries->Int(1, id).Int(2, n.fingerprint_steps[k]).Text(3, counts).Blob(4, data).Run(path_);
+          }
+        }
+        written.push_back(id);
       }
       for (size_t k = absorbed_persisted_[id]; k < n.absorbed_steps.size(); ++k) abs.Int(1, id).Int(2, n.absorbed_steps[k]).Run(path_);
     }
@@ -375,7 +609,14 @@ void MapStore::Commit(const SlamState& state, const Event& event, const Attachme
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
-  // Only after the commit: the new on-disk picture.
+  // Only after the commit: the new on-disk picture, and the written fingerprints' pageable
+  // ridges may leave memory.
+  if (reader_) {
+    for (int id : written) {
+      const MapNode& n = state.map.node(id);
+      for (size_t k = 0; k < n.fingerprints.size(); ++k) Spill(id, n.fingerprints[k], n.fingerprint_steps[k]);
+    }
+  }
   nodes_persisted_ = state.map.size();
   edges_persisted_ = static_cast<int>(state.map.edges().size());
   for (int id = 0; id < state.map.size(); ++id) {

@@ -1,5 +1,6 @@
+#include "splintr/slam/store.h"
+
 #include <signal.h>
-#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,12 +8,15 @@
 #include <thread>
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include "../../support/temp_dir.h"
-#include "scripted.h"
 #include "common/errors.h"
+#include "scripted.h"
+#include "splintr/keypoint_ridge.h"
+#include "splintr/page_cache.h"
 #include "splintr/scene.h"
-#include "splintr/slam/store.h"
 #include "splintr/synthetic.h"
 
 namespace splintr::slam {
@@ -29,6 +33,17 @@ std::vector<Fingerprint> Inputs(const Config& config, int n) {
     out.push_back(config.Extract(s));
   }
   return out;
+}
+
+// Every keypoint ridge of the map's fingerprints: paged (true) or all resident (false).
+bool AllPaged(const SlamMap& map, bool paged) {
+  for (const MapNode& n : map.nodes()) {
+    for (const Fingerprint& fp : n.fingerprints) {
+      const auto* k = dynamic_cast<const KeypointRidgeData*>(fp.Find("keypoint"));
+      if (!k || k->paged() != paged) return false;
+    }
+  }
+  return true;
 }
 
 // A script with a loop closure, an SLL episode and a false alarm.
@@ -77,6 +92,9 @@ TEST_CASE("A map store reopens to the same state, step by step") {
 TEST_CASE("A child killed mid-run leaves a store with every committed step") {
   const Config config = Config::Defaults();
   const auto inputs = Inputs(config, 40);
+  // In memory as before issue 15, and with descriptors on disk (summaries and spills).
+  const MapStoreOptions options{.descriptors_on_disk = GENERATE(false, true), .descriptor_cache_mb = 8};
+  CAPTURE(options.descriptors_on_disk);
   const Scripted s = Script();
   ::splintr::testing::TempDir dir;
   const std::string path = dir / "map.db";
@@ -85,7 +103,7 @@ TEST_CASE("A child killed mid-run leaves a store with every committed step") {
   if (child == 0) {
     // The child maps forever (cycling the inputs) until it is killed.
     try {
-      MapStore store(path, MapStore::Mode::kReadWrite, config);
+      MapStore store(path, MapStore::Mode::kReadWrite, config, options);
       SlamState st;
       for (int i = 0;; ++i) store.Commit(st, Step(SlamOptions{}, s, &st, inputs[i % 40]));
     } catch (...) {
@@ -108,14 +126,167 @@ TEST_CASE("A child killed mid-run leaves a store with every committed step") {
   ::waitpid(child, &status, 0);
   REQUIRE(committed >= 15);
   // Reopen: every committed step is there and the state equals a replay of those steps.
-  MapStore store(path, MapStore::Mode::kReadWrite, config);
+  MapStore store(path, MapStore::Mode::kReadWrite, config, options);
   const SlamState loaded = store.Load();
+  CHECK(AllPaged(loaded.map, options.descriptors_on_disk));
   const int steps = store.StepCount();
   CHECK(steps >= committed);
   CHECK(loaded.belief.step == steps - 1);
   SlamState replay;
   for (int i = 0; i < steps; ++i) Step(SlamOptions{}, s, &replay, inputs[i % 40]);
   CHECK(loaded == replay);
+  SetPageCacheBudget(kDefaultPageCacheBytes);
+}
+
+std::vector<std::string> EventJson(const std::vector<Event>& events) {
+  std::vector<std::string> out;
+  for (const Event& e : events) {
+    nlohmann::json j;
+    e.ToJson(&j);
+    out.push_back(j.dump());
+  }
+  return out;
+}
+
+TEST_CASE("Descriptors on disk: the same events and map as in memory, whatever the page cache's size") {
+  const Config config = Config::Defaults();
+  // Places 0-5 three times (each visit its own fingerprint objects), so loop detection and path
+  // following compare nodes, and the third visits push the second out of the sets.
+  std::vector<Fingerprint> inputs;
+  for (int round = 0; round < 3; ++round) {
+    for (const Fingerprint& fp : Inputs(config, 6)) inputs.push_back(fp);
+  }
+  const FingerprintSimilarity similarity(config);
+  // Sets of two: the revisits' fingerprints join their nodes' sets and push older ones out.
+  const SlamOptions options{.fingerprint_sets = true, .max_set_size = 2};
+  // In memory, no store.
+  SlamState memory;
+  std::vector<Event> memory_events;
+  for (int round = 0; round < 3; ++round) {
+    for (const Fingerprint& fp : Inputs(config, 6)) memory_events.push_back(Step(options, similarity, &memory, fp));
+  }
+  REQUIRE(AllPaged(memory.map, false));
+
+  const int budget_mb = GENERATE(0, 1, 64);
+  CAPTURE(budget_mb);
+  ::splintr::testing::TempDir dir;
+  const MapStoreOptions paged{.descriptors_on_disk = true, .descriptor_cache_mb = budget_mb};
+  SlamState live;
+  std::vector<Event> live_events;
+  const PageCacheStats before = GetPageCacheStats();
+  {
+    MapStore store(dir / "map.db", MapStore::Mode::kReadWrite, config, paged);
+    for (const Fingerprint& fp : inputs) {
+      live_events.push_back(Step(options, similarity, &live, fp));
+      store.Commit(live, live_events.back());
+    }
+  }
+  CHECK(EventJson(live_events) == EventJson(memory_events));
+  CHECK(AllPaged(live.map, true));
+  CHECK(live == memory);  // byte-equal fingerprints: the paged ones read back from map.db
+  // Every input, in a set or pushed out of one since, still reads back (a pushed-out one from
+  // table retired).
+  const std::vector<Fingerprint> fresh = Inputs(config, 6);
+  for (size_t i = 0; i < inputs.size(); ++i) CHECK(EncodeFingerprint(inputs[i]) == EncodeFingerprint(fresh[i % 6]));
+  {
+    sqlite3* db = nullptr;
+    REQUIRE(sqlite3_open((dir / "map.db").c_str(), &db) == SQLITE_OK);
+    sqlite3_stmt* q = nullptr;
+    REQUIRE(sqlite3_prepare_v2(db, "SELECT count(*) FROM retired", -1, &q, nullptr) == SQLITE_OK);
+    REQUIRE(sqlite3_step(q) == SQLITE_ROW);
+    CHECK(sqlite3_column_int(q, 0) >= 1);
+    sqlite3_finalize(q);
+    sqlite3_close(db);
+  }
+  const PageCacheStats after = GetPageCacheStats();
+  CHECK(after.budget == static_cast<size_t>(budget_mb) << 20);
+  CHECK(after.bytes <= after.budget);
+  if (budget_mb == 0) CHECK(after.misses > before.misses);  // every use read the disk
+
+  // Reopened with descriptors on disk: only summaries read (nothing decoded whole and spilled
+  // into the cache), every keypoint ridge paged, the same map; mapping goes on as in memory.
+  SetPageCacheBudget(size_t{64} << 20);
+  const PageCacheStats open0 = GetPageCacheStats();
+  MapStore peek(dir / "map.db", MapStore::Mode::kReadOnly, config, paged);
+  CHECK(AllPaged(peek.Load().map, true));
+  CHECK(GetPageCacheStats().bytes == open0.bytes);
+  MapStore again(dir / "map.db", MapStore::Mode::kReadWrite, config, paged);
+  SlamState loaded = again.Load();
+  CHECK(AllPaged(loaded.map, true));
+  CHECK(loaded == memory);
+  const Event a = Step(options, similarity, &loaded, fresh[2]);
+  const Event b = Step(options, similarity, &memory, fresh[2]);
+  CHECK(EventJson({a}) == EventJson({b}));
+  again.Commit(loaded, a);
+  CHECK(loaded == memory);
+
+  // The same file opened without descriptors on disk: decoded whole, as before issue 15.
+  MapStore plain(dir / "map.db", MapStore::Mode::kReadOnly, config);
+  const SlamState whole = plain.Load();
+  CHECK(AllPaged(whole.map, false));
+  CHECK(whole == memory);
+  SetPageCacheBudget(kDefaultPageCacheBytes);
+}
+
+TEST_CASE("A map written in memory opens with descriptors on disk, its fingerprints spilled") {
+  const Config config = Config::Defaults();
+  const auto inputs = Inputs(config, 5);
+  const FingerprintSimilarity similarity(config);
+  ::splintr::testing::TempDir dir;
+  SlamState live;
+  {
+    MapStore store(dir / "map.db", MapStore::Mode::kReadWrite, config);
+    for (const Fingerprint& fp : inputs) store.Commit(live, Step(SlamOptions{}, similarity, &live, fp));
+  }
+  MapStore paged(dir / "map.db", MapStore::Mode::kReadWrite, config, MapStoreOptions{.descriptors_on_disk = true});
+  SlamState loaded = paged.Load();
+  CHECK(AllPaged(loaded.map, true));  // no summaries: decoded whole, then spilled
+  CHECK(loaded == live);
+  // Its later steps write summaries for what they change; the next open reads both kinds.
+  const Event e = Step(SlamOptions{}, similarity, &loaded, Inputs(config, 7)[6]);
+  paged.Commit(loaded, e);
+  MapStore mixed(dir / "map.db", MapStore::Mode::kReadOnly, config, MapStoreOptions{.descriptors_on_disk = true});
+  const SlamState reread = mixed.Load();
+  CHECK(AllPaged(reread.map, true));
+  CHECK(reread == loaded);
+}
+
+TEST_CASE("Descriptors on disk: a corrupt summary or a lost fingerprint is a clear error") {
+  const Config config = Config::Defaults();
+  const FingerprintSimilarity similarity(config);
+  ::splintr::testing::TempDir dir;
+  const MapStoreOptions paged{.descriptors_on_disk = true, .descriptor_cache_mb = 0};
+  {
+    MapStore store(dir / "map.db", MapStore::Mode::kReadWrite, config, paged);
+    SlamState st;
+    for (const Fingerprint& fp : Inputs(config, 3)) store.Commit(st, Step(SlamOptions{}, similarity, &st, fp));
+  }
+  sqlite3* db = nullptr;
+  const auto exec = [&](const char* sql) {
+    REQUIRE(sqlite3_open((dir / "map.db").c_str(), &db) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(db, sql, nullptr, nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(db);
+  };
+  exec("UPDATE summaries SET counts = json_set(counts, '$.paged.keypoint', -4) WHERE node_id = 1");
+  {
+    MapStore bad(dir / "map.db", MapStore::Mode::kReadOnly, config, paged);
+    CHECK_THROWS_WITH(bad.Load(),
+                      Catch::Contains("map.db") && Catch::Contains("paged.keypoint") && Catch::Contains("-4"));
+  }
+  exec("UPDATE summaries SET counts = 'junk' WHERE node_id = 1");
+  {
+    MapStore bad(dir / "map.db", MapStore::Mode::kReadOnly, config, paged);
+    CHECK_THROWS_WITH(bad.Load(), Catch::Contains("map.db") && Catch::Contains("counts") && Catch::Contains("junk"));
+  }
+  // A fingerprint whose summary is intact but whose data is gone: the page miss names it.
+  exec("DELETE FROM summaries WHERE node_id = 1");
+  exec("UPDATE fingerprints SET data = X'00112233' WHERE node_id = 2");
+  MapStore lost(dir / "map.db", MapStore::Mode::kReadOnly, config, paged);
+  SlamState st = lost.Load();  // node 1 has no summary, node 2 has: it opens
+  CHECK_THROWS_WITH(
+      Step(SlamOptions{}, similarity, &st, Inputs(config, 5)[4]),
+      Catch::Contains("map.db") && Catch::Contains("node 2") && Catch::Contains("not a SPLINTR fingerprint"));
+  SetPageCacheBudget(kDefaultPageCacheBytes);
 }
 
 TEST_CASE("Not a map, a newer map, a missing map: clear errors") {

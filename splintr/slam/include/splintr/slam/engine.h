@@ -14,11 +14,12 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/options.h"
 #include "splintr/compare.h"
 #include "splintr/config.h"
-#include "common/options.h"
 #include "splintr/slam/candidate_index.h"
 #include "splintr/slam/map.h"
+#include "splintr/slam/store_options.h"
 
 namespace splintr::slam {
 
@@ -49,6 +50,7 @@ struct SlamOptions {
   // uses it) or index (issue 15: the candidate index's top K, then the full comparison).
   Candidates candidates = Candidates::kExhaustive;
   CandidateIndexOptions index;  // slam.index: with candidates = index
+  MapStoreOptions store;        // slam.store: the map store (descriptors on disk, issue 15)
   void Visit(common::OptionsVisitor& v);
   std::string Validate() const;
 };
@@ -202,6 +204,9 @@ class FingerprintSimilarity : public NodeSimilarity {
                                const CompareContext& context) const override;
 
  private:
+  // The best over node `id`'s fingerprint set.
+  void ScoreOne(const SlamMap& map, int id, const Fingerprint& input, const CompareContext& context,
+                NodeScore* score) const;
   const Config& config_;
 };
 

@@ -2,6 +2,10 @@
 // state and events. Each step commits in one transaction (WAL, synchronous=FULL), so a run
 // killed at any moment leaves a store that opens with every committed step. A map can be
 // reopened to continue mapping, or opened read-only to localize.
+// With slam.store.descriptors_on_disk (issue 15) the keypoint ridge's data is paged: written in
+// the fingerprint as always, plus a summary of the fingerprint without it (table summaries,
+// created on first use); Load reads the summaries only, and every fingerprint committed or
+// loaded keeps its keypoints in the page cache (splintr/page_cache.h), read back on a miss.
 #pragma once
 
 #include <map>
@@ -12,6 +16,7 @@
 
 #include "splintr/config.h"
 #include "splintr/slam/engine.h"
+#include "splintr/slam/store_options.h"
 
 struct sqlite3;
 
@@ -19,13 +24,17 @@ namespace splintr::slam {
 
 constexpr int kMapStoreVersion = 1;
 
+class PageReader;  // store.cpp: the paged ridges' reader
+
 class MapStore {
  public:
   enum class Mode { kReadWrite, kReadOnly };
   // Opens (kReadWrite: or creates) a map. `config` decodes the fingerprints and must outlive
-  // the store. Throws common::InputError naming the path when the file is not a SPLINTR map, is of a
-  // newer version, or is corrupt.
-  MapStore(const std::string& path, Mode mode, const Config& config);
+  // the store and, with descriptors on disk, every fingerprint it loaded or committed (a page
+  // miss decodes through it). Throws common::InputError naming the path when the file is not a
+  // SPLINTR map, is of a newer version, or is corrupt. `options.descriptors_on_disk` sets the
+  // process's page cache budget.
+  MapStore(const std::string& path, Mode mode, const Config& config, const MapStoreOptions& options = {});
   ~MapStore();
   MapStore(const MapStore&) = delete;
   MapStore& operator=(const MapStore&) = delete;
@@ -69,6 +78,11 @@ class MapStore {
   int nodes_persisted_ = 0, edges_persisted_ = 0;
   std::vector<std::vector<int>> fingerprint_steps_persisted_;
   std::vector<size_t> absorbed_persisted_;
+  MapStoreOptions options_;
+  std::shared_ptr<const PageReader> reader_;  // with descriptors on disk
+  // Fingerprints of node `id` from the summary table; false when a fingerprint has none.
+  bool LoadSummaries(int id, std::vector<std::pair<int, Fingerprint>>* out);
+  void Spill(int id, const Fingerprint& fp, int step) const;
 };
 
 }  // namespace splintr::slam
