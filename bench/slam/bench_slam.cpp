@@ -81,6 +81,16 @@ splintr::Fingerprint Extract(const splintr::Config& config, const cv::Mat& view)
   return config.Extract(s);
 }
 
+// A probe: a revisit of a random one of the n places (shifted, rotated, scaled, noisy).
+splintr::Fingerprint Probe(const splintr::Config& config, int n, common::SplitMix64* rng) {
+  namespace syn = splintr::synthetic;
+  const int place = static_cast<int>(rng->Below(static_cast<uint64_t>(n)));
+  const cv::Mat view =
+      syn::Revisit(syn::Place({640, 480}, 1000003ull + place), rng->Uniform(-20, 20), rng->Uniform(-15, 15),
+                   rng->Uniform(-5, 5), rng->Uniform(0.95, 1.05), 3.0, rng->Next());
+  return Extract(config, view);
+}
+
 // --paged: each map built place by place and committed every 1,000 nodes with descriptors on
 // disk (each commit spills its nodes' keypoints, so memory stays bounded at any size), then
 // opened again that way and probed in index mode.
@@ -152,11 +162,7 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
     std::vector<double> ms;
     double compared = 0;
     for (int p = 0; p < probes; ++p) {
-      const int place = static_cast<int>(rng.Below(static_cast<uint64_t>(n)));
-      const cv::Mat view =
-          syn::Revisit(syn::Place({640, 480}, 1000003ull + place), rng.Uniform(-20, 20), rng.Uniform(-15, 15),
-                       rng.Uniform(-5, 5), rng.Uniform(0.95, 1.05), 3.0, rng.Next());
-      const splintr::Fingerprint probe = Extract(config, view);
+      const splintr::Fingerprint probe = Probe(config, n, &rng);
       slam::SlamState st = loaded;
       slam::CandidateIndex copy = *rebuilt;
       t = Clock::now();
@@ -263,11 +269,7 @@ int main(int argc, char** argv) {
     int measured = 0, complete = 0;
     double compared = 0;
     for (int p = 0; p < probes; ++p) {
-      const int place = static_cast<int>(rng.Below(static_cast<uint64_t>(n)));
-      const cv::Mat view =
-          syn::Revisit(syn::Place({640, 480}, 1000003ull + place), rng.Uniform(-20, 20), rng.Uniform(-15, 15),
-                       rng.Uniform(-5, 5), rng.Uniform(0.95, 1.05), 3.0, rng.Next());
-      const splintr::Fingerprint probe = Extract(config, view);
+      const splintr::Fingerprint probe = Probe(config, n, &rng);
       slam::SlamState st = base;
       slam::CandidateIndex copy = index;
       slam::SlamOptions o = indexed;

@@ -44,6 +44,14 @@ class ByteLru {
     stats_.bytes += bytes;
     TrimLocked(budget);
   }
+  void Erase(const Key& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = index_.find(key);
+    if (it == index_.end()) return;
+    stats_.bytes -= it->second->bytes;
+    lru_.erase(it->second);
+    index_.erase(it);
+  }
   void Trim(size_t budget) {
     std::lock_guard<std::mutex> lock(mutex_);
     TrimLocked(budget);

@@ -145,11 +145,16 @@ size_t KeypointPayload::Bytes() const {
 KeypointRidgeData::KeypointRidgeData(std::vector<cv::KeyPoint> keypoints, cv::Mat descriptors, KdTreeOptions kdtree)
     : uid_(next_uid.fetch_add(1)),
       count_(static_cast<int>(keypoints.size())),
+      kdtree_(kdtree),
       resident_(std::make_shared<KeypointPayload>(std::move(keypoints), std::move(descriptors), kdtree)) {}
 
-KeypointRidgeData::KeypointRidgeData(int count, std::shared_ptr<const RidgeSource> source)
-    : uid_(next_uid.fetch_add(1)), count_(count), source_(std::move(source)) {
+KeypointRidgeData::KeypointRidgeData(int count, std::shared_ptr<const RidgeSource> source, KdTreeOptions kdtree)
+    : uid_(next_uid.fetch_add(1)), count_(count), kdtree_(kdtree), source_(std::move(source)) {
   CV_Assert(count_ >= 0 && source_);
+}
+
+KeypointRidgeData::~KeypointRidgeData() {
+  if (source_) internal::PageCacheErase(uid_);
 }
 
 bool KeypointRidgeData::paged() const {
@@ -178,10 +183,16 @@ std::shared_ptr<const KeypointPayload> KeypointRidgeData::payload() const {
   const std::shared_ptr<const RidgeData> loaded = source->Load();
   const auto* k = dynamic_cast<const KeypointRidgeData*>(loaded.get());
   if (!k || k->FeatureCount() != count_) {
-    throw common::InputError("page cache", "keypoint", std::to_string(count_),
-                             "the stored fingerprint's keypoint ridge is not the one that was paged out");
+    throw common::InputError(
+        source->Name(), "keypoint", std::to_string(k ? k->FeatureCount() : -1),
+        "the stored keypoint ridge is not the one paged out (" + std::to_string(count_) + " keypoints)");
   }
   std::shared_ptr<const KeypointPayload> p = k->payload();
+  // Its k-d tree as this data's own options build it (the loading configuration's may differ).
+  const KdTreeOptions& o = p->kdtree;
+  if (o.leaf_max_size != kdtree_.leaf_max_size || o.eps != kdtree_.eps) {
+    p = std::make_shared<KeypointPayload>(p->keypoints, p->descriptors, kdtree_);
+  }
   internal::PageCacheInsert(uid_, p, p->Bytes());
   return p;
 }
@@ -285,7 +296,9 @@ std::shared_ptr<const std::vector<Neighbours2>> KeypointRidge::Forward(const Key
                                                                        const KeypointRidgeData& map) const {
   const auto query = [&] {
     const auto in = input.payload(), mp = map.payload();
-    if (options_.brute_force && mp->kdtree.eps == 0 && in->whole_bytes && mp->whole_bytes) {
+    // Exact only while every squared distance stays below 2^24: at most 258 dimensions of bytes.
+    if (options_.brute_force && mp->kdtree.eps == 0 && in->whole_bytes && mp->whole_bytes &&
+        in->descriptors.cols <= 256) {
       return std::make_shared<const std::vector<Neighbours2>>(ExactKnn2(in->descriptors, mp->descriptors));
     }
     return std::make_shared<const std::vector<Neighbours2>>(mp->Index().Knn2(in->descriptors));
@@ -467,7 +480,7 @@ std::shared_ptr<const RidgeData> KeypointRidge::Deserialize(ByteReader& in) cons
 
 std::shared_ptr<const RidgeData> KeypointRidge::Paged(int feature_count,
                                                       std::shared_ptr<const RidgeSource> source) const {
-  return std::make_shared<KeypointRidgeData>(feature_count, std::move(source));
+  return std::make_shared<KeypointRidgeData>(feature_count, std::move(source), options_.kdtree);
 }
 
 }  // namespace splintr

@@ -45,5 +45,7 @@ void PageCacheInsert(uint64_t uid, std::shared_ptr<const void> value, size_t byt
   Cache().lru.Insert(uid, std::move(value), bytes, Cache().budget);
 }
 
+void PageCacheErase(uint64_t uid) { Cache().lru.Erase(uid); }
+
 }  // namespace internal
 }  // namespace splintr

@@ -123,8 +123,10 @@ struct KeypointPayload {
 class KeypointRidgeData : public RidgeData {
  public:
   KeypointRidgeData(std::vector<cv::KeyPoint> keypoints, cv::Mat descriptors, KdTreeOptions kdtree);
-  // Paged from the start: `count` keypoints, loaded from `source` when needed.
-  KeypointRidgeData(int count, std::shared_ptr<const RidgeSource> source);
+  // Paged from the start: `count` keypoints, loaded from `source` when needed (their k-d tree
+  // built with `kdtree`).
+  KeypointRidgeData(int count, std::shared_ptr<const RidgeSource> source, KdTreeOptions kdtree);
+  ~KeypointRidgeData() override;  // its page cache entry goes with it
   int FeatureCount() const override { return count_; }
   void Serialize(ByteWriter& out) const override;
   void ToJson(nlohmann::json* out) const override;
@@ -148,6 +150,7 @@ class KeypointRidgeData : public RidgeData {
  private:
   uint64_t uid_;
   int count_ = 0;
+  KdTreeOptions kdtree_;  // what its k-d tree is built with, however it is loaded
   mutable std::mutex mutex_;
   mutable std::shared_ptr<const KeypointPayload> resident_;  // null once paged
   mutable std::shared_ptr<const RidgeSource> source_;        // set once paged

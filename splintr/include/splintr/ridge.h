@@ -41,6 +41,8 @@ class RidgeSource {
   virtual ~RidgeSource() = default;
   // The data, decoded again; throws common::InputError naming the store when it cannot be read.
   virtual std::shared_ptr<const RidgeData> Load() const = 0;
+  // Where it is, for errors: e.g. "map.db (node 3 step 7)".
+  virtual std::string Name() const = 0;
 };
 
 // What a ridge extracted from one scene. Immutable once built and shared between copies

@@ -221,8 +221,7 @@ std::vector<NodeScore> FingerprintSimilarity::Score(const SlamMap& map, const st
                                                     const Fingerprint& input, int, const CompareContext& context) const {
   std::vector<NodeScore> out(nodes.size());
   // An error inside the parallel loop (e.g. a paged fingerprint that cannot be read back) is
-  // rethrown as it is after it, the first node's: cv::parallel_for_ would turn it into a
-  // cv::Exception.
+  // rethrown after it, the first failing node's, whichever thread saw it first.
   std::vector<std::exception_ptr> errors(nodes.size());
   cv::parallel_for_(cv::Range(0, static_cast<int>(nodes.size())), [&](const cv::Range& range) {
     for (int i = range.start; i < range.end; ++i) {

@@ -98,6 +98,9 @@ class PageReader {
   }
   PageReader(const PageReader&) = delete;
   PageReader& operator=(const PageReader&) = delete;
+  std::string Where(int node, int step) const {
+    return path_ + " (node " + std::to_string(node) + " step " + std::to_string(step) + ")";
+  }
   std::shared_ptr<const RidgeData> Load(int node, int step, const std::string& ridge) const {
     const std::string where = "node " + std::to_string(node) + " step " + std::to_string(step);
     std::string blob;
@@ -150,6 +153,7 @@ class StoredRidge : public RidgeSource {
   StoredRidge(std::shared_ptr<const PageReader> reader, int node, int step, std::string ridge)
       : reader_(std::move(reader)), node_(node), step_(step), ridge_(std::move(ridge)) {}
   std::shared_ptr<const RidgeData> Load() const override { return reader_->Load(node_, step_, ridge_); }
+  std::string Name() const override { return reader_->Where(node_, step_); }
 
  private:
   std::shared_ptr<const PageReader> reader_;
@@ -440,6 +444,10 @@ bool MapStore::LoadSummaries(int id, std::vector<std::pair<int, Fingerprint>>* o
                  it != small.ridges.end()) {
         fp.ridges.push_back(*it);
       }
+    }
+    // As the stored form: a fingerprint holds at least one ridge.
+    if (blob.empty() && j["paged"].empty()) {
+      throw common::InputError(where, "counts", f.ColText(1), "a fingerprint holds at least one ridge");
     }
     for (const auto& item : j["paged"].items()) {
       if (std::none_of(config_.ridges.begin(), config_.ridges.end(),

@@ -278,8 +278,27 @@ TEST_CASE("Descriptors on disk: a corrupt summary or a lost fingerprint is a cle
     MapStore bad(dir / "map.db", MapStore::Mode::kReadOnly, config, paged);
     CHECK_THROWS_WITH(bad.Load(), Catch::Contains("map.db") && Catch::Contains("counts") && Catch::Contains("junk"));
   }
-  // A fingerprint whose summary is intact but whose data is gone: the page miss names it.
+  exec("UPDATE summaries SET counts = '{\"views\": [], \"paged\": {}}', data = X'' WHERE node_id = 1");
+  {
+    MapStore bad(dir / "map.db", MapStore::Mode::kReadOnly, config, paged);
+    CHECK_THROWS_WITH(bad.Load(), Catch::Contains("map.db") && Catch::Contains("at least one ridge"));
+  }
+  // A summary whose keypoint count is not the stored ridge's: the page miss names node and step.
   exec("DELETE FROM summaries WHERE node_id = 1");
+  exec(
+      "UPDATE summaries SET counts = json_set(counts, '$.paged.keypoint', json_extract(counts, '$.paged.keypoint') + 1)"
+      " WHERE node_id = 0");
+  {
+    MapStore bad(dir / "map.db", MapStore::Mode::kReadOnly, config, paged);
+    SlamState st = bad.Load();
+    CHECK_THROWS_WITH(Step(SlamOptions{}, similarity, &st, Inputs(config, 5)[4]),
+                      Catch::Contains("map.db (node 0 step 0)") && Catch::Contains("keypoint") &&
+                          Catch::Contains("not the one paged out"));
+  }
+  exec(
+      "UPDATE summaries SET counts = json_set(counts, '$.paged.keypoint', json_extract(counts, '$.paged.keypoint') - 1)"
+      " WHERE node_id = 0");
+  // A fingerprint whose summary is intact but whose data is gone: the page miss names it.
   exec("UPDATE fingerprints SET data = X'00112233' WHERE node_id = 2");
   MapStore lost(dir / "map.db", MapStore::Mode::kReadOnly, config, paged);
   SlamState st = lost.Load();  // node 1 has no summary, node 2 has: it opens
