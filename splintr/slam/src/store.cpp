@@ -15,9 +15,7 @@
 #include "splintr/page_cache.h"
 
 namespace splintr::slam {
-namespace {
-
-constexpr const char* kFormat = "splintr-map";
+namespace internal {
 
 // A prepared statement, finalised at scope exit.
 class Stmt {
@@ -49,6 +47,10 @@ class Stmt {
   }
   void Run(const std::string& path) {
     Row(path);
+    Reset();
+  }
+  // Ready to bind and step again.
+  void Reset() {
     sqlite3_reset(s_);
     sqlite3_clear_bindings(s_);
   }
@@ -67,6 +69,13 @@ class Stmt {
   sqlite3* db_;
   sqlite3_stmt* s_ = nullptr;
 };
+
+}  // namespace internal
+
+namespace {
+using internal::Stmt;
+
+constexpr const char* kFormat = "splintr-map";
 
 // A stored step: an input index in [0, 2^31 - 1).
 bool ValidStep(int64_t step) { return step >= 0 && step < INT32_MAX; }
@@ -320,15 +329,25 @@ SlamState MapStore::LoadSnapshot() {
   }
   {
     Stmt n(db_, "SELECT id, created_step, thumbnail FROM nodes ORDER BY id", path_);
+    // Prepared once for every node (a map of 10^5 nodes opens in seconds).
+    Stmt f(db_, "SELECT step, data FROM fingerprints WHERE node_id = ? ORDER BY idx", path_);
+    std::optional<Stmt> summary_query;
+    if (summaries) {
+      // Only the fingerprints' steps: their data (the last column) is not read.
+      summary_query.emplace(db_,
+                            "SELECT f.step, s.counts, s.data FROM fingerprints f LEFT JOIN summaries s"
+                            " ON s.node_id = f.node_id AND s.step = f.step WHERE f.node_id = ? ORDER BY f.idx",
+                            path_);
+    }
     while (n.Row(path_)) {
       if (n.ColInt(0) != state.map.size()) Fail("corrupt map: node ids are not dense");
       const int id = static_cast<int>(n.ColInt(0));
       // (step, fingerprint) of the node: from the summaries with descriptors on disk (their
       // pageable ridges paged), else decoded whole (and spilled with descriptors on disk).
       std::vector<std::pair<int, Fingerprint>> fps;
-      if (!summaries || !LoadSummaries(id, &fps)) {
+      if (!summaries || !LoadSummaries(*summary_query, id, &fps)) {
         fps.clear();
-        Stmt f(db_, "SELECT step, data FROM fingerprints WHERE node_id = ? ORDER BY idx", path_);
+        f.Reset();
         f.Int(1, id);
         while (f.Row(path_)) {
           if (!ValidStep(f.ColInt(0)))
@@ -395,12 +414,8 @@ SlamState MapStore::LoadSnapshot() {
   return state;
 }
 
-bool MapStore::LoadSummaries(int id, std::vector<std::pair<int, Fingerprint>>* out) {
-  // Only the fingerprints' steps: their data (the last column) is not read.
-  Stmt f(db_,
-         "SELECT f.step, s.counts, s.data FROM fingerprints f LEFT JOIN summaries s"
-         " ON s.node_id = f.node_id AND s.step = f.step WHERE f.node_id = ? ORDER BY f.idx",
-         path_);
+bool MapStore::LoadSummaries(internal::Stmt& f, int id, std::vector<std::pair<int, Fingerprint>>* out) {
+  f.Reset();
   f.Int(1, id);
   const std::string where = path_ + " (node " + std::to_string(id) + " summary)";
   while (f.Row(path_)) {

@@ -25,6 +25,9 @@ namespace splintr::slam {
 constexpr int kMapStoreVersion = 1;
 
 class PageReader;  // store.cpp: the paged ridges' reader
+namespace internal {
+class Stmt;  // store.cpp: a prepared SQLite statement
+}
 
 class MapStore {
  public:
@@ -80,8 +83,9 @@ class MapStore {
   std::vector<size_t> absorbed_persisted_;
   MapStoreOptions options_;
   std::shared_ptr<const PageReader> reader_;  // with descriptors on disk
-  // Fingerprints of node `id` from the summary table; false when a fingerprint has none.
-  bool LoadSummaries(int id, std::vector<std::pair<int, Fingerprint>>* out);
+  // Fingerprints of node `id` from the summary table (`query`, store.cpp's); false when a
+  // fingerprint has none.
+  bool LoadSummaries(internal::Stmt& query, int id, std::vector<std::pair<int, Fingerprint>>* out);
   void Spill(int id, const Fingerprint& fp, int step) const;
 };
 
