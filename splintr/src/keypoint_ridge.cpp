@@ -4,9 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <list>
 #include <mutex>
-#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
@@ -227,14 +225,7 @@ void KeypointRidgeData::Serialize(ByteWriter& out) const {
   }
   // Whole numbers in [0, 255] (every SIFT descriptor): stored as bytes, exactly (version 3).
   const cv::Mat& descriptors = p->descriptors;
-  bool bytes = true;
-  for (int r = 0; r < descriptors.rows && bytes; ++r) {
-    const float* row = descriptors.ptr<float>(r);
-    for (int c = 0; c < descriptors.cols && bytes; ++c) {
-      bytes = row[c] >= 0.0f && row[c] <= 255.0f && row[c] == std::nearbyint(row[c]);
-    }
-  }
-  if (bytes && !descriptors.empty()) {
+  if (p->whole_bytes && !descriptors.empty()) {
     cv::Mat b;
     descriptors.convertTo(b, CV_8U);
     out.Mat(b);

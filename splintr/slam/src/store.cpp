@@ -70,10 +70,19 @@ class Stmt {
   sqlite3_stmt* s_ = nullptr;
 };
 
+// Whether the database holds a table `name` (tables added after version 1 are made on first use).
+bool TableExists(sqlite3* db, const char* name, const std::string& path) {
+  Stmt t(db, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name=?", path);
+  t.Text(1, name);
+  t.Row(path);
+  return t.ColInt(0) > 0;
+}
+
 }  // namespace internal
 
 namespace {
 using internal::Stmt;
+using internal::TableExists;
 
 constexpr const char* kFormat = "splintr-map";
 
@@ -130,10 +139,8 @@ class PageReader {
         blob = f.ColBlob(0);
       } else {
         // Dropped from its node's fingerprint set since (the store keeps it for the paged data).
-        Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='retired'", path_);
-        t.Row(path_);
         bool found = false;
-        if (t.ColInt(0) > 0) {
+        if (internal::TableExists(db_, "retired", path_)) {
           Stmt r(db_, "SELECT data FROM retired WHERE node_id = ? AND step = ?", path_);
           r.Int(1, node).Int(2, step);
           if ((found = r.Row(path_))) blob = r.ColBlob(0);
@@ -179,10 +186,7 @@ std::pair<std::string, std::string> Summary(const Config& config, const Fingerpr
   j["views"] = fp.views.widths;
   j["paged"] = nlohmann::json::object();
   for (const auto& [name, data] : fp.ridges) {
-    const Ridge* ridge = nullptr;
-    for (const RidgeSlot& s : config.ridges) {
-      if (s.name == name) ridge = s.ridge.get();
-    }
+    const Ridge* ridge = config.FindRidge(name);
     if (ridge && ridge->Pageable()) {
       j["paged"][name] = data->FeatureCount();
     } else {
@@ -241,9 +245,7 @@ void MapStore::Setup(bool exists) {
   bool fresh = !exists;
   if (exists) {
     Exec("SELECT count(*) FROM sqlite_master");  // "file is not a database" surfaces here
-    Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'", path_);
-    t.Row(path_);
-    if (t.ColInt(0) == 0) {
+    if (!TableExists(db_, "meta", path_)) {
       Stmt any(db_, "SELECT count(*) FROM sqlite_master", path_);
       any.Row(path_);
       if (any.ColInt(0) != 0 || std::filesystem::file_size(path, ec) > 0) Fail("not a SPLINTR map (no meta table)");
@@ -321,12 +323,7 @@ SlamState MapStore::Load() {
 SlamState MapStore::LoadSnapshot() {
   SlamState state;
   // Nodes with their fingerprints (the first creates the node, the rest form its set).
-  bool summaries = false;
-  if (reader_) {
-    Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='summaries'", path_);
-    t.Row(path_);
-    summaries = t.ColInt(0) > 0;
-  }
+  const bool summaries = reader_ && TableExists(db_, "summaries", path_);
   {
     Stmt n(db_, "SELECT id, created_step, thumbnail FROM nodes ORDER BY id", path_);
     // Prepared once for every node (a map of 10^5 nodes opens in seconds).
@@ -477,10 +474,8 @@ bool MapStore::LoadSummaries(internal::Stmt& f, int id, std::vector<std::pair<in
 
 void MapStore::Spill(int id, const Fingerprint& fp, int step) const {
   for (const auto& [name, data] : fp.ridges) {
-    for (const RidgeSlot& s : config_.ridges) {
-      if (s.name == name && s.ridge && s.ridge->Pageable())
-        data->Spill(std::make_shared<const StoredRidge>(reader_, id, step, name));
-    }
+    const Ridge* ridge = config_.FindRidge(name);
+    if (ridge && ridge->Pageable()) data->Spill(std::make_shared<const StoredRidge>(reader_, id, step, name));
   }
 }
 
@@ -657,9 +652,7 @@ std::vector<std::string> MapStore::EventLines() {
 
 std::vector<std::pair<int, std::string>> MapStore::Attached(const std::string& key) {
   std::vector<std::pair<int, std::string>> out;
-  Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='attachments'", path_);
-  t.Row(path_);
-  if (t.ColInt(0) == 0) return out;
+  if (!TableExists(db_, "attachments", path_)) return out;
   Stmt s(db_, "SELECT step, data FROM attachments WHERE key = ? ORDER BY step", path_);
   s.Text(1, key);
   while (s.Row(path_)) out.emplace_back(static_cast<int>(s.ColInt(0)), s.ColBlob(1));
@@ -668,9 +661,7 @@ std::vector<std::pair<int, std::string>> MapStore::Attached(const std::string& k
 
 std::map<int, std::string> MapStore::BowRecords() {
   std::map<int, std::string> out;
-  Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='bow'", path_);
-  t.Row(path_);
-  if (t.ColInt(0) == 0) return out;
+  if (!TableExists(db_, "bow", path_)) return out;
   Stmt s(db_, "SELECT node_id, data FROM bow ORDER BY node_id", path_);
   while (s.Row(path_)) out.emplace(static_cast<int>(s.ColInt(0)), s.ColBlob(1));
   return out;
