@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "common/process.h"
 #include "splintr/compare.h"
 #include "splintr/config.h"
 #include "splintr/scene.h"
@@ -37,6 +38,7 @@ double MedianMs(int runs, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   const int runs = std::max(10, argc > 1 ? std::atoi(argv[1]) : 11);
   namespace syn = splintr::synthetic;
 

@@ -3,10 +3,12 @@
 // (apps/common/app_main.h); a scenario whose expectations fail exits 1.
 #include "app_main.h"
 #include "commands.h"
+#include "common/process.h"
 
 int g_command_status = 0;
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   CLI::App app{"splintr-sim: the SPLINTR testbed's simulator (hallway worlds, OSMesa rendering, iRobot Create)"};
   app.require_subcommand(1);
   AddBuildWorldCommand(app);

@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/errors.h"
+#include "common/process.h"
 #include "common/tum.h"
 #include "splintr/synthetic.h"
 
@@ -50,6 +51,7 @@ int TumFrames(const std::filesystem::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   if (argc == 3 && std::string(argv[1]) == "--tum-frames") return TumFrames(argv[2]);
   if (argc != 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << "usage: splintr-demo-images OUT_DIR | --tum-frames DIR\n"

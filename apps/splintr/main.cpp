@@ -17,10 +17,11 @@
 #include "cmd_vocabulary.h"
 #include "common/errors.h"
 #include "common/file.h"
+#include "common/format.h"
 #include "common/lock.h"
+#include "common/process.h"
 #include "splintr/compare.h"
 #include "splintr/config.h"
-#include "common/format.h"
 #include "splintr/fingerprint.h"
 #include "splintr/learned_weights.h"
 #include "splintr/scene.h"
@@ -270,4 +271,7 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return Run(argc, argv); }
+int main(int argc, char** argv) {
+  common::TuneAllocator();
+  return Run(argc, argv);
+}

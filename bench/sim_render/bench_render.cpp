@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "common/process.h"
 #include "sim/render/renderer.h"
 #include "sim/robot_create/create.h"
 #include "sim/world/load.h"
@@ -46,6 +47,7 @@ int PositiveArg(const char* arg, const char* what) {
 }
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
     std::printf("usage: bench_render [frames_per_row=60] [world=boyd_floor1] [rows=9]\n");
     return 0;

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "common/process.h"
+#include "sim/render/renderer.h"
 #include "sim/robot_create/behaviours.h"
 #include "sim/robot_create/create.h"
-
-#include "sim/render/renderer.h"
 #include "sim/world/load.h"
 
 namespace {
@@ -54,6 +54,7 @@ double StepsPerSecond(const sim::CollisionTriangles& statics, const sim::Pose2& 
 }  // namespace
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   std::vector<Row> rows;
   char buf[128];
 

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/process.h"
 #include "common/rng.h"
 #include "splintr/slam/bow_index.h"
 
@@ -45,6 +46,7 @@ double Percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   double s = 1.0;
   int words = 800, queries = 200;
   std::vector<int> sizes;

@@ -40,6 +40,7 @@
 #include <opencv2/core.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "common/process.h"
 #include "common/rng.h"
 #include "splintr/page_cache.h"
 #include "splintr/scene.h"
@@ -189,6 +190,7 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
 }  // namespace
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   namespace syn = splintr::synthetic;
   namespace slam = splintr::slam;
   int probes = 20, exhaustive_probes = 3, top_k = slam::CandidateIndexOptions{}.top_k;

@@ -11,6 +11,8 @@
 // cost without the overlap of the next step's render. The SIFT pass is
 // KeypointRidge::DetectSift on the fused grey image with the scenario's SIFT options, timed
 // after the run on the scenes the runner kept (the machine then does nothing else).
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,9 +21,8 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "common/errors.h"
+#include "common/process.h"
 #include "common/threads.h"
 #include "splintr/keypoint_ridge.h"
 #include "splintr/object_ridge.h"
@@ -46,6 +47,7 @@ double Quantile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   splintr::text::ConfigureTesseractProcess();  // OpenMP limited, Leptonica's messages to the log
   const std::string path = argc > 1 ? argv[1] : std::string(SPLINTR_SOURCE_DIR) + "/scenarios/boyd_floor1.yaml";
   int stops = 10;

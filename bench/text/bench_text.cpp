@@ -10,16 +10,17 @@
 //     at plate widths 5-90%, a notice board, the no-text sets), word recall, number recall,
 //     false words per image and ms, for the thesis defaults, the ridge with the options given
 //     and Tesseract on the whole (largest) image.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <map>
-#include <algorithm>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/process.h"
 #include "real_set.h"
 #include "sign_scenes.h"
 #include "splintr/text/ocr.h"
@@ -246,6 +247,7 @@ int ClassTables(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  common::TuneAllocator();
   ConfigureTesseractProcess();  // OpenMP limited, Leptonica's messages to the log
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--classes")) return ClassTables(argc, argv);

@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <malloc.h>
+
 #include "common/errors.h"
 
 extern char** environ;
@@ -212,6 +214,13 @@ std::string TailOfFile(const std::string& path, int lines) {
   std::string out;
   for (const std::string& l : tail) out += l + "\n";
   return out;
+}
+
+void TuneAllocator() {
+  // Setting either disables glibc's dynamic threshold, so both are set (only the trim
+  // threshold: every block over 128 KB would be mmapped, 41 s of system time).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the largest glibc accepts (HEAP_MAX_SIZE / 2)
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
 }
 
 }  // namespace common

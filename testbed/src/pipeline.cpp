@@ -183,7 +183,8 @@ Score ScorePipeline(const Pipeline& p, const std::vector<StepTruth>& truth, cons
 
 Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, const std::vector<StepTruth>& truth,
                            const ScoreOptions& options, const std::vector<std::pair<int, int>>& place_edges,
-                           const std::vector<std::string>& event_lines, const std::vector<ImageRetrieval>& images) {
+                           const std::vector<std::string>& event_lines, const std::vector<ImageRetrieval>& images,
+                           std::vector<std::future<void>>* renders) {
   std::string events;
   if (!event_lines.empty()) {
     for (const std::string& l : event_lines) events += l + "\n";
@@ -197,7 +198,12 @@ Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, 
   common::WriteFileAtomic((dir / "events.jsonl").string(), events);
   common::WriteJsonLines((dir / "retrieval.jsonl").string(), {p.retrievals.begin(), p.retrievals.end()});
   splintr::slam::WriteDot(p.state, (dir / "map.dot").string());
-  splintr::slam::RenderDot((dir / "map.dot").string(), (dir / "map.svg").string(), "svg");
+  const std::string dot = (dir / "map.dot").string(), svg = (dir / "map.svg").string();
+  if (renders) {
+    renders->push_back(std::async(std::launch::async, [dot, svg] { splintr::slam::RenderDot(dot, svg, "svg"); }));
+  } else {
+    splintr::slam::RenderDot(dot, svg, "svg");
+  }
   std::vector<ScoredNode> nodes;
   if (!images.empty()) common::WriteJsonLines((dir / "image_retrieval.jsonl").string(), {images.begin(), images.end()});
   const Score score = ScorePipeline(p, truth, options, place_edges, images, &nodes);

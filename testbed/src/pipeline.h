@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <string>
 #include <utility>
@@ -81,10 +82,13 @@ Score ScorePipeline(const Pipeline& p, const std::vector<StepTruth>& truth, cons
 // run holds whole), retrieval.jsonl, map.dot, map.svg, score.json and score_nodes.json into
 // `dir`, and returns the score (ScorePipeline; `place_edges` the world's ground-truth adjacency).
 // With `images` (RetrieveImages) the score holds the image-level protocol too, and
-// image_retrieval.jsonl is written.
+// image_retrieval.jsonl is written. With `renders`, map.svg is drawn by a Graphviz process in
+// the background (its future appended; get() rethrows its error) while the caller goes on;
+// without, before returning.
 Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, const std::vector<StepTruth>& truth,
                            const ScoreOptions& options, const std::vector<std::pair<int, int>>& place_edges,
                            const std::vector<std::string>& event_lines = {},
-                           const std::vector<ImageRetrieval>& images = {});
+                           const std::vector<ImageRetrieval>& images = {},
+                           std::vector<std::future<void>>* renders = nullptr);
 
 }  // namespace testbed::internal

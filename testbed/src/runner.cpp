@@ -254,6 +254,10 @@ class ScenarioRun {
     std::vector<std::pair<std::string, double>> extra_seconds = RunProfiles(&result);
     for (const auto& b : RunBaselines(&result)) extra_seconds.push_back(b);
     CheckAndWriteExpectations(&result);
+    // The maps' pictures, drawn beside the profiles and baselines; the first failure in
+    // launch order is the one reported.
+    for (std::future<void>& f : map_renders_) f.get();
+    map_renders_.clear();
     WriteTiming(extra_seconds, &result);
     if (frames_) WriteContactSheet(out_.string(), truth_, s_.views, (out_ / "contact_sheet.jpg").string());
     WriteReport(out_.string(), world_);
@@ -300,7 +304,10 @@ class ScenarioRun {
         const uint64_t seed = static_cast<uint64_t>(s_.seed) * 1000003ull + static_cast<uint64_t>(stop.stop) * 4 +
                               static_cast<uint64_t>(view);
         const auto t = Clock::now();
-        views[k] = renderer_->CaptureAt(r.X_WR(), world_state_, seed, r.CameraMotion());
+        // The depth frame only where it is written (export_frames); no stage reads it.
+        views[k] = s_.export_frames && frames_
+                       ? renderer_->CaptureAt(r.X_WR(), world_state_, seed, r.CameraMotion())
+                       : renderer_->CaptureWebcamAt(r.X_WR(), world_state_, seed, r.CameraMotion());
         const double ms = MsSince(t);
         clock_.Add("render", ms);
         render_acc_ms_ += ms;
@@ -434,7 +441,8 @@ class ScenarioRun {
       splintr_.events.clear();
       for (const std::string& line : lines) splintr_.events.push_back(EventFromLine(line));
     }
-    return WritePipelineResults(splintr_, out_, truth_, s_.score, world_.truth.edges, lines, Images(*splintr_.config));
+    return WritePipelineResults(splintr_, out_, truth_, s_.score, world_.truth.edges, lines, Images(*splintr_.config),
+                                &map_renders_);
   }
 
   // The image-level retrievals of a configuration, when the scenario scores them.
@@ -472,7 +480,8 @@ class ScenarioRun {
       if (ec) throw common::InputError(dir.string(), "", "", "cannot create directory: " + ec.message());
       common::WriteFileAtomic((dir / "config.yaml").string(), expanded);
       const double mapping_s = MsSince(t) / 1000.0 / std::max<size_t>(1, inputs_.size());
-      result->profiles.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_.truth.edges, {}, Images(*p.config))});
+      result->profiles.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_.truth.edges, {},
+                                                               Images(*p.config), &map_renders_)});
       seconds.emplace_back("profile " + p.name, mapping_s);
     }
     return seconds;
@@ -517,7 +526,8 @@ class ScenarioRun {
       std::error_code ec;
       fs::create_directories(dir, ec);
       if (ec) throw common::InputError(dir.string(), "", "", "cannot create directory: " + ec.message());
-      result->baselines.push_back({p.name, WritePipelineResults(p, dir, truth_, s_.score, world_.truth.edges, {}, Images(p))});
+      result->baselines.push_back(
+          {p.name, WritePipelineResults(p, dir, truth_, s_.score, world_.truth.edges, {}, Images(p), &map_renders_)});
       seconds.emplace_back("baseline " + p.name, MsSince(t) / 1000.0 / std::max<size_t>(1, inputs_.size()));
     }
     return seconds;
@@ -592,6 +602,7 @@ class ScenarioRun {
   // The output.
   fs::path out_;
   bool frames_ = true;
+  std::vector<std::future<void>> map_renders_;  // map.svg renders in flight (Finish)
   std::string db_;
   std::unique_ptr<splintr::slam::MapStore> store_;
   // The mapping.

@@ -852,7 +852,15 @@ const RenderTimings& Renderer::last_timings() const { return impl_->timings; }
 
 Views Renderer::Capture(const glm::mat4& X_WC, const glm::mat4& X_WD, const WorldState& state,
                         uint64_t noise_seed, const CaptureMotion& motion) {
+  Views v = CaptureWebcam(X_WC, state, noise_seed, motion);
+  v.depth_mm = impl_->Depth(X_WD, state, noise_seed);
+  return v;
+}
+
+Views Renderer::CaptureWebcam(const glm::mat4& X_WC, const WorldState& state, uint64_t noise_seed,
+                              const CaptureMotion& motion) {
   impl_->CheckState(state);
+  impl_->timings.depth_draw_ms = impl_->timings.depth_read_ms = impl_->timings.kinect_ms = 0;
   impl_->MakeCurrent();
   Views v;
   const CameraConfig& wc = impl_->webcam;
@@ -887,7 +895,6 @@ Views Renderer::Capture(const glm::mat4& X_WC, const glm::mat4& X_WD, const Worl
     impl_->AddNoise(v.rgb, noise_seed);
     impl_->timings.downsample_ms = Ms(t0);
   }
-  v.depth_mm = impl_->Depth(X_WD, state, noise_seed);
   return v;
 }
 
@@ -910,6 +917,11 @@ void Renderer::SetWebcamState(const WebcamState& s) {
 
 void Renderer::ResetWebcam() {
   if (impl_->model) impl_->model->Reset();
+}
+
+Views Renderer::CaptureWebcamAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed,
+                                const CaptureMotion& motion) {
+  return CaptureWebcam(X_WR * impl_->webcam.X_RC(), state, noise_seed, motion);
 }
 
 cv::Mat Renderer::RenderDepthAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed) {

@@ -201,6 +201,31 @@ TEST_CASE("same pose and seed give byte-identical images and seeds change the no
   CHECK(cv::mean(v1.rgb)[1] > 40);
 }
 
+TEST_CASE("a webcam-only capture gives the full capture's images without a depth frame", "[render][determinism]") {
+  const sim::World& w = TestWorld();
+  const glm::mat4 X_WR = sim::ToMat4(sim::Pose2{4.0, 0.2, 0.7});
+  Cameras o;
+  o.webcam.color.noise_sigma = 2.0;
+  // The ideal camera with noise, and the C910 model (its auto exposure carries between
+  // captures, so each renderer takes the same sequence: full, webcam-only, full, webcam-only).
+  for (const sim::CameraConfig& webcam : {o.webcam, sim::CameraConfig::Webcam()}) {
+    sim::Renderer full(w, webcam, o.depth), only(w, webcam, o.depth);
+    for (uint64_t seed : {7u, 8u}) {
+      const sim::Views a = full.CaptureAt(X_WR, {}, seed), b = only.CaptureWebcamAt(X_WR, {}, seed);
+      CHECK(b.depth_mm.empty());
+      CHECK_FALSE(a.depth_mm.empty());
+      CHECK(only.last_timings().depth_draw_ms == 0);
+      REQUIRE(a.rgb.size() == b.rgb.size());
+      CHECK(cv::norm(a.rgb, b.rgb, cv::NORM_INF) == 0);
+      CHECK(a.rgb_hi.size() == b.rgb_hi.size());
+      if (!a.rgb_hi.empty()) CHECK(cv::norm(a.rgb_hi, b.rgb_hi, cv::NORM_INF) == 0);
+      CHECK(cv::norm(a.labels, b.labels, cv::NORM_INF) == 0);
+      CHECK(cv::norm(a.surface, b.surface, cv::NORM_INF) == 0);
+      CHECK(cv::mean(b.rgb)[1] > 20);  // not a black frame
+    }
+  }
+}
+
 TEST_CASE("world state - light level and hidden and moved props and door states", "[render][state]") {
   const sim::World& w = TestWorld();
   const sim::Prop& plate = Plate(w);

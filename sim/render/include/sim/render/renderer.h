@@ -115,6 +115,12 @@ class Renderer {
   // Both cameras on their mounts from the robot base pose X_WR (X_WC = X_WR · X_RC).
   Views CaptureAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed,
                   const CaptureMotion& motion = {});
+  // The webcam alone (Views::depth_mm empty): the same images as Capture's, without the depth
+  // pass, for callers that do not use the depth frame.
+  Views CaptureWebcam(const glm::mat4& X_WC, const WorldState& state, uint64_t noise_seed,
+                      const CaptureMotion& motion = {});
+  Views CaptureWebcamAt(const glm::mat4& X_WR, const WorldState& state, uint64_t noise_seed,
+                        const CaptureMotion& motion = {});
 
   // The webcam model's state carried between captures (auto exposure); the default state for
   // the ideal camera. Set it to repeat a capture of a sequence; Reset to power-on.
