@@ -12,6 +12,7 @@
 #include "common/format.h"
 #include "describe.h"
 #include "splintr/bytes.h"
+#include "splintr/descriptor_index.h"
 #include "splintr/scene.h"
 
 namespace splintr {
@@ -22,6 +23,9 @@ void ObjectRidgeOptions::Visit(common::OptionsVisitor& v) {
   v.Field("cascades", &cascades, "Haar cascade detectors, name: cascade XML (thesis 3.3.1, Fig. 4.5)");
   v.Section("sift", "SIFT on object images and scenes", [this](common::OptionsVisitor& s) { sift.Visit(s); });
   v.Field("ratio", &ratio, "nearest/second-nearest distance ratio, (0, 1]");
+  v.Field(
+      "brute_force", &brute_force,
+      "2-NN by SIMD brute force where it is the k-d tree's exact answer (whole-byte descriptors); false = the tree");
   v.Field("orientation_bins", &orientation_bins, "orientation-difference histogram bins (thesis 3.3.1: 24)");
   v.Field("grid_cols", &grid_cols, "position cells across the image, plus one border cell each side (thesis: 8)");
   v.Field("grid_rows", &grid_rows, "position cells down the image, plus one border cell each side (thesis: 6)");
@@ -151,6 +155,7 @@ struct ObjectRidge::DatabaseObject {
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
   std::unique_ptr<DescriptorIndex> index;
+  bool whole_bytes = false;  // every descriptor value a whole number in [0, 255] (SIFT's)
 };
 
 struct ObjectRidge::Cascade {
@@ -173,6 +178,7 @@ ObjectRidge::ObjectRidge(const ObjectRidgeOptions& options) : options_(options) 
                        "object image has too little texture to recognise (need >= 4 SIFT keypoints)");
     }
     obj->index = std::make_unique<DescriptorIndex>(obj->descriptors, KdTreeOptions{});
+    obj->whole_bytes = WholeByteValues(obj->descriptors);
     database_.push_back(std::move(obj));
   }
   // Cascade detectors.
@@ -228,7 +234,11 @@ RecognitionResult ObjectRidge::Recognize(size_t index, const std::vector<cv::Key
     int cx, cy;
   };
   std::vector<Vote> votes;
-  const std::vector<Neighbours2> nn = obj.index->Knn2(descriptors);
+  // The tree is exact (eps 0); with whole bytes on both sides of at most 256 dimensions every
+  // squared distance is an integer below 2^24, exact in float, so brute force gives its answer
+  // but at a tie, which fails the ratio test either way (keypoint_ridge.h, Forward).
+  const bool brute = o.brute_force && obj.whole_bytes && descriptors.cols <= 256 && WholeByteValues(descriptors);
+  const std::vector<Neighbours2> nn = brute ? ExactKnn2(descriptors, obj.descriptors) : obj.index->Knn2(descriptors);
   const double bin_width = 360.0 / o.orientation_bins;
   const cv::Point2f centre(obj.size.width / 2.f, obj.size.height / 2.f);
   const int cols = o.grid_cols + 2, rows = o.grid_rows + 2;

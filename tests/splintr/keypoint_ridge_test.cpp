@@ -1,7 +1,10 @@
+#include "splintr/keypoint_ridge.h"
+
+#include <numeric>
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "splintr/keypoint_ridge.h"
 #include "../support/scenes.h"
 #include "splintr/scene.h"
 #include "splintr/synthetic.h"
@@ -176,6 +179,49 @@ TEST_CASE("Brute-force 2-NN equals the k-d tree's: the same distances, the same 
   CHECK(single.at(1).second == -1);
   CHECK(single.at(1).dist1_sq == 4.0f * 128);
   CHECK(ExactKnn2(cv::Mat(0, 128, CV_32F), two).empty());
+}
+
+TEST_CASE("ExactKnn2 gives a scalar reference's neighbours and distances, in every column count it takes") {
+  cv::RNG rng(18);
+  // 128 and 256 columns (and 16) take the integer kernel where the CPU has AVX2, 130 and 7 the
+  // float path; values spread over the whole byte range and crowded at small ones (SIFT's).
+  int compared = 0, ties = 0;
+  for (const int cols : {7, 16, 128, 130, 256}) {
+    for (const int rows : {1, 2, 37, 300}) {
+      for (const int top : {256, 8}) {
+        cv::Mat q8(rows + 5, cols, CV_8U), t8(rows, cols, CV_8U), q, t;
+        rng.fill(q8, cv::RNG::UNIFORM, 0, top);
+        rng.fill(t8, cv::RNG::UNIFORM, 0, top);
+        t8.row(0).copyTo(q8.row(0));  // an exact repeat: distance 0
+        q8.convertTo(q, CV_32F);
+        t8.convertTo(t, CV_32F);
+        const std::vector<Neighbours2> got = ExactKnn2(q, t);
+        REQUIRE(got.size() == static_cast<size_t>(q.rows));
+        for (int i = 0; i < q.rows; ++i) {
+          std::vector<double> d(t.rows);
+          for (int j = 0; j < t.rows; ++j) d[j] = cv::norm(q.row(i), t.row(j), cv::NORM_L2SQR);
+          std::vector<int> order(t.rows);
+          std::iota(order.begin(), order.end(), 0);
+          std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d[a] < d[b]; });
+          INFO("cols " << cols << " rows " << rows << " query " << i);
+          CHECK(got[i].first == order[0]);
+          CHECK(got[i].dist1_sq == static_cast<float>(d[order[0]]));
+          if (t.rows > 1) {
+            CHECK(got[i].dist2_sq == static_cast<float>(d[order[1]]));
+            // At a tie for second the index may be either tied row.
+            CHECK(d[got[i].second] == d[order[1]]);
+            ties += d[order[1]] == d[order[0]];
+          } else {
+            CHECK(got[i].second == -1);
+          }
+          ++compared;
+        }
+        CHECK(got[0].dist1_sq == 0.0f);
+      }
+    }
+  }
+  CHECK(compared > 3000);
+  INFO(ties << " tied nearest pairs");
 }
 
 TEST_CASE("A blank image has no keypoints") {

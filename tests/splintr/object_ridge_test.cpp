@@ -1,13 +1,16 @@
+#include "splintr/object_ridge.h"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "../support/edge_cascade.h"
+#include "../support/scenes.h"
 #include "../support/temp_dir.h"
 #include "common/errors.h"
-#include "splintr/object_ridge.h"
-#include "../support/scenes.h"
+#include "splintr/descriptor_index.h"
+#include "splintr/keypoint_ridge.h"
 #include "splintr/scene.h"
 #include "splintr/synthetic.h"
 
@@ -99,6 +102,47 @@ TEST_CASE("A textured box pasted rotated and scaled is recognised where it was p
   // The same place without the box: nothing is found.
   auto none = ridge.Extract(FusedOf(synthetic::Place({640, 480}, 11)));
   CHECK(none->FeatureCount() == 0);
+}
+
+TEST_CASE("Recognition by brute-force 2-NN gives the k-d tree's results exactly") {
+  testing::TempDir dir;
+  const cv::Mat box = synthetic::TexturedPatch({200, 160}, 7), other = synthetic::TexturedPatch({160, 160}, 22);
+  cv::imwrite(dir / "box.png", box);
+  cv::imwrite(dir / "other.png", other);
+  ObjectRidgeOptions o{.objects = {{"box", dir / "box.png"}, {"other", dir / "other.png"}}};
+  o.brute_force = false;
+  const ObjectRidge tree(o);
+  o.brute_force = true;
+  const ObjectRidge brute(o);
+  int found = 0, matches = 0;
+  for (double angle : {0.0, 25.0, -40.0, 160.0}) {
+    for (double scale : {0.5, 0.8, 1.3}) {
+      cv::Mat scene = synthetic::Place({640, 480}, 11 + static_cast<int>(angle));
+      synthetic::PasteWarped(scene, box, {400, 220}, angle, scale);
+      cv::Mat gray;
+      cv::cvtColor(scene, gray, cv::COLOR_BGR2GRAY);
+      std::vector<cv::KeyPoint> keypoints;
+      cv::Mat descriptors;
+      KeypointRidge::DetectSift(gray, o.sift, &keypoints, &descriptors);
+      REQUIRE(WholeByteValues(descriptors));  // SIFT's values: the brute-force path is taken
+      for (size_t i = 0; i < 2; ++i) {
+        INFO("angle " << angle << " scale " << scale << " object " << i);
+        const RecognitionResult a = tree.Recognize(i, keypoints, descriptors, gray.size());
+        const RecognitionResult b = brute.Recognize(i, keypoints, descriptors, gray.size());
+        CHECK(a.found == b.found);
+        CHECK(a.matches == b.matches);
+        CHECK(a.consensus == b.consensus);
+        CHECK(a.inliers == b.inliers);
+        CHECK(a.rejected == b.rejected);
+        CHECK(a.box == b.box);
+        if (!a.homography.empty()) CHECK(cv::norm(a.homography, b.homography, cv::NORM_INF) == 0);
+        found += a.found;
+        matches += a.matches;
+      }
+    }
+  }
+  CHECK(found >= 10);    // the box in (nearly) every scene: the comparison covers real fits
+  CHECK(matches > 200);  // and many ratio-test matches
 }
 
 TEST_CASE("Two objects give their acronym in left-to-right order") {

@@ -25,6 +25,10 @@ struct ObjectRidgeOptions {
   // Recognition (§3.3.1).
   SiftOptions sift{};               // SIFT on the object images and the scene
   double ratio = 0.7;               // NN / 2nd-NN distance ratio, (0, 1] (as the keypoint ridge)
+  bool brute_force = true;          // the scene's 2-NN among an object's descriptors by SIMD brute
+                                    // force (ExactKnn2) where that is the k-d tree's answer bit
+                                    // for bit (whole-byte descriptors, SIFT's); false = the tree
+                                    // (ours, issue 18: the same answers, 3x fewer cycles)
   int orientation_bins = 24;        // orientation-difference histogram bins (§3.3.1: 24)
   int grid_cols = 8;                // position cells across the image (§3.3.1: 8, plus 2 border)
   int grid_rows = 6;                // position cells down the image (§3.3.1: 6, plus 2 border)
