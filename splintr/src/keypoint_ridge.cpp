@@ -338,7 +338,21 @@ std::vector<KeypointMatch> KeypointRidge::MutualMatches(const KeypointRidgeData&
   cv::Mat queries(static_cast<int>(candidates.size()), mp->descriptors.cols, CV_32F);
   for (size_t k = 0; k < candidates.size(); ++k)
     mp->descriptors.row(candidates[k]).copyTo(queries.row(static_cast<int>(k)));
-  const std::vector<Neighbours2> backward = input.payload()->Index().Knn2(queries);
+  const auto in = input.payload();
+  std::vector<Neighbours2> backward;
+  if (options_.brute_force && in->kdtree.eps == 0 && in->whole_bytes && mp->whole_bytes && queries.cols <= 256) {
+    // By brute force (ExactKnn2: the exact tree's distances). Here the nearest's index decides,
+    // so at a tie, where the tree may keep another of the tied rows, the tree answers: the
+    // result is the tree's exactly.
+    backward = ExactKnn2(queries, in->descriptors);
+    for (size_t k = 0; k < backward.size(); ++k) {
+      if (backward[k].second >= 0 && backward[k].dist1_sq == backward[k].dist2_sq) {
+        backward[k] = in->Index().Knn2(queries.row(static_cast<int>(k))).at(0);
+      }
+    }
+  } else {
+    backward = in->Index().Knn2(queries);
+  }
   std::vector<KeypointMatch> out;
   for (size_t i = 0; i < forward.size(); ++i) {
     if (!PassesRatioTest(forward[i], options_.ratio)) continue;

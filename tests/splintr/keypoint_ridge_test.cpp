@@ -147,6 +147,7 @@ TEST_CASE("Brute-force 2-NN equals the k-d tree's: the same distances, the same 
         CHECK(brute.Compare(*in, *map).value == tree.Compare(*in, *map).value);
         const auto& ki = static_cast<const KeypointRidgeData&>(*in);
         const auto& km = static_cast<const KeypointRidgeData&>(*map);
+        if (sim == KeypointSimilarity::kVerified) CHECK(brute.MutualMatches(ki, km) == tree.MutualMatches(ki, km));
         if (sim != KeypointSimilarity::kGoodRatio) continue;
         const auto b = brute.Forward(ki, km), t = tree.Forward(ki, km);
         REQUIRE(b->size() == t->size());
@@ -166,6 +167,31 @@ TEST_CASE("Brute-force 2-NN equals the k-d tree's: the same distances, the same 
   }
   CHECK(queries > 1000);
   INFO(tied << " tied queries");
+  // Mutual matches where the backward query ties: input rows repeated (the same descriptor at
+  // two keypoints, as SIFT gives at one point with two orientations). The tree answers those,
+  // so the matches are the tree's.
+  {
+    const auto& base = static_cast<const KeypointRidgeData&>(*scenes[0]);
+    const auto& other = static_cast<const KeypointRidgeData&>(*scenes[1]);
+    const auto p = base.payload();
+    std::vector<cv::KeyPoint> kps = p->keypoints;
+    cv::Mat desc = p->descriptors.clone();
+    const int n = desc.rows;
+    for (int r = 0; r < n; r += 3) {  // every third row once more, at the end
+      kps.push_back(kps[r]);
+      desc.push_back(desc.row(r).clone());
+    }
+    const KeypointRidgeData doubled(kps, desc, p->kdtree);
+    const KeypointRidge brute(KeypointRidgeOptions{.similarity = KeypointSimilarity::kVerified, .match_cache_mb = 0});
+    const KeypointRidge tree(
+        KeypointRidgeOptions{.similarity = KeypointSimilarity::kVerified, .brute_force = false, .match_cache_mb = 0});
+    for (const KeypointRidgeData* map : {&base, &other}) {
+      // Input: the doubled set; the map's keypoints then see two equally near input rows.
+      CHECK(brute.MutualMatches(doubled, *map) == tree.MutualMatches(doubled, *map));
+      CHECK(brute.MutualMatches(*map, doubled) == tree.MutualMatches(*map, doubled));
+    }
+    CHECK_FALSE(brute.MutualMatches(doubled, other).empty());
+  }
   // Descriptors that are not whole byte values take the tree.
   cv::Mat frac(3, 128, CV_32F, cv::Scalar(0.5f));
   CHECK_FALSE(WholeByteValues(frac));

@@ -1,5 +1,9 @@
 #include "sim/render/webcam_model.h"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cassert>
@@ -119,10 +123,14 @@ struct SensorModelValues {
         k(static_cast<float>(gain / o.full_well_e)),
         read2(static_cast<float>(o.read_noise_e * o.read_noise_e)), noise(o.enabled) {}
   float operator()(float linear, internal::NormalStream& normal) const {
+    return Signal(linear, noise ? normal.Next() : 0.0f);
+  }
+  // The same with the normal draw given (read only with noise on).
+  float Signal(float linear, float normal) const {
     // Electrons, saturated at the full well; shot noise (Poisson, variance μe) and read noise
     // as one Gaussian of variance μe + σ² (the Poisson's normal approximation).
     float e = std::min(std::max(linear, 0.0f) * t * fw, fw);
-    if (noise) e += std::sqrt(e + read2) * normal.Next();
+    if (noise) e += std::sqrt(e + read2) * normal;
     return std::clamp(e * k, 0.0f, 1.0f);
   }
 };
@@ -133,8 +141,44 @@ internal::NormalStream RowNormals(uint64_t stream, int y) {
   return internal::NormalStream(stream + 0x9E3779B97F4A7C15ull * static_cast<uint64_t>(y + 1));
 }
 
-// Expose and ToneMap8 in one pass (what the camera does per frame; equal to
-// ToneMap8(Expose(...)) value for value).
+// The signals of one row of n values (SensorModelValues, value for value) given its normal
+// draws (`normals`, used only with noise on). With AVX2 eight at a time: every operation is
+// the scalar one's, in its order (max/min with the same NaN and operand rules, no fused
+// multiply-add), so the floats are the same bit for bit.
+void SignalRow(const float* in, const float* normals, int n, const SensorModelValues& s, float* out);
+
+#if defined(__x86_64__)
+__attribute__((target("avx2"))) int SignalRowAvx2(const float* in, const float* normals, int n,
+                                                  const SensorModelValues& s, float* out) {
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), t = _mm256_set1_ps(s.t),
+               fw = _mm256_set1_ps(s.fw), k = _mm256_set1_ps(s.k), read2 = _mm256_set1_ps(s.read2);
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    // std::max(x, 0) = x < 0 ? 0 : x = max_ps(0, x); std::min(e, fw) = fw < e ? fw : e = min_ps(fw, e).
+    __m256 e = _mm256_mul_ps(_mm256_mul_ps(_mm256_max_ps(zero, _mm256_loadu_ps(in + i)), t), fw);
+    e = _mm256_min_ps(fw, e);
+    if (s.noise)
+      e = _mm256_add_ps(e, _mm256_mul_ps(_mm256_sqrt_ps(_mm256_add_ps(e, read2)), _mm256_loadu_ps(normals + i)));
+    // std::clamp(v, 0, 1) = v < 0 ? 0 : (1 < v ? 1 : v).
+    _mm256_storeu_ps(out + i, _mm256_min_ps(one, _mm256_max_ps(zero, _mm256_mul_ps(e, k))));
+  }
+  return i;
+}
+#endif
+
+void SignalRow(const float* in, const float* normals, int n, const SensorModelValues& s, float* out) {
+  int i = 0;
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) i = SignalRowAvx2(in, normals, n, s, out);
+#endif
+  for (; i < n; ++i) out[i] = s.Signal(in[i], s.noise ? normals[i] : 0.0f);
+}
+
+}  // namespace
+
+// Expose and ToneMap8 in one pass (what the camera does per frame): each row's normal draws,
+// their signals (SignalRow), their levels.
 cv::Mat ExposeToneMap8(const cv::Mat& linear, double time_rel, double gain, const SensorNoiseOptions& o,
                        uint64_t seed) {
   CV_Assert(linear.depth() == CV_32F);
@@ -145,15 +189,19 @@ cv::Mat ExposeToneMap8(const cv::Mat& linear, double time_rel, double gain, cons
   cv::Mat out(linear.size(), CV_8UC(linear.channels()));
   const int n = linear.cols * linear.channels();
   cv::parallel_for_(cv::Range(0, linear.rows), [&](const cv::Range& r) {
+    std::vector<float> normals(sensor.noise ? n : 0), signal(n);
     for (int y = r.start; y < r.end; ++y) {
       internal::NormalStream normal = RowNormals(stream, y);
-      const float* in = linear.ptr<float>(y);
+      for (float& v : normals) v = normal.Next();
+      SignalRow(linear.ptr<float>(y), normals.data(), n, sensor, signal.data());
       uint8_t* px = out.ptr<uint8_t>(y);
-      for (int i = 0; i < n; ++i) px[i] = Level(sensor(in[i], normal), table, bounds);
+      for (int i = 0; i < n; ++i) px[i] = Level(signal[i], table, bounds);
     }
   });
   return out;
 }
+
+namespace {
 
 // OpenCV's camera matrix of intrinsics K (pixel centres on integers).
 cv::Matx33d CvCameraMatrix(const Intrinsics& K) {

@@ -80,8 +80,9 @@ struct KeypointRidgeOptions {
   // The 2-NN queries of a comparison by brute force (ExactKnn2: SIMD squared distances) where
   // that is exact and equal to the k-d tree's answer: kdtree.eps = 0 and both sides' descriptors
   // whole byte values (SIFT's). Ours: 4-8x faster than FLANN's exact k-d tree search in 128
-  // dimensions (280-570 keypoints a side, issue 15); no similarity changes. false = the k-d tree
-  // always.
+  // dimensions (280-570 keypoints a side, issue 15); no similarity changes. The verified
+  // similarity's backward (mutual) queries too, where the tree still answers a tied query, so
+  // that they match it exactly. false = the k-d tree always.
   bool brute_force = true;
   // A memo of the 2-nearest-neighbour queries between two fingerprints' keypoints, MB,
   // [0, 65536]; 0 = off. The same pair is compared many times in a run (retrieval, the SLAM

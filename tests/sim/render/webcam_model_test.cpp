@@ -1,3 +1,4 @@
+#include <limits>
 // The webcam model's stages on synthetic images (no OpenGL): each stage changes what it should
 // and nothing else — the tone curve and its 8-bit levels, vignetting on a flat field, the
 // EMVA 1288 noise variance on a flat field, JPEG as cv::imencode gives it, Brown–Conrady
@@ -188,6 +189,30 @@ TEST_CASE("webcam model: sensor noise on a flat field has the EMVA 1288 variance
   // Saturation: past the full well the output is 1 (at gain 1) whatever the noise.
   const cv::Mat bright = sim::Expose(cv::Mat(8, 8, CV_32FC3, cv::Scalar::all(3.0)), 1, 1, {.read_noise_e = 0}, 1);
   CHECK(cv::norm(bright, cv::Mat(8, 8, CV_32FC3, cv::Scalar::all(1.0)), cv::NORM_INF) < 0.05);
+}
+
+TEST_CASE("webcam model: the one-pass exposure and tone map equals ToneMap8(Expose) value for value", "[webcam]") {
+  // Rows of odd lengths (the eight-wide path's tail), values below 0, past saturation, at
+  // level boundaries, and NaN; noise on and off, two gains and exposure times.
+  cv::RNG rng(5);
+  for (const cv::Size size : {cv::Size(1, 3), cv::Size(7, 5), cv::Size(203, 17), cv::Size(640, 8)}) {
+    cv::Mat linear(size, CV_32FC3);
+    rng.fill(linear, cv::RNG::UNIFORM, -0.2, 1.6);
+    float* v = linear.ptr<float>(0);
+    const float special[] = {0.0f, -0.0f, 1.0f, 3.0f, std::numeric_limits<float>::quiet_NaN(), 1e-8f, 0.5f};
+    for (size_t i = 0; i < std::size(special) && i < linear.total() * 3; ++i) v[i] = special[i];
+    for (const bool noise : {true, false}) {
+      for (const auto& [time_rel, gain] : {std::pair{1.0, 1.0}, std::pair{0.37, 2.5}}) {
+        INFO(size << " noise " << noise << " time " << time_rel << " gain " << gain);
+        const sim::SensorNoiseOptions o{.enabled = noise};
+        const cv::Mat one_pass = sim::ExposeToneMap8(linear, time_rel, gain, o, 9);
+        const cv::Mat reference = sim::ToneMap8(sim::Expose(linear, time_rel, gain, o, 9));
+        REQUIRE(one_pass.size() == reference.size());
+        CHECK(cv::norm(one_pass, reference, cv::NORM_INF) == 0);
+        CHECK(cv::norm(one_pass, cv::NORM_INF) > 0);  // not all black
+      }
+    }
+  }
 }
 
 TEST_CASE("webcam model: JPEG at quality q is cv::imencode at q, and only JPEG changes", "[webcam]") {

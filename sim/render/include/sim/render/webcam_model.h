@@ -74,6 +74,9 @@ cv::Mat MotionBlur(const cv::Mat& linear, const Intrinsics& K, const glm::mat4& 
 // summed variance, seeded per row from `seed`; output linear DN = electrons · gain / full_well,
 // clipped to [0, 1]. With noise off: min(linear · time_rel, 1) · gain, clipped.
 cv::Mat Expose(const cv::Mat& linear, double time_rel, double gain, const SensorNoiseOptions& o, uint64_t seed);
+// Expose then ToneMap8 in one pass, equal to ToneMap8(Expose(...)) value for value (what the
+// camera model does per frame; eight values at a time where the CPU has AVX2).
+cv::Mat ExposeToneMap8(const cv::Mat& linear, double time_rel, double gain, const SensorNoiseOptions& o, uint64_t seed);
 
 // ---- Auto exposure ---------------------------------------------------------------------------
 // The AE's view of a frame: linear luminance (Rec. 709 weights on linear BGR) averaged down to
