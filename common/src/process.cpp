@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <malloc.h>
 
@@ -221,6 +223,11 @@ void TuneAllocator() {
   // threshold: every block over 128 KB would be mmapped, 41 s of system time).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the largest glibc accepts (HEAP_MAX_SIZE / 2)
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  // One arena per core (glibc's default is eight per core): a thread arena grows in 64 MB
+  // heaps and unmaps a heap as soon as it is free, whatever the trim threshold, so SIFT's
+  // 140 MB pyramid in a ridge thread faulted its pages in afresh every step (page faults
+  // 549k -> 221k, system time 4.6 -> 2.7 s on the default scenario).
+  mallopt(M_ARENA_MAX, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 }
 
 }  // namespace common
