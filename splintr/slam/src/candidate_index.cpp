@@ -1,5 +1,9 @@
 #include "splintr/slam/candidate_index.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -52,6 +56,35 @@ std::vector<int> FuseRanks(const std::vector<RankedSource>& sources, int top_k, 
 }
 
 // ---- The index ----------------------------------------------------------------------------
+namespace {
+
+// a · b in eight partial sums (lanes j, j + 8, ...), added in a fixed order at the end: a
+// sequential sum waits on each addition in turn (960 of them for a colour histogram), this
+// one the compiler runs in SIMD registers. The order is the code's, not the CPU's, so every
+// machine gets the same floats.
+float Dot(const float* a, const float* b, size_t n) {
+  float lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  size_t i = 0;
+#if defined(__SSE2__)
+  // The same lanes in two SSE registers (x86-64's baseline): each lane's products and sums
+  // are the scalar ones, so the result is too.
+  __m128 lo = _mm_setzero_ps(), hi = _mm_setzero_ps();
+  for (; i + 8 <= n; i += 8) {
+    lo = _mm_add_ps(lo, _mm_mul_ps(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
+    hi = _mm_add_ps(hi, _mm_mul_ps(_mm_loadu_ps(a + i + 4), _mm_loadu_ps(b + i + 4)));
+  }
+  _mm_storeu_ps(lane, lo);
+  _mm_storeu_ps(lane + 4, hi);
+#endif
+  for (; i + 8 <= n; i += 8) {
+    for (int j = 0; j < 8; ++j) lane[j] += a[i + j] * b[i + j];
+  }
+  for (; i < n; ++i) lane[i % 8] += a[i] * b[i];
+  return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
+}
+
+}  // namespace
+
 namespace {
 
 // Centred and L2-normalised: the correlation of eq. 4.4 becomes a dot product. All-equal
@@ -194,12 +227,7 @@ std::vector<RankedSource> CandidateIndex::Rank(const NodeKeys& query) const {
     const size_t dims = h.size();
     if (ids.empty() || rows->second.size() / ids.size() != dims) continue;
     std::vector<std::pair<int, double>> scored(ids.size());
-    for (size_t r = 0; r < ids.size(); ++r) {
-      const float* row = rows->second.data() + r * dims;
-      float dot = 0;
-      for (size_t d = 0; d < dims; ++d) dot += row[d] * h[d];
-      scored[r] = {ids[r], dot};
-    }
+    for (size_t r = 0; r < ids.size(); ++r) scored[r] = {ids[r], Dot(rows->second.data() + r * dims, h.data(), dims)};
     out.push_back({"histogram:" + ridge, Ranked(std::move(scored), depth)});
   }
   return out;
