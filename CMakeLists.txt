@@ -16,6 +16,11 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra)
+# No fused multiply-add contraction (GCC contracts by default wherever the target has FMA, Clang
+# within an expression): the floats then follow the source, and vectorised code that spells the
+# scalar operations out (the camera's exposure, the candidate index's dot products) gives the
+# scalar code's results under any -march.
+add_compile_options(-ffp-contract=off)
 
 # Absolute source root, for tests and tools that read checked-in data.
 add_compile_definitions(SPLINTR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

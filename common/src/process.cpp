@@ -6,7 +6,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -219,15 +218,27 @@ std::string TailOfFile(const std::string& path, int lines) {
 }
 
 void TuneAllocator() {
-  // Setting either disables glibc's dynamic threshold, so both are set (only the trim
-  // threshold: every block over 128 KB would be mmapped, 41 s of system time).
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the largest glibc accepts (HEAP_MAX_SIZE / 2)
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#ifdef __GLIBC__
+  // A user's own malloc settings win.
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if ((tunables && std::strstr(tunables, "glibc.malloc.")) || std::getenv("MALLOC_ARENA_MAX") ||
+      std::getenv("MALLOC_MMAP_THRESHOLD_") || std::getenv("MALLOC_TRIM_THRESHOLD_"))
+    return;
+  // Setting either threshold disables glibc's dynamic one, so the trim threshold is set only
+  // once the mmap threshold took (alone it would leave every block over 128 KB mmapped: 41 s of
+  // system time on the default scenario).
+  if (mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1) {  // the largest glibc accepts (HEAP_MAX_SIZE / 2)
+    // Free memory kept at the heap's top: a step's images and SIFT pyramid (about 200 MB) come
+    // back each step; more than this goes back to the system.
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  }
   // One arena per core (glibc's default is eight per core): a thread arena grows in 64 MB
   // heaps and unmaps a heap as soon as it is free, whatever the trim threshold, so SIFT's
   // 140 MB pyramid in a ridge thread faulted its pages in afresh every step (page faults
   // 549k -> 221k, system time 4.6 -> 2.7 s on the default scenario).
-  mallopt(M_ARENA_MAX, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores > 0) mallopt(M_ARENA_MAX, static_cast<int>(cores));
+#endif
 }
 
 }  // namespace common

@@ -1,12 +1,14 @@
 #include "pipeline.h"
 
-#include <yaml-cpp/yaml.h>
+#include <system_error>
+#include <utility>
 
 #include <opencv2/core.hpp>
+#include <yaml-cpp/yaml.h>
 
+#include "common/errors.h"
 #include "common/file.h"
 #include "common/json.h"
-#include "common/errors.h"
 #include "splintr/compare.h"
 #include "splintr/slam/bow_similarity.h"
 #include "splintr/slam/graphviz.h"
@@ -181,10 +183,67 @@ Score ScorePipeline(const Pipeline& p, const std::vector<StepTruth>& truth, cons
   return ScoreRun(p.state, truth, options, p.events, place_edges, p.retrievals, nodes, images);
 }
 
+MapRenderQueue::~MapRenderQueue() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+    queue_.clear();
+  }
+  changed_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void MapRenderQueue::Add(const std::string& dot_path, const std::string& svg_path) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!worker_.joinable()) {
+      try {
+        worker_ = std::thread([this] { Work(); });
+      } catch (const std::system_error&) {
+        // No thread to be had: drawn here and now, as without a queue.
+      }
+    }
+    if (worker_.joinable()) {
+      queue_.emplace_back(dot_path, svg_path);
+      changed_.notify_all();
+      return;
+    }
+  }
+  splintr::slam::RenderDot(dot_path, svg_path, "svg");
+}
+
+void MapRenderQueue::Wait() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [this] { return queue_.empty() && !busy_; });
+  if (first_error_) std::rethrow_exception(std::exchange(first_error_, nullptr));
+}
+
+void MapRenderQueue::Work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    changed_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+    if (stop_) return;
+    const auto [dot, svg] = queue_.front();
+    queue_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    std::exception_ptr error;
+    try {
+      splintr::slam::RenderDot(dot, svg, "svg");
+    } catch (...) {
+      error = std::current_exception();
+    }
+    lock.lock();
+    if (error && !first_error_) first_error_ = error;
+    busy_ = false;
+    changed_.notify_all();
+  }
+}
+
 Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, const std::vector<StepTruth>& truth,
                            const ScoreOptions& options, const std::vector<std::pair<int, int>>& place_edges,
                            const std::vector<std::string>& event_lines, const std::vector<ImageRetrieval>& images,
-                           std::vector<std::future<void>>* renders) {
+                           MapRenderQueue* renders) {
   std::string events;
   if (!event_lines.empty()) {
     for (const std::string& l : event_lines) events += l + "\n";
@@ -200,7 +259,7 @@ Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, 
   splintr::slam::WriteDot(p.state, (dir / "map.dot").string());
   const std::string dot = (dir / "map.dot").string(), svg = (dir / "map.svg").string();
   if (renders) {
-    renders->push_back(std::async(std::launch::async, [dot, svg] { splintr::slam::RenderDot(dot, svg, "svg"); }));
+    renders->Add(dot, svg);
   } else {
     splintr::slam::RenderDot(dot, svg, "svg");
   }

@@ -3,10 +3,14 @@
 // (testbed/replay.h); sim-free (part of splintr_scoring): the ground truth comes in as data.
 #pragma once
 
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <filesystem>
-#include <future>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -82,13 +86,33 @@ Score ScorePipeline(const Pipeline& p, const std::vector<StepTruth>& truth, cons
 // run holds whole), retrieval.jsonl, map.dot, map.svg, score.json and score_nodes.json into
 // `dir`, and returns the score (ScorePipeline; `place_edges` the world's ground-truth adjacency).
 // With `images` (RetrieveImages) the score holds the image-level protocol too, and
-// image_retrieval.jsonl is written. With `renders`, map.svg is drawn by a Graphviz process in
-// the background (its future appended; get() rethrows its error) while the caller goes on;
-// without, before returning.
+// Maps' pictures (map.dot -> map.svg with Graphviz) drawn one at a time on a background thread
+// while the caller goes on; synchronously when that thread cannot start.
+class MapRenderQueue {
+ public:
+  MapRenderQueue() = default;
+  ~MapRenderQueue();  // finishes the picture being drawn; drops the rest (an error path)
+  MapRenderQueue(const MapRenderQueue&) = delete;
+  MapRenderQueue& operator=(const MapRenderQueue&) = delete;
+  void Add(const std::string& dot_path, const std::string& svg_path);
+  // Waits until every picture added is drawn; rethrows the first failure in the order added.
+  void Wait();
+
+ private:
+  void Work();
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::pair<std::string, std::string>> queue_;
+  bool busy_ = false, stop_ = false;
+  std::exception_ptr first_error_;
+  std::thread worker_;
+};
+
+// image_retrieval.jsonl is written. With `renders`, map.svg is drawn there (in the background;
+// its Wait() reports a failure); without, before returning.
 Score WritePipelineResults(const Pipeline& p, const std::filesystem::path& dir, const std::vector<StepTruth>& truth,
                            const ScoreOptions& options, const std::vector<std::pair<int, int>>& place_edges,
                            const std::vector<std::string>& event_lines = {},
-                           const std::vector<ImageRetrieval>& images = {},
-                           std::vector<std::future<void>>* renders = nullptr);
+                           const std::vector<ImageRetrieval>& images = {}, MapRenderQueue* renders = nullptr);
 
 }  // namespace testbed::internal

@@ -254,10 +254,9 @@ class ScenarioRun {
     std::vector<std::pair<std::string, double>> extra_seconds = RunProfiles(&result);
     for (const auto& b : RunBaselines(&result)) extra_seconds.push_back(b);
     CheckAndWriteExpectations(&result);
-    // The maps' pictures, drawn beside the profiles and baselines; the first failure in
-    // launch order is the one reported.
-    for (std::future<void>& f : map_renders_) f.get();
-    map_renders_.clear();
+    // The maps' pictures, drawn one at a time beside the profiles and baselines; the first
+    // failure in the order added is the one reported.
+    map_renders_.Wait();
     WriteTiming(extra_seconds, &result);
     if (frames_) WriteContactSheet(out_.string(), truth_, s_.views, (out_ / "contact_sheet.jpg").string());
     WriteReport(out_.string(), world_);
@@ -602,7 +601,7 @@ class ScenarioRun {
   // The output.
   fs::path out_;
   bool frames_ = true;
-  std::vector<std::future<void>> map_renders_;  // map.svg renders in flight (Finish)
+  MapRenderQueue map_renders_;  // map.svg renders in the background (joined in Finish)
   std::string db_;
   std::unique_ptr<splintr::slam::MapStore> store_;
   // The mapping.

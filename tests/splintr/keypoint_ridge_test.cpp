@@ -191,6 +191,14 @@ TEST_CASE("Brute-force 2-NN equals the k-d tree's: the same distances, the same 
       CHECK(brute.MutualMatches(*map, doubled) == tree.MutualMatches(*map, doubled));
     }
     CHECK_FALSE(brute.MutualMatches(doubled, other).empty());
+    // The fallback is exercised: some backward query ties, and there the tree keeps another
+    // of the tied rows than brute force's lowest (else this check would prove nothing).
+    const auto q = other.payload();
+    const std::vector<Neighbours2> b = ExactKnn2(q->descriptors, desc);
+    const std::vector<Neighbours2> t = doubled.payload()->Index().Knn2(q->descriptors);
+    int differ = 0;
+    for (size_t k = 0; k < b.size(); ++k) differ += b[k].dist1_sq == b[k].dist2_sq && b[k].first != t[k].first;
+    CHECK(differ > 0);
   }
   // Descriptors that are not whole byte values take the tree.
   cv::Mat frac(3, 128, CV_32F, cv::Scalar(0.5f));
@@ -245,6 +253,12 @@ TEST_CASE("ExactKnn2 gives a scalar reference's neighbours and distances, in eve
         CHECK(got[0].dist1_sq == 0.0f);
       }
     }
+    // The largest distance there is: all 0 against all 255, below 2^24 at 256 columns.
+    const cv::Mat zeros(1, cols, CV_32F, cv::Scalar(0.0f)), full(2, cols, CV_32F, cv::Scalar(255.0f));
+    const auto far = ExactKnn2(zeros, full);
+    CHECK(far.at(0).first == 0);
+    CHECK(far.at(0).dist1_sq == static_cast<float>(255 * 255 * cols));
+    CHECK(far.at(0).dist2_sq == static_cast<float>(255 * 255 * cols));
   }
   CHECK(compared > 3000);
   INFO(ties << " tied nearest pairs");

@@ -38,11 +38,13 @@ std::string FindExecutable(const std::string& name);
 
 // Sets glibc malloc's thresholds for a process that allocates and frees large images every
 // frame (called first thing in main): blocks up to 32 MB (a 1600x1200 RGBA float render is
-// 30.7 MB) come from the heap instead of a fresh mmap each, and the heap is returned to the
-// system only above 512 MB free at its top. Each fresh mapping is paid again in page faults
-// and zeroed pages: on the default scenario this took 47 -> 41 s wall, 10 -> 4 s system time;
-// one malloc arena per core (M_ARENA_MAX) took page faults 549k -> 221k
-// (docs/performance.md). Results are unchanged; only where memory comes from.
+// 30.7 MB) come from the heap instead of a fresh mmap each, the heap keeps up to 256 MB free at
+// its top, and there is one arena per core. Each fresh mapping is paid again in page faults
+// and zeroed pages: on the default scenario this took 47 -> 41 s wall, 10 -> 4 s system time,
+// and the arenas page faults 549k -> 221k (docs/performance.md). Results are unchanged; only
+// where memory comes from. Does nothing when the user set malloc's own tunables (GLIBC_TUNABLES
+// glibc.malloc.*, MALLOC_ARENA_MAX, MALLOC_MMAP_THRESHOLD_, MALLOC_TRIM_THRESHOLD_) and on
+// other C libraries.
 void TuneAllocator();
 
 // This process's executable (/proc/self/exe resolved).

@@ -52,9 +52,10 @@ bool WholeByteValues(const cv::Mat& descriptors);
 // Exact two nearest neighbours by brute force, for CV_32F descriptors of whole byte values on
 // both sides (at most 256 columns): every squared distance is then an integer below 2^24, exact
 // in float whatever the order of summation, so the distances equal the exact k-d tree's
-// (eps = 0) bit for bit. Computed in integers with AVX2 where the CPU has it (16-bit
-// differences, 32-bit sums: the same integers), else by cv::batchDistance in float. Ties on the nearest keep the lowest
-// row (the tree may keep another; such a query never passes a ratio test below 1, so no similarity differs).
+// (eps = 0) bit for bit. Computed in integers with AVX2 where the CPU has it and the column
+// count is a multiple of 16 (16-bit differences, 32-bit sums: the same integers), else by
+// cv::batchDistance in float. Values that are not whole bytes are outside the contract. Ties on the nearest keep the
+// lowest row (the tree may keep another; such a query never passes a ratio test below 1, so no similarity differs).
 std::vector<Neighbours2> ExactKnn2(const cv::Mat& queries, const cv::Mat& train);
 
 // Nearest/second-nearest ratio test on squared distances (Lowe 2004; Hess's SIFT library

@@ -60,8 +60,11 @@ namespace {
 
 // a · b in eight partial sums (lanes j, j + 8, ...), added in a fixed order at the end: a
 // sequential sum waits on each addition in turn (960 of them for a colour histogram), this
-// one the compiler runs in SIMD registers. The order is the code's, not the CPU's, so every
-// machine gets the same floats.
+// one runs in SIMD registers. The order is the code's, not the CPU's (and the build does not
+// contract to fused multiply-adds, CMakeLists.txt), so the floats do not depend on the machine.
+// They can differ from a sequential sum's in the last bits, so a near-tie in the histogram
+// ranking could fall the other way than before this change (index mode only; the default
+// scenario's index-mode outputs are byte-identical before and after).
 float Dot(const float* a, const float* b, size_t n) {
   float lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   size_t i = 0;
@@ -82,10 +85,6 @@ float Dot(const float* a, const float* b, size_t n) {
   for (; i < n; ++i) lane[i % 8] += a[i] * b[i];
   return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
 }
-
-}  // namespace
-
-namespace {
 
 // Centred and L2-normalised: the correlation of eq. 4.4 becomes a dot product. All-equal
 // bins (no variance) give the zero vector, which correlates with nothing.

@@ -1,20 +1,20 @@
-#include <limits>
 // The webcam model's stages on synthetic images (no OpenGL): each stage changes what it should
 // and nothing else — the tone curve and its 8-bit levels, vignetting on a flat field, the
 // EMVA 1288 noise variance on a flat field, JPEG as cv::imencode gives it, Brown–Conrady
 // distortion of a known point and its undistortion, motion blur only with motion, auto
 // exposure's convergence and lag, determinism of a sequence.
-#include <catch2/catch.hpp>
+#include "sim/render/webcam_model.h"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
+#include <catch2/catch.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/rng.h"
-#include "sim/render/webcam_model.h"
 
 namespace {
 
