@@ -287,9 +287,8 @@ std::shared_ptr<const std::vector<Neighbours2>> KeypointRidge::Forward(const Key
                                                                        const KeypointRidgeData& map) const {
   const auto query = [&] {
     const auto in = input.payload(), mp = map.payload();
-    // Exact only while every squared distance stays below 2^24: at most 258 dimensions of bytes.
-    if (options_.brute_force && mp->kdtree.eps == 0 && in->whole_bytes && mp->whole_bytes &&
-        in->descriptors.cols <= 256) {
+    if (options_.brute_force &&
+        ExactKnn2MatchesTree(mp->kdtree.eps, in->whole_bytes, mp->whole_bytes, in->descriptors.cols)) {
       return std::make_shared<const std::vector<Neighbours2>>(ExactKnn2(in->descriptors, mp->descriptors));
     }
     return std::make_shared<const std::vector<Neighbours2>>(mp->Index().Knn2(in->descriptors));
@@ -340,7 +339,7 @@ std::vector<KeypointMatch> KeypointRidge::MutualMatches(const KeypointRidgeData&
     mp->descriptors.row(candidates[k]).copyTo(queries.row(static_cast<int>(k)));
   const auto in = input.payload();
   std::vector<Neighbours2> backward;
-  if (options_.brute_force && in->kdtree.eps == 0 && in->whole_bytes && mp->whole_bytes && queries.cols <= 256) {
+  if (options_.brute_force && ExactKnn2MatchesTree(in->kdtree.eps, mp->whole_bytes, in->whole_bytes, queries.cols)) {
     // By brute force (ExactKnn2: the exact tree's distances). Here the nearest's index decides,
     // so at a tie, where the tree may keep another of the tied rows, the tree answers: the
     // result is the tree's exactly.

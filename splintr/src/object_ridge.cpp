@@ -223,6 +223,11 @@ bool IsConvexQuad(const std::vector<cv::Point2f>& q) {
 
 RecognitionResult ObjectRidge::Recognize(size_t index, const std::vector<cv::KeyPoint>& keypoints,
                                          const cv::Mat& descriptors, cv::Size scene) const {
+  return Recognize(index, keypoints, descriptors, WholeByteValues(descriptors), scene);
+}
+
+RecognitionResult ObjectRidge::Recognize(size_t index, const std::vector<cv::KeyPoint>& keypoints,
+                                         const cv::Mat& descriptors, bool scene_whole_bytes, cv::Size scene) const {
   const DatabaseObject& obj = *database_.at(index);
   const ObjectRidgeOptions& o = options_;
   RecognitionResult r;
@@ -234,10 +239,10 @@ RecognitionResult ObjectRidge::Recognize(size_t index, const std::vector<cv::Key
     int cx, cy;
   };
   std::vector<Vote> votes;
-  // The tree is exact (eps 0); with whole bytes on both sides of at most 256 dimensions every
-  // squared distance is an integer below 2^24, exact in float, so brute force gives its answer
-  // but at a tie, which fails the ratio test either way (keypoint_ridge.h, Forward).
-  const bool brute = o.brute_force && obj.whole_bytes && descriptors.cols <= 256 && WholeByteValues(descriptors);
+  // The tree is exact (KdTreeOptions{}: eps 0), so brute force gives its answer but at a tie,
+  // which fails the ratio test either way (keypoint_ridge.h, Forward).
+  const bool brute =
+      o.brute_force && ExactKnn2MatchesTree(KdTreeOptions{}.eps, scene_whole_bytes, obj.whole_bytes, descriptors.cols);
   const std::vector<Neighbours2> nn = brute ? ExactKnn2(descriptors, obj.descriptors) : obj.index->Knn2(descriptors);
   const double bin_width = 360.0 / o.orientation_bins;
   const cv::Point2f centre(obj.size.width / 2.f, obj.size.height / 2.f);
@@ -355,8 +360,9 @@ std::shared_ptr<const RidgeData> ObjectRidge::Extract(const FusedScene& scene) c
   // Recognition against the object database.
   if (!database_.empty()) {
     const auto sift = KeypointRidge::SceneSift(scene, options_.sift);
+    const bool whole_bytes = WholeByteValues(sift->descriptors);
     for (size_t i = 0; i < database_.size(); ++i) {
-      const RecognitionResult r = Recognize(i, sift->keypoints, sift->descriptors, scene.gray.size());
+      const RecognitionResult r = Recognize(i, sift->keypoints, sift->descriptors, whole_bytes, scene.gray.size());
       if (r.found) found.push_back({database_[i]->name, r.box, false, r.inliers});
     }
   }

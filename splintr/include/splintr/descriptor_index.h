@@ -54,9 +54,16 @@ bool WholeByteValues(const cv::Mat& descriptors);
 // in float whatever the order of summation, so the distances equal the exact k-d tree's
 // (eps = 0) bit for bit. Computed in integers with AVX2 where the CPU has it and the column
 // count is a multiple of 16 (16-bit differences, 32-bit sums: the same integers), else by
-// cv::batchDistance in float. Values that are not whole bytes are outside the contract. Ties on the nearest keep the
-// lowest row (the tree may keep another; such a query never passes a ratio test below 1, so no similarity differs).
+// cv::batchDistance in float. Values that are not whole bytes are outside the contract. Ties
+// on the nearest keep the lowest row (the tree may keep another; such a query never passes a
+// ratio test below 1, so no similarity differs).
 std::vector<Neighbours2> ExactKnn2(const cv::Mat& queries, const cv::Mat& train);
+
+// Whether ExactKnn2 gives the distances of a k-d tree built with search approximation `eps`:
+// exact search, whole bytes on both sides, at most 256 columns (below 2^24, see above).
+inline bool ExactKnn2MatchesTree(double eps, bool queries_whole_bytes, bool train_whole_bytes, int cols) {
+  return eps == 0 && queries_whole_bytes && train_whole_bytes && cols <= 256;
+}
 
 // Nearest/second-nearest ratio test on squared distances (Lowe 2004; Hess's SIFT library
 // [26] uses NN_SQ_DIST_RATIO_THR = 0.49, i.e. a distance ratio of 0.7).

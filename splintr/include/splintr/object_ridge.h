@@ -114,6 +114,9 @@ class ObjectRidge : public Ridge {
  private:
   struct DatabaseObject;
   struct Cascade;
+  // Recognize with whether the scene's descriptors are whole bytes known (once per scene).
+  RecognitionResult Recognize(size_t index, const std::vector<cv::KeyPoint>& keypoints, const cv::Mat& descriptors,
+                              bool scene_whole_bytes, cv::Size scene_size) const;
   ObjectRidgeOptions options_;
   std::vector<std::unique_ptr<DatabaseObject>> database_;
   std::vector<std::unique_ptr<Cascade>> cascades_;
