@@ -95,6 +95,28 @@ void BowIndex::Clear() {
   slot_of_.clear();
 }
 
+BowVector BowIndex::VectorOf(int node_id) const {
+  BowVector v;
+  const auto it = slot_of_.find(node_id);
+  if (it == slot_of_.end()) return v;
+  // Words ascending, as Vectorise made them; a node has at most one posting per word.
+  for (size_t w = 0; w < postings_.size(); ++w) {
+    for (const Posting& p : postings_[w]) {
+      if (p.slot == it->second) {
+        v.entries.emplace_back(static_cast<uint32_t>(w), p.weight);
+        break;
+      }
+    }
+  }
+  return v;
+}
+
+void BowIndex::ShrinkToFit() {
+  for (std::vector<Posting>& list : postings_) list.shrink_to_fit();
+  slots_.shrink_to_fit();
+  free_slots_.shrink_to_fit();
+}
+
 std::vector<BowHit> BowIndex::Query(const std::vector<int>& words, int top_k) const {
   return Query(Vectorise(words), top_k);
 }

@@ -1,7 +1,8 @@
 #include "splintr/slam/candidate_index.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#define SPLINTR_HAVE_AVX2_KERNEL 1
 #endif
 
 #include <algorithm>
@@ -58,32 +59,61 @@ std::vector<int> FuseRanks(const std::vector<RankedSource>& sources, int top_k, 
 // ---- The index ----------------------------------------------------------------------------
 namespace {
 
-// a · b in eight partial sums (lanes j, j + 8, ...), added in a fixed order at the end: a
-// sequential sum waits on each addition in turn (960 of them for a colour histogram), this
-// one runs in SIMD registers. The order is the code's, not the CPU's (and the build does not
-// contract to fused multiply-adds, CMakeLists.txt), so the floats do not depend on the machine.
-// They can differ from a sequential sum's in the last bits, so a near-tie in the histogram
-// ranking could fall the other way than before this change (index mode only; the default
-// scenario's index-mode outputs are byte-identical before and after).
-float Dot(const float* a, const float* b, size_t n) {
-  float lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+// sum a_i b_i of two one-byte keys, exact in 32 bits (|a_i b_i| <= 127^2: 133,000 bins before
+// it could overflow), so every code path below gives the same integer.
+int32_t DotScalar(const int8_t* a, const int8_t* b, size_t n) {
+  int32_t sum = 0;
+  for (size_t i = 0; i < n; ++i) sum += int32_t{a[i]} * int32_t{b[i]};
+  return sum;
+}
+
+#ifdef SPLINTR_HAVE_AVX2_KERNEL
+// 32 bins at a time: bytes widened to 16 bits, products summed in pairs into 32 bits (vpmaddwd).
+__attribute__((target("avx2"))) int32_t DotAvx2(const int8_t* a, const int8_t* b, size_t n) {
+  __m256i acc = _mm256_setzero_si256();
   size_t i = 0;
-#if defined(__SSE2__)
-  // The same lanes in two SSE registers (x86-64's baseline): each lane's products and sums
-  // are the scalar ones, so the result is too.
-  __m128 lo = _mm_setzero_ps(), hi = _mm_setzero_ps();
-  for (; i + 8 <= n; i += 8) {
-    lo = _mm_add_ps(lo, _mm_mul_ps(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
-    hi = _mm_add_ps(hi, _mm_mul_ps(_mm_loadu_ps(a + i + 4), _mm_loadu_ps(b + i + 4)));
+  for (; i + 32 <= n; i += 32) {
+    const __m256i va = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(a + i));
+    const __m256i vb = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b + i));
+    const __m256i a_lo = _mm256_cvtepi8_epi16(_mm256_castsi256_si128(va));
+    const __m256i a_hi = _mm256_cvtepi8_epi16(_mm256_extracti128_si256(va, 1));
+    const __m256i b_lo = _mm256_cvtepi8_epi16(_mm256_castsi256_si128(vb));
+    const __m256i b_hi = _mm256_cvtepi8_epi16(_mm256_extracti128_si256(vb, 1));
+    acc = _mm256_add_epi32(acc, _mm256_madd_epi16(a_lo, b_lo));
+    acc = _mm256_add_epi32(acc, _mm256_madd_epi16(a_hi, b_hi));
   }
-  _mm_storeu_ps(lane, lo);
-  _mm_storeu_ps(lane + 4, hi);
+  __m128i s = _mm_add_epi32(_mm256_castsi256_si128(acc), _mm256_extracti128_si256(acc, 1));
+  s = _mm_add_epi32(s, _mm_shuffle_epi32(s, 0x4E));
+  s = _mm_add_epi32(s, _mm_shuffle_epi32(s, 0xB1));
+  return _mm_cvtsi128_si32(s) + DotScalar(a + i, b + i, n - i);
+}
+
+bool HaveAvx2() {
+  static const bool have = __builtin_cpu_supports("avx2");
+  return have;
+}
 #endif
-  for (; i + 8 <= n; i += 8) {
-    for (int j = 0; j < 8; ++j) lane[j] += a[i + j] * b[i + j];
+
+int32_t Dot(const int8_t* a, const int8_t* b, size_t n) {
+#ifdef SPLINTR_HAVE_AVX2_KERNEL
+  if (HaveAvx2()) return DotAvx2(a, b, n);
+#endif
+  return DotScalar(a, b, n);
+}
+
+// The one-byte key of a standardised histogram (header comment): q into `out`, s returned.
+float Quantise(const std::vector<float>& x, int8_t* out) {
+  float max = 0;
+  for (float v : x) max = std::max(max, std::fabs(v));
+  if (!(max > 0)) {
+    std::fill(out, out + x.size(), int8_t{0});
+    return 0;
   }
-  for (; i < n; ++i) lane[i % 8] += a[i] * b[i];
-  return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
+  const float s = max / 127.0f;
+  for (size_t i = 0; i < x.size(); ++i) {
+    out[i] = static_cast<int8_t>(std::clamp(std::lround(x[i] / s), -127L, 127L));
+  }
+  return s;
 }
 
 // Centred and L2-normalised: the correlation of eq. 4.4 becomes a dot product. All-equal
@@ -163,34 +193,52 @@ NodeKeys CandidateIndex::KeysOf(const Fingerprint& fp, bool with_words) const {
 
 void CandidateIndex::Add(int id, NodeKeys keys) {
   assert(id == size() && "nodes are added in id order");
-  (void)id;
   bow_.Insert(id, keys.bow);
   for (const auto& [ridge, terms] : keys.terms) {
     for (const std::string& t : terms) terms_[ridge].postings[t].push_back(id);
   }
   for (const auto& [ridge, h] : keys.histograms) {
-    std::vector<float>& rows = dense_[ridge];
-    std::vector<int>& ids = dense_ids_[ridge];
+    DenseKeys& d = dense_[ridge];
     // A map's histograms all have the same shape; one of another is a broken invariant.
-    if (!ids.empty() && rows.size() / ids.size() != h.size()) {
+    if (!d.ids.empty() && d.dims != h.size()) {
       throw common::InputError("<candidate index>", "histogram", ridge, "histograms of different sizes in one map");
     }
-    rows.insert(rows.end(), h.begin(), h.end());
-    ids.push_back(id);
+    d.dims = h.size();
+    const size_t row = d.ids.size();
+    if (row % DenseKeys::kRowsPerBlock == 0) {
+      d.blocks.emplace_back();
+      d.blocks.back().reserve(DenseKeys::kRowsPerBlock * d.dims);
+    }
+    std::vector<int8_t>& block = d.blocks.back();
+    block.resize(block.size() + d.dims);
+    d.scales.push_back(Quantise(h, block.data() + block.size() - d.dims));
+    d.ids.push_back(id);
   }
-  keys.histograms.clear();
-  nodes_.push_back(std::move(keys));
+  if (!keys.bow.entries.empty()) unsaved_bow_.emplace(id, std::move(keys.bow));
+  size_ = id + 1;
+}
+
+void CandidateIndex::ForgetVectorsBelow(int id) {
+  unsaved_bow_.erase(unsaved_bow_.begin(), unsaved_bow_.lower_bound(id));
 }
 
 NodeKeys CandidateIndex::keys(int id) const {
-  NodeKeys k = nodes_.at(id);
-  for (const auto& [ridge, ids] : dense_ids_) {
-    const auto it = std::lower_bound(ids.begin(), ids.end(), id);
-    if (it == ids.end() || *it != id) continue;
-    const std::vector<float>& rows = dense_.at(ridge);
-    const size_t dims = rows.size() / ids.size(), row = static_cast<size_t>(it - ids.begin());
-    k.histograms[ridge].assign(rows.begin() + static_cast<long>(row * dims),
-                               rows.begin() + static_cast<long>((row + 1) * dims));
+  NodeKeys k;
+  if (id < 0 || id >= size()) throw std::out_of_range("CandidateIndex::keys: no node " + std::to_string(id));
+  const auto bow = unsaved_bow_.find(id);
+  k.bow = bow != unsaved_bow_.end() ? bow->second : bow_.VectorOf(id);
+  for (const auto& [ridge, t] : terms_) {
+    for (const auto& [term, ids] : t.postings) {
+      if (std::binary_search(ids.begin(), ids.end(), id)) k.terms[ridge].push_back(term);  // terms ascending
+    }
+  }
+  for (const auto& [ridge, d] : dense_) {
+    const auto it = std::lower_bound(d.ids.begin(), d.ids.end(), id);
+    if (it == d.ids.end() || *it != id) continue;
+    const size_t row = static_cast<size_t>(it - d.ids.begin());
+    const int8_t* q = d.Row(row);
+    std::vector<float>& h = k.histograms[ridge];
+    for (size_t i = 0; i < d.dims; ++i) h.push_back(d.scales[row] * static_cast<float>(q[i]));
   }
   return k;
 }
@@ -218,15 +266,18 @@ std::vector<RankedSource> CandidateIndex::Rank(const NodeKeys& query) const {
     }
     out.push_back({"terms:" + ridge, Ranked({score.begin(), score.end()}, depth)});
   }
-  // Histograms: correlation, brute force over the map.
+  // Histograms: correlation of the one-byte keys, brute force over the map.
   for (const auto& [ridge, h] : query.histograms) {
-    const auto rows = dense_.find(ridge);
-    if (rows == dense_.end()) continue;
-    const std::vector<int>& ids = dense_ids_.at(ridge);
-    const size_t dims = h.size();
-    if (ids.empty() || rows->second.size() / ids.size() != dims) continue;
-    std::vector<std::pair<int, double>> scored(ids.size());
-    for (size_t r = 0; r < ids.size(); ++r) scored[r] = {ids[r], Dot(rows->second.data() + r * dims, h.data(), dims)};
+    const auto found = dense_.find(ridge);
+    if (found == dense_.end()) continue;
+    const DenseKeys& d = found->second;
+    if (d.ids.empty() || d.dims != h.size()) continue;
+    std::vector<int8_t> q(h.size());
+    const double sq = Quantise(h, q.data());
+    std::vector<std::pair<int, double>> scored(d.ids.size());
+    for (size_t r = 0; r < d.ids.size(); ++r) {
+      scored[r] = {d.ids[r], sq * d.scales[r] * static_cast<double>(Dot(d.Row(r), q.data(), d.dims))};
+    }
     out.push_back({"histogram:" + ridge, Ranked(std::move(scored), depth)});
   }
   return out;
@@ -236,7 +287,11 @@ std::vector<int> CandidateIndex::Candidates(const NodeKeys& query) const {
   return FuseRanks(Rank(query), options_.top_k, options_.rrf_k);
 }
 
-std::string CandidateIndex::BowRecord(int id) const { return EncodeBowVector(nodes_.at(id).bow, bow_.vocabulary_id()); }
+std::string CandidateIndex::BowRecord(int id) const {
+  if (id < 0 || id >= size()) throw std::out_of_range("CandidateIndex::BowRecord: no node " + std::to_string(id));
+  const auto it = unsaved_bow_.find(id);
+  return EncodeBowVector(it != unsaved_bow_.end() ? it->second : bow_.VectorOf(id), bow_.vocabulary_id());
+}
 
 BowVector CandidateIndex::DecodeBowRecord(const std::string& bytes, const std::string& source) const {
   return DecodeBowVector(bytes, bow_.vocabulary_id(), bow_.WordCount(), source);
@@ -247,8 +302,8 @@ void CandidateIndex::Rebuild(const std::vector<const Fingerprint*>& creating,
   bow_.Clear();
   terms_.clear();
   dense_.clear();
-  dense_ids_.clear();
-  nodes_.clear();
+  unsaved_bow_.clear();
+  size_ = 0;
   for (size_t id = 0; id < creating.size(); ++id) {
     const auto rec = bow_records.find(static_cast<int>(id));
     // The terms and histograms are cheap to take again; the words come from the record when
@@ -264,10 +319,20 @@ void CandidateIndex::Rebuild(const std::vector<const Fingerprint*>& creating,
         k = KeysOf(*creating[id], false);
         k.bow = DecodeBowRecord(rec->second, source + " (node " + std::to_string(id) + ")");
         Add(static_cast<int>(id), std::move(k));
+        unsaved_bow_.erase(static_cast<int>(id));  // stored already
         continue;
       }
     }
     Add(static_cast<int>(id), KeysOf(*creating[id]));
+  }
+  // The lists grew by doubling; a rebuilt map keeps only what it holds.
+  bow_.ShrinkToFit();
+  for (auto& [ridge, t] : terms_) {
+    for (auto& [term, ids] : t.postings) ids.shrink_to_fit();
+  }
+  for (auto& [ridge, d] : dense_) {
+    d.scales.shrink_to_fit();
+    d.ids.shrink_to_fit();
   }
 }
 
@@ -276,14 +341,12 @@ size_t CandidateIndex::MemoryBytes() const {
   for (const auto& [ridge, t] : terms_) {
     for (const auto& [term, ids] : t.postings) bytes += term.capacity() + ids.capacity() * sizeof(int) + 64;
   }
-  for (const auto& [ridge, rows] : dense_) bytes += rows.capacity() * sizeof(float);
-  for (const auto& [ridge, ids] : dense_ids_) bytes += ids.capacity() * sizeof(int);
-  for (const NodeKeys& k : nodes_) {
-    bytes += sizeof(NodeKeys) + k.bow.entries.capacity() * sizeof(k.bow.entries[0]);
-    for (const auto& [ridge, terms] : k.terms) {
-      for (const std::string& t : terms) bytes += sizeof(std::string) + t.capacity();
-    }
+  for (const auto& [ridge, d] : dense_) {
+    for (const std::vector<int8_t>& b : d.blocks) bytes += b.capacity();
+    bytes += d.blocks.capacity() * sizeof(d.blocks[0]) + d.scales.capacity() * sizeof(float) +
+             d.ids.capacity() * sizeof(int);
   }
+  for (const auto& [id, v] : unsaved_bow_) bytes += sizeof(v) + 48 + v.entries.capacity() * sizeof(v.entries[0]);
   return bytes;
 }
 

@@ -533,7 +533,7 @@ void MapStore::CheckState(const SlamState& state) {
 }
 
 void MapStore::Commit(const SlamState& state, const Event& event, const Attachments& attachments,
-                      const CandidateIndex* index) {
+                      CandidateIndex* index) {
   if (mode_ == Mode::kReadOnly) Fail("map is open read-only");
   std::vector<int> written;  // nodes whose fingerprints this step wrote
   Exec("BEGIN IMMEDIATE");
@@ -635,6 +635,8 @@ void MapStore::Commit(const SlamState& state, const Event& event, const Attachme
       for (size_t k = 0; k < n.fingerprints.size(); ++k) Spill(id, n.fingerprints[k], n.fingerprint_steps[k]);
     }
   }
+  // The index need not keep the BoW vectors now stored (it reads them back from its postings).
+  if (index) index->ForgetVectorsBelow(std::min(index->size(), state.map.size()));
   nodes_persisted_ = state.map.size();
   edges_persisted_ = static_cast<int>(state.map.edges().size());
   for (int id = 0; id < state.map.size(); ++id) {

@@ -164,7 +164,131 @@ TEST_CASE("candidate index rebuilt from stored BoW vectors equals the incrementa
       {Descriptors({0, 1}, 1), Descriptors({2, 3}, 2)}, VocabularyOptions{.branching = 2, .depth = 1, .seed = 1}));
   CandidateIndex foreign(other);
   foreign.Rebuild(creating, records, "<test>");
-  CHECK(foreign.keys(0) == foreign.KeysOf(places[0]));
+  const NodeKeys kept = foreign.keys(0), fresh = foreign.KeysOf(places[0]);
+  CHECK(kept.bow == fresh.bow);
+  CHECK(kept.terms == fresh.terms);
+  REQUIRE(kept.histograms.size() == 1);
+  REQUIRE(kept.histograms.at("color").size() == fresh.histograms.at("color").size());
+}
+
+// The largest |x_i| of a histogram: its one-byte key's step is this / 127.
+float MaxAbs(const std::vector<float>& x) {
+  float m = 0;
+  for (float v : x) m = std::max(m, std::fabs(v));
+  return m;
+}
+
+// A histogram of `bins` random non-negative bins with a few peaks (like a colour histogram).
+std::vector<float> RandomHistogram(size_t bins, common::SplitMix64* rng) {
+  std::vector<float> h(bins);
+  for (float& x : h) x = rng->Uniform() < 0.8 ? 0.0f : static_cast<float>(rng->Uniform());
+  for (int k = 0; k < 3; ++k) h[rng->Below(bins)] += static_cast<float>(5 * rng->Uniform());
+  return h;
+}
+
+Fingerprint HistogramOnly(const std::vector<float>& h) {
+  Fingerprint fp;
+  fp.ridges.emplace_back(
+      "color", std::make_shared<ColorRidgeData>(
+                   cv::Mat(1, static_cast<int>(h.size()), CV_32F, const_cast<float*>(h.data())).clone(), 1000));
+  return fp;
+}
+
+TEST_CASE("candidate index: histograms kept as one-byte keys, within half a step of the standardised bins") {
+  CandidateIndex index(Options(5));
+  common::SplitMix64 rng(7);
+  // 960 bins (the colour ridge's default), 33 bins (not a multiple of the SIMD width).
+  for (size_t bins : {size_t{960}, size_t{33}}) {
+    CandidateIndex one(Options(5));
+    const Fingerprint fp = HistogramOnly(RandomHistogram(bins, &rng));
+    const NodeKeys fresh = one.KeysOf(fp);
+    one.Add(0, fresh);
+    const std::vector<float>& x = fresh.histograms.at("color");
+    const std::vector<float> kept = one.keys(0).histograms.at("color");
+    REQUIRE(kept.size() == bins);
+    const float step = MaxAbs(x) / 127.0f;
+    REQUIRE(step > 0);
+    float worst = 0;
+    for (size_t i = 0; i < bins; ++i) worst = std::max(worst, std::fabs(kept[i] - x[i]));
+    CHECK(worst <= step / 2 * 1.0001f);
+    CHECK(worst > 0);  // it is quantised, not the floats
+  }
+  // An all-equal histogram standardises to zeros: its key is zero and it ranks nowhere.
+  CandidateIndex flat(Options(5));
+  flat.Add(0, flat.KeysOf(HistogramOnly(std::vector<float>(960, 2.0f))));
+  const std::vector<float> zeros = flat.keys(0).histograms.at("color");
+  CHECK(zeros == std::vector<float>(960, 0.0f));
+  for (const RankedSource& r : flat.Rank(flat.KeysOf(HistogramOnly(RandomHistogram(960, &rng))))) {
+    if (r.name == "histogram:color") CHECK(r.nodes.empty());
+  }
+}
+
+TEST_CASE("candidate index: the histogram ranking by one-byte keys agrees with the float correlation") {
+  // 2,500 random histograms (three blocks of rows, the last partly filled); each query is a
+  // noisy copy of one of them. The reference ranks by the float dot product of the standardised
+  // histograms; the index must put the same node first, and its top 10 must be the reference's
+  // wherever the reference's scores are further apart than the keys' error.
+  constexpr int kNodes = 2500;
+  common::SplitMix64 rng(11);
+  CandidateIndexOptions o = Options(5);
+  o.source_depth = 10;
+  CandidateIndex index(o);
+  std::vector<std::vector<float>> standardised;
+  for (int i = 0; i < kNodes; ++i) {
+    NodeKeys k = index.KeysOf(HistogramOnly(RandomHistogram(960, &rng)));
+    standardised.push_back(k.histograms.at("color"));
+    index.Add(i, std::move(k));
+  }
+  REQUIRE(index.size() == kNodes);
+  int same_first = 0, queries = 0;
+  for (int target : {0, 1023, 1024, 2047, 2048, 2499, 77, 1500}) {
+    std::vector<float> noisy = index.keys(target).histograms.at("color");
+    for (float& v : noisy) v += static_cast<float>(0.01 * (rng.Uniform() - 0.5));
+    const NodeKeys q = index.KeysOf(HistogramOnly(noisy));
+    const std::vector<float>& qx = q.histograms.at("color");
+    std::vector<std::pair<double, int>> ref;
+    for (int i = 0; i < kNodes; ++i) {
+      double dot = 0;
+      for (size_t b = 0; b < qx.size(); ++b) dot += double{qx[b]} * standardised[i][b];
+      ref.emplace_back(-dot, i);
+    }
+    std::sort(ref.begin(), ref.end());
+    std::vector<int> got;
+    for (const RankedSource& r : index.Rank(q)) {
+      if (r.name == "histogram:color") got = r.nodes;
+    }
+    REQUIRE(got.size() == 10);
+    ++queries;
+    same_first += got.front() == ref.front().second;
+    CHECK(got.front() == target);
+    // Each of the reference's first 10 whose score beats the 11th's by more than 0.05 is in.
+    for (int r = 0; r < 10; ++r) {
+      if (-ref[r].first - -ref[10].first > 0.05) CHECK(std::count(got.begin(), got.end(), ref[r].second) == 1);
+    }
+  }
+  CHECK(same_first == queries);
+}
+
+TEST_CASE("candidate index: forgetting stored BoW vectors keeps every record and answer, in less memory") {
+  CandidateIndex index(Options(4));
+  const std::vector<Fingerprint> places = Places();
+  std::vector<std::string> records;
+  for (int i = 0; i < 8; ++i) {
+    index.Add(i, index.KeysOf(places[i]));
+    records.push_back(index.BowRecord(i));
+  }
+  const Fingerprint query = Place({6, 7}, {"ROOM 1103"}, {"exit_sign"}, 9, 77);
+  const std::vector<RankedSource> before = index.Rank(index.KeysOf(query));
+  const size_t bytes_before = index.MemoryBytes();
+  index.ForgetVectorsBelow(5);
+  CHECK(index.MemoryBytes() < bytes_before);
+  for (int i = 0; i < 8; ++i) CHECK(index.BowRecord(i) == records[i]);  // 0-4 read back from the postings
+  const std::vector<RankedSource> after = index.Rank(index.KeysOf(query));
+  REQUIRE(after.size() == before.size());
+  for (size_t s = 0; s < after.size(); ++s) CHECK(after[s].nodes == before[s].nodes);
+  index.ForgetVectorsBelow(8);
+  for (int i = 0; i < 8; ++i) CHECK(index.BowRecord(i) == records[i]);
+  CHECK_THROWS_AS(index.BowRecord(8), std::out_of_range);
 }
 
 // Scores a node's match by its place (node id % 8 == the step's place), so exhaustive and

@@ -60,6 +60,12 @@ class BowIndex {
   // nodes seldom), so the index keeps no per-node word lists for it.
   bool Remove(int node_id);
   void Clear();
+  // The vector node `node_id` was added with, read back from the postings (empty when absent).
+  // O(postings of the whole index): for records of nodes whose vector the caller no longer
+  // keeps, and for tests.
+  BowVector VectorOf(int node_id) const;
+  // Gives back the postings' spare capacity (after a rebuild: the lists grew by doubling).
+  void ShrinkToFit();
 
   // The `top_k` nodes by score (descending), ties by node id (ascending); only nodes sharing
   // a word with the query (score > 0). `top_k` <= 0 = all of them. Thread-safe (const).

@@ -9,7 +9,15 @@
 //     scored by the sum over the terms it shares with the input of idf = ln(1 + N / n_t)
 //     (N nodes, n_t of them with term t);
 //   - dense histograms (colour ridge): brute-force nearest neighbours by the correlation of
-//     eq. 4.4 (each histogram kept centred and L2-normalised, so correlation is a dot product).
+//     eq. 4.4 (each histogram centred and L2-normalised, so correlation is a dot product). The
+//     index keeps each as a retrieval key of one byte per bin: x_i ~ s * q_i, q_i = round(x_i / s)
+//     in [-127, 127], s = max |x_i| / 127 (per histogram), the query quantised alike, and the
+//     score s_a s_b sum q_a,i q_b,i summed exactly in integers (so in any order, on any CPU). Each
+//     bin is off by at most s / 2, so a score by at most (s_a + s_b) sqrt(bins) / 2 (Cauchy-
+//     Schwarz) and typically by about (s_a + s_b) / sqrt(12) (rounding errors independent of
+//     the values); README "Large maps" gives the retrieval recall measured with it. The full
+//     comparison of the candidates uses the ridge's own histograms. A quarter of the floats' memory and of the
+//     bytes a query streams (960 bins: 0.96 KB a node instead of 3.84 KB).
 // Fusion rule, reciprocal-rank fusion (Cormack, Clarke & Büttcher, SIGIR 2009): each source
 // ranks the nodes with a score > 0 (score descending, ties by node id ascending) and keeps
 // its first `source_depth`; a node's fused score is the sum over the sources that ranked it of
@@ -41,9 +49,9 @@ struct CandidateIndexOptions {
   std::string vocabulary;
   // K, the candidates compared in full per whole-map search, [1, 100000]. Ours: 30. The
   // smallest K with retrieval recall 1.0 on every scenario of the suite, both profiles, is
-  // 23 (aliasing_corridor under the verified profile, whose aliased places match up to 13
-  // nodes at once; the thesis profile needs 11, on boyd_floor1); 30 leaves a margin
-  // (README "Large maps").
+  // 24 (aliasing_corridor under the verified profile, whose aliased places match up to 13
+  // nodes at once; 23 with float histogram keys; the thesis profile needs 11, on boyd_floor1
+  // and door_state); 30 leaves a margin (README "Large maps").
   int top_k = 30;
   // Ranks each source contributes to the fusion, [1, 100000]. Ours: 50 (beyond K: a node
   // ranked this low by one source still gets in if others rank it too).
@@ -106,10 +114,17 @@ class CandidateIndex {
   // Every source's ranked list for a query (what Candidates fuses).
   std::vector<RankedSource> Rank(const NodeKeys& query) const;
 
-  int size() const { return static_cast<int>(nodes_.size()); }
-  NodeKeys keys(int id) const;  // as added (histograms as kept: centred, normalised)
-  // The node's BoW vector as a store record (EncodeBowVector) and back.
+  int size() const { return size_; }
+  // A node's keys as kept: the BoW vector and terms as added, the histograms as their
+  // one-byte keys give them back (s * q_i, header comment). O(the index's postings): for tests.
+  NodeKeys keys(int id) const;
+  // The node's BoW vector as a store record (EncodeBowVector) and back. The index keeps the
+  // vectors of the nodes added since a ForgetVectorsBelow() that covers them; of other nodes the
+  // record is read back from the postings (BowIndex::VectorOf, O(postings)).
   std::string BowRecord(int id) const;
+  // Drops the kept vectors of nodes below `id` (MapStore::Commit calls it once it has stored
+  // their records): the postings hold what queries need, 1.5-2 KB a node.
+  void ForgetVectorsBelow(int id);
   BowVector DecodeBowRecord(const std::string& bytes, const std::string& source) const;
   // Rebuilds from a map: each node's BoW vector from `bow_records` (node id -> record, e.g. the
   // store's) when there is one, else from its creating fingerprint.
@@ -123,12 +138,23 @@ class CandidateIndex {
   struct TermIndex {
     std::map<std::string, std::vector<int>> postings;  // term -> node ids ascending
   };
+  // One ridge's histogram keys: rows of `dims` bytes in blocks of kRowsPerBlock rows (allocated
+  // whole, so adding a node never moves the others: no reallocation of the whole matrix, no
+  // spare capacity beyond the last block).
+  struct DenseKeys {
+    static constexpr size_t kRowsPerBlock = 1024;
+    size_t dims = 0;
+    std::vector<std::vector<int8_t>> blocks;  // kRowsPerBlock * dims bytes each (reserved)
+    std::vector<float> scales;                // per row: s
+    std::vector<int> ids;                     // per row: the node id (ascending)
+    const int8_t* Row(size_t r) const { return blocks[r / kRowsPerBlock].data() + (r % kRowsPerBlock) * dims; }
+  };
   CandidateIndexOptions options_;
   BowIndex bow_;
-  std::map<std::string, TermIndex> terms_;             // per ridge
-  std::map<std::string, std::vector<float>> dense_;    // per ridge: nodes x dims, row-major
-  std::map<std::string, std::vector<int>> dense_ids_;  // per ridge: the row's node id
-  std::vector<NodeKeys> nodes_;                        // without the histograms (kept in dense_ only)
+  int size_ = 0;
+  std::map<std::string, TermIndex> terms_;  // per ridge
+  std::map<std::string, DenseKeys> dense_;  // per ridge
+  std::map<int, BowVector> unsaved_bow_;    // node id -> vector, until ForgetVectorsBelow() covers it
 };
 
 }  // namespace splintr::slam

@@ -51,9 +51,10 @@ class MapStore {
   using Attachments = std::vector<std::pair<std::string, std::string>>;
   // Persists everything the step changed, with its event and attachments, in one transaction.
   // With `index` (the map's candidate index, not owned), the new nodes' BoW vectors too (table
-  // bow, created on first use: maps written before it load as before).
+  // bow, created on first use: maps written before it load as before); after the commit the
+  // index forgets the vectors it stored (CandidateIndex::ForgetVectorsBelow).
   void Commit(const SlamState& state, const Event& event, const Attachments& attachments = {},
-              const CandidateIndex* index = nullptr);
+              CandidateIndex* index = nullptr);
   // The stored BoW vectors (CandidateIndex::BowRecord) by node id; empty when there are none.
   std::map<int, std::string> BowRecords();
   // Every step's attachment under `key`, in step order: (step, bytes).
