@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -53,17 +54,41 @@ std::string LineRidgeOptions::Validate() const {
 
 LineRidgeData::LineRidgeData(std::vector<cv::Vec4i> lines, cv::Mat orientation, cv::Mat length, cv::Mat color,
                              int line_pixel_count)
-    : lines_(std::move(lines)),
+    : count_(static_cast<int>(lines.size())),
       orientation_(std::move(orientation)),
       length_(std::move(length)),
       color_(std::move(color)),
-      line_pixel_count_(line_pixel_count) {}
+      line_pixel_count_(line_pixel_count) {
+  const bool fits = std::all_of(lines.begin(), lines.end(), [](const cv::Vec4i& l) {
+    for (int k = 0; k < 4; ++k) {
+      if (l[k] < std::numeric_limits<int16_t>::min() || l[k] > std::numeric_limits<int16_t>::max()) return false;
+    }
+    return true;
+  });
+  if (fits) {
+    narrow_.reserve(lines.size() * 4);
+    for (const cv::Vec4i& l : lines) {
+      for (int k = 0; k < 4; ++k) narrow_.push_back(static_cast<int16_t>(l[k]));
+    }
+  } else {
+    wide_.reserve(lines.size() * 4);
+    for (const cv::Vec4i& l : lines) {
+      for (int k = 0; k < 4; ++k) wide_.push_back(l[k]);
+    }
+  }
+}
+
+std::vector<cv::Vec4i> LineRidgeData::lines() const {
+  std::vector<cv::Vec4i> out(static_cast<size_t>(count_));
+  for (size_t i = 0; i < out.size(); ++i) {
+    for (int k = 0; k < 4; ++k) out[i][k] = wide_.empty() ? narrow_[4 * i + k] : wide_[4 * i + k];
+  }
+  return out;
+}
 
 void LineRidgeData::Serialize(ByteWriter& out) const {
-  out.U32(static_cast<uint32_t>(lines_.size()));
-  for (const cv::Vec4i& l : lines_) {
-    for (int k = 0; k < 4; ++k) out.I32(l[k]);
-  }
+  out.U32(static_cast<uint32_t>(count_));
+  for (size_t i = 0; i < 4 * static_cast<size_t>(count_); ++i) out.I32(wide_.empty() ? narrow_[i] : wide_[i]);
   out.Mat(orientation_);
   out.Mat(length_);
   out.Mat(color_);
@@ -71,7 +96,7 @@ void LineRidgeData::Serialize(ByteWriter& out) const {
 }
 
 void LineRidgeData::ToJson(nlohmann::json* out) const {
-  (*out)["line_count"] = lines_.size();
+  (*out)["line_count"] = count_;
   (*out)["line_pixel_count"] = line_pixel_count_;
 }
 
@@ -81,8 +106,8 @@ void LineRidgeData::Describe(nlohmann::json* out) const {
     parts.push_back(internal::BarsPart("line colour hue", internal::RowSums(color_), internal::HueColors(color_.rows)));
   }
   internal::SetDescription(out,
-                           std::to_string(lines_.size()) + " lines, " + std::to_string(line_pixel_count_) + " line pixels",
-                           lines_.empty(), std::move(parts));
+                           std::to_string(count_) + " lines, " + std::to_string(line_pixel_count_) + " line pixels",
+                           count_ == 0, std::move(parts));
 }
 
 LineRidge::LineRidge(const LineRidgeOptions& options) : options_(options) {}

@@ -1,9 +1,11 @@
+#include "splintr/line_ridge.h"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "splintr/config.h"
-#include "splintr/line_ridge.h"
 #include "../support/scenes.h"
+#include "splintr/bytes.h"
+#include "splintr/config.h"
 #include "splintr/scene.h"
 #include "splintr/synthetic.h"
 
@@ -31,6 +33,34 @@ TEST_CASE("Histograms of hand-placed lines") {
   CHECK(d->line_pixel_count() == 101 + 101 + 100);
   // Every sampled pixel is red: all colour mass in the (hue 0, saturation 31) bin.
   CHECK(d->color().at<float>(0, 31) == Approx(1.0));
+}
+
+TEST_CASE("Line segments are kept compactly and serialised exactly, whatever their coordinates") {
+  LineRidge ridge;
+  const cv::Mat img(100, 300, CV_8UC3, cv::Scalar(0, 0, 255));
+  // 16-bit coordinates (kept in 16 bits), and ones that do not fit 16 bits (kept in 32).
+  for (const std::vector<cv::Vec4i>& lines :
+       {std::vector<cv::Vec4i>{{0, 10, 100, 10}, {-32768, 0, 32767, 99}},
+        std::vector<cv::Vec4i>{{0, 10, 100, 10}, {5, 0, 40000, -70000}}, std::vector<cv::Vec4i>{}}) {
+    const auto d = ridge.Histograms(img, lines);
+    CHECK(d->lines() == lines);
+    CHECK(d->FeatureCount() == static_cast<int>(lines.size()));
+    ByteWriter w;
+    d->Serialize(w);
+    // The format: the count, then each segment's four coordinates as 32-bit integers.
+    ByteReader head(w.bytes());
+    REQUIRE(head.U32() == lines.size());
+    for (const cv::Vec4i& l : lines) {
+      for (int k = 0; k < 4; ++k) CHECK(head.I32() == l[k]);
+    }
+    ByteReader r(w.bytes());
+    const auto back = std::dynamic_pointer_cast<const LineRidgeData>(ridge.Deserialize(r));
+    REQUIRE(back);
+    CHECK(back->lines() == lines);
+    ByteWriter again;
+    back->Serialize(again);
+    CHECK(again.bytes() == w.bytes());
+  }
 }
 
 TEST_CASE("Line data describes its counts, orientation histogram and line colour") {

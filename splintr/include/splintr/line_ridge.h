@@ -42,20 +42,25 @@ class LineRidgeData : public RidgeData {
  public:
   LineRidgeData(std::vector<cv::Vec4i> lines, cv::Mat orientation, cv::Mat length, cv::Mat color,
                 int line_pixel_count);
-  int FeatureCount() const override { return static_cast<int>(lines_.size()); }
+  int FeatureCount() const override { return count_; }
   void Serialize(ByteWriter& out) const override;
   void ToJson(nlohmann::json* out) const override;
   // Line and line-pixel counts, the orientation histogram and the line colour's hue marginal.
   void Describe(nlohmann::json* out) const override;
 
-  const std::vector<cv::Vec4i>& lines() const { return lines_; }  // x1, y1, x2, y2 in the fused image
+  std::vector<cv::Vec4i> lines() const;                           // x1, y1, x2, y2 in the fused image
   const cv::Mat& orientation() const { return orientation_; }     // CV_32F 1 x orientation_bins
   const cv::Mat& length() const { return length_; }               // CV_32F 1 x length_bins
   const cv::Mat& color() const { return color_; }                 // CV_32F hue x saturation
   int line_pixel_count() const { return line_pixel_count_; }
 
  private:
-  std::vector<cv::Vec4i> lines_;
+  // The segments are kept only to be serialised again and counted (the comparison uses the
+  // histograms), so compactly (issue 15: a map node's resident bytes): 16-bit coordinates
+  // when every one fits (any image below 32,768 pixels a side), else 32-bit. Exact either way.
+  int count_ = 0;
+  std::vector<int16_t> narrow_;  // 4 per segment, or empty
+  std::vector<int32_t> wide_;    // 4 per segment when a coordinate does not fit 16 bits
   cv::Mat orientation_, length_, color_;
   int line_pixel_count_;
 };
