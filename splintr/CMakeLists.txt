@@ -22,7 +22,7 @@ add_library(splintr_core
 target_include_directories(splintr_core PUBLIC include PRIVATE src)
 target_link_libraries(splintr_core
   PUBLIC splintr_common ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::FLANN Threads::Threads Eigen3::Eigen)
+  PRIVATE PkgConfig::FLANN Threads::Threads Eigen3::Eigen ZLIB::ZLIB)
 add_subdirectory(synthetic)
 
 # The text recognition pipeline (thesis 3.4) adds its sources and Tesseract here.

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include <opencv2/core.hpp>
+#include <zlib.h>
 
 namespace splintr {
 namespace {
@@ -121,18 +122,10 @@ cv::Mat ByteReader::Mat() {
 }
 
 uint32_t Crc32(std::string_view bytes) {
-  static const std::array<uint32_t, 256> table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t i = 0; i < 256; ++i) {
-      uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  uint32_t crc = 0xFFFFFFFFu;
-  for (unsigned char b : bytes) crc = table[(crc ^ b) & 0xFF] ^ (crc >> 8);
-  return crc ^ 0xFFFFFFFFu;
+  // zlib's CRC-32 (the same polynomial, reflection and final XOR as the table-driven loop this
+  // replaced, several bytes a step instead of one): stored checksums read as before.
+  return static_cast<uint32_t>(
+      crc32_z(crc32_z(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace splintr

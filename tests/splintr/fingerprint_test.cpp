@@ -30,6 +30,32 @@ std::string Reseal(std::string bytes) {
   return w.bytes();
 }
 
+// CRC-32 one bit at a time, by its definition (reflected polynomial 0xEDB88320).
+uint32_t BitwiseCrc32(const std::string& bytes) {
+  uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc & 1) ? 0xEDB88320u ^ (crc >> 1) : crc >> 1;
+  }
+  return crc ^ 0xFFFFFFFFu;
+}
+
+TEST_CASE("Crc32 is CRC-32 (IEEE 802.3): the check value, and the definition on any length") {
+  CHECK(Crc32("123456789") == 0xCBF43926u);  // the standard check value
+  CHECK(Crc32("") == 0u);
+  std::string bytes;
+  uint32_t x = 12345;
+  for (int i = 0; i < 100003; ++i) {
+    x = x * 1664525u + 1013904223u;
+    bytes.push_back(static_cast<char>(x >> 24));
+  }
+  for (size_t n : {size_t{1}, size_t{7}, size_t{8}, size_t{33}, size_t{4096}, bytes.size()}) {
+    CHECK(Crc32(std::string_view(bytes).substr(0, n)) == BitwiseCrc32(bytes.substr(0, n)));
+  }
+  // Unaligned starts.
+  CHECK(Crc32(std::string_view(bytes).substr(3, 5000)) == BitwiseCrc32(bytes.substr(3, 5000)));
+}
+
 TEST_CASE("A fingerprint round trip is exact") {
   const Config config = Config::Defaults();
   const Fingerprint fp = Sample(config);
