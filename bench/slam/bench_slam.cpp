@@ -21,12 +21,17 @@
 // any size fits in memory), opened again that way, and probed in index mode (the page cache
 // cold at the first probe); the table gives the open's time, the heap the opened map and its
 // index hold per node (mallinfo2: bytes allocated and not freed, so memory the allocator keeps
-// after frees does not hide it), the step, and the cache's hits and misses. No exhaustive probes.
+// after frees does not hide it) and of that the candidate index's own bytes
+// (CandidateIndex::MemoryBytes), the step, and the cache's hits and misses; with --exhaustive E
+// also the retrieval recall of the first E probes (each stepped again with
+// slam.index.measure_recall, untimed: every node scored, so slow on large maps).
+// --reuse (with --paged): a map kept by an earlier --keep run of the same size is opened
+// instead of built again (building 100,000 places takes most of an hour); kept again.
 //
 // Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--vocabulary FILE]
-//                   [--store] [--paged MB] [--keep] [SIZES...]
-//        (defaults: 20 probes, 3 exhaustive, K = slam.index.top_k's default, the shipped
-//        vocabulary, no store; sizes 1000 10000)
+//                   [--store] [--paged MB] [--keep] [--reuse] [SIZES...]
+//        (defaults: 20 probes, 3 exhaustive (with --paged: none unless given), K = slam.index.top_k's default, the
+//        shipped vocabulary, no store; sizes 1000 10000)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -40,6 +45,7 @@
 #include <opencv2/core.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "common/format.h"
 #include "common/process.h"
 #include "common/rng.h"
 #include "splintr/page_cache.h"
@@ -97,23 +103,26 @@ splintr::Fingerprint Probe(const splintr::Config& config, int n, common::SplitMi
 // opened again that way and probed in index mode.
 int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& indexed,
              const splintr::slam::NodeSimilarity& similarity, const std::vector<int>& sizes, int probes, int cache_mb,
-             bool keep) {
+             int exhaustive_probes, bool keep, bool reuse) {
   namespace syn = splintr::synthetic;
   namespace slam = splintr::slam;
   slam::MapStoreOptions options;
   options.descriptors_on_disk = true;
   options.descriptor_cache_mb = cache_mb;
   std::printf(
-      "| map nodes | build s | map.db MB | open s | heap per node KB (opened map + index) | index step ms median / "
-      "p95 (probes) | nodes compared | page cache hits / misses | cache MB after |\n"
-      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "| map nodes | build s | map.db MB | open s | heap per node KB (opened map + index) | of which index KB | "
+      "index step ms median / p95 (probes) | nodes compared | recall | page cache hits / misses | cache MB after |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   double keypoints = 0, places = 0;
   for (int n : sizes) {
     const std::string db =
         (std::filesystem::temp_directory_path() / ("bench_slam_paged_" + std::to_string(n) + ".db")).string();
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+    const bool reused = reuse && std::filesystem::exists(db);
+    if (!reused) {
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+    }
     auto t = Clock::now();
-    {
+    if (!reused) {
       slam::MapStore store(db, slam::MapStore::Mode::kReadWrite, config, options);
       slam::SlamState base;
       slam::CandidateIndex index(indexed.index);
@@ -157,13 +166,20 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
     const auto rebuilt = slam::BuildCandidateIndex(indexed, loaded.map, s.BowRecords(), db);
     const double open_s = Ms(t) / 1000;
     const double heap_node = (HeapBytes() - heap_before) / n;
+    const double index_node = static_cast<double>(rebuilt->MemoryBytes()) / n;
+    if (reused) {
+      for (const slam::MapNode& node : loaded.map.nodes()) keypoints += node.fingerprints.front().Count("keypoint");
+      places += n;
+    }
     // Probes: revisits of random places, each a loop-detection step from the last node.
     const splintr::PageCacheStats c0 = splintr::GetPageCacheStats();
     common::SplitMix64 rng(static_cast<uint64_t>(n));
     std::vector<double> ms;
     double compared = 0;
+    std::vector<splintr::Fingerprint> recall_probes;
     for (int p = 0; p < probes; ++p) {
       const splintr::Fingerprint probe = Probe(config, n, &rng);
+      if (p < exhaustive_probes) recall_probes.push_back(probe);
       slam::SlamState st = loaded;
       slam::CandidateIndex copy = *rebuilt;
       t = Clock::now();
@@ -171,12 +187,30 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
       ms.push_back(Ms(t));
     }
     const splintr::PageCacheStats c1 = splintr::GetPageCacheStats();
-    std::printf("| %d | %.0f | %.0f | %.2f | %.1f | %.1f / %.1f (%d) | %.1f | %llu / %llu | %.0f |\n", n, build_s,
-                db_mb, open_s, heap_node / 1024, Percentile(ms, 0.5), Percentile(ms, 0.95), probes, compared / probes,
+    // Retrieval recall on the first `exhaustive_probes` probes: the same step with
+    // slam.index.measure_recall (every node scored too), complete when no exhaustive match was
+    // missing from the candidates (untimed; after the cache statistics).
+    int complete = 0;
+    for (const splintr::Fingerprint& probe : recall_probes) {
+      slam::SlamOptions o = indexed;
+      o.index.measure_recall = true;
+      slam::SlamState st = loaded;
+      slam::CandidateIndex copy = *rebuilt;
+      const slam::Event e = slam::Step(o, similarity, &st, probe, "", &copy);
+      bool all = true;
+      for (const slam::IndexSearch& search : e.index_searches) all = all && search.missed.empty();
+      complete += all;
+    }
+    const std::string recall_text =
+        recall_probes.empty() ? "-" : std::to_string(complete) + "/" + std::to_string(recall_probes.size());
+    const std::string build_text = reused ? "reused" : common::FormatFixed(build_s, 0);
+    std::printf("| %d | %s | %.0f | %.2f | %.1f | %.1f | %.1f / %.1f (%d) | %.1f | %s | %llu / %llu | %.0f |\n", n,
+                build_text.c_str(), db_mb, open_s, heap_node / 1024, index_node / 1024, Percentile(ms, 0.5),
+                Percentile(ms, 0.95), probes, compared / probes, recall_text.c_str(),
                 static_cast<unsigned long long>(c1.hits - c0.hits),
                 static_cast<unsigned long long>(c1.misses - c0.misses), static_cast<double>(c1.bytes) / 1e6);
     std::fflush(stdout);
-    if (keep) {
+    if (keep || reuse) {
       std::fprintf(stderr, "kept %s\n", db.c_str());
     } else {
       for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
@@ -195,6 +229,8 @@ int main(int argc, char** argv) {
   namespace slam = splintr::slam;
   int probes = 20, exhaustive_probes = 3, top_k = slam::CandidateIndexOptions{}.top_k;
   bool store = false, keep = false;  // keep: leave the map.db files in the temporary directory
+  bool reuse = false;                // reuse: open a kept map.db of the size instead of building it
+  bool exhaustive_set = false;       // --paged measures recall only when --exhaustive is given
   int paged_mb = -1;                 // < 0: descriptors in memory
   std::string vocabulary = slam::DefaultVocabularyPath();
   std::vector<int> sizes;
@@ -204,6 +240,7 @@ int main(int argc, char** argv) {
       probes = std::atoi(argv[++i]);
     } else if (a == "--exhaustive" && i + 1 < argc) {
       exhaustive_probes = std::atoi(argv[++i]);
+      exhaustive_set = true;
     } else if (a == "--top-k" && i + 1 < argc) {
       top_k = std::atoi(argv[++i]);
     } else if (a == "--vocabulary" && i + 1 < argc) {
@@ -212,6 +249,8 @@ int main(int argc, char** argv) {
       store = true;
     } else if (a == "--keep") {
       keep = true;
+    } else if (a == "--reuse") {
+      reuse = true;
     } else if (a == "--paged" && i + 1 < argc) {
       paged_mb = std::atoi(argv[++i]);
     } else {
@@ -231,7 +270,9 @@ int main(int argc, char** argv) {
   indexed.index.top_k = top_k;
   indexed.index.loaded = std::make_shared<const slam::Vocabulary>(slam::Vocabulary::Load(vocabulary));
   const slam::FingerprintSimilarity similarity(config);
-  if (paged_mb >= 0) return RunPaged(config, indexed, similarity, sizes, probes, paged_mb, keep);
+  if (paged_mb >= 0)
+    return RunPaged(config, indexed, similarity, sizes, probes, paged_mb, exhaustive_set ? exhaustive_probes : 0, keep,
+                    reuse);
 
   // Every place's fingerprint, in parallel (each from its own seed: deterministic).
   const double rss0 = RssBytes();
