@@ -8,7 +8,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
-find_package(ZLIB REQUIRED)  # crc32 (splintr/bytes.h)
+find_package(ZLIB 1.2.9 REQUIRED)  # crc32_z (splintr/bytes.h)
 find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # the core's logistic fit of ridge weights
 pkg_check_modules(FLANN REQUIRED IMPORTED_TARGET flann)

@@ -165,6 +165,11 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
     const slam::SlamState loaded = s.Load();
     const auto rebuilt = slam::BuildCandidateIndex(indexed, loaded.map, s.BowRecords(), db);
     const double open_s = Ms(t) / 1000;
+    if (loaded.map.size() != n) {
+      std::fprintf(stderr, "%s: %d nodes, not %d (a kept map of an interrupted build?)\n", db.c_str(),
+                   loaded.map.size(), n);
+      return 2;
+    }
     const double heap_node = (HeapBytes() - heap_before) / n;
     const double index_node = static_cast<double>(rebuilt->MemoryBytes()) / n;
     if (reused) {
@@ -197,8 +202,8 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
       slam::SlamState st = loaded;
       slam::CandidateIndex copy = *rebuilt;
       const slam::Event e = slam::Step(o, similarity, &st, probe, "", &copy);
-      bool all = true;
-      for (const slam::IndexSearch& search : e.index_searches) all = all && search.missed.empty();
+      bool all = !e.index_searches.empty();  // a loop-detection step searches the map
+      for (const slam::IndexSearch& search : e.index_searches) all = all && search.measured && search.missed.empty();
       complete += all;
     }
     const std::string recall_text =
@@ -305,6 +310,8 @@ int main(int argc, char** argv) {
     base.belief.inputs = n;
     base.belief.keypoint_sum = keypoints / largest * n;
     const double rss_node = (RssBytes() - rss_before + (n == sizes.front() ? rss_before - rss0 : 0)) / n;
+    // Before the store block (its commit drops the BoW vectors the index kept until stored).
+    const double index_node = static_cast<double>(index.MemoryBytes()) / n;
 
     // Probes: revisits of random places, each a loop-detection step from the last node.
     common::SplitMix64 rng(static_cast<uint64_t>(n));
@@ -376,7 +383,7 @@ int main(int argc, char** argv) {
     if (store) std::snprintf(store_text, sizeof(store_text), "%.0f | %.1f", db_mb, open_s);
     std::printf("| %d | %s | %.1f / %.1f (%d) | %.1f | %s | %.0f | %.1f | %s |\n", n, ex_text,
                 Percentile(ms_index, 0.5), Percentile(ms_index, 0.95), probes, compared / probes, recall_text,
-                rss_node / 1024, static_cast<double>(index.MemoryBytes()) / n / 1024, store_text);
+                rss_node / 1024, index_node / 1024, store_text);
     std::fflush(stdout);
   }
   std::printf("\n%.0f keypoints per fingerprint on average; K = %d; %d threads\n", keypoints / largest, top_k,

@@ -57,19 +57,18 @@ std::vector<int> FuseRanks(const std::vector<RankedSource>& sources, int top_k, 
 }
 
 // ---- The index ----------------------------------------------------------------------------
-namespace {
+namespace internal {
 
-// sum a_i b_i of two one-byte keys, exact in 32 bits (|a_i b_i| <= 127^2: 133,000 bins before
-// it could overflow), so every code path below gives the same integer.
-int32_t DotScalar(const int8_t* a, const int8_t* b, size_t n) {
+int32_t KeyDotScalar(const int8_t* a, const int8_t* b, size_t n) {
   int32_t sum = 0;
   for (size_t i = 0; i < n; ++i) sum += int32_t{a[i]} * int32_t{b[i]};
   return sum;
 }
 
+namespace {
 #ifdef SPLINTR_HAVE_AVX2_KERNEL
 // 32 bins at a time: bytes widened to 16 bits, products summed in pairs into 32 bits (vpmaddwd).
-__attribute__((target("avx2"))) int32_t DotAvx2(const int8_t* a, const int8_t* b, size_t n) {
+__attribute__((target("avx2"))) int32_t KeyDotAvx2(const int8_t* a, const int8_t* b, size_t n) {
   __m256i acc = _mm256_setzero_si256();
   size_t i = 0;
   for (; i + 32 <= n; i += 32) {
@@ -85,7 +84,7 @@ __attribute__((target("avx2"))) int32_t DotAvx2(const int8_t* a, const int8_t* b
   __m128i s = _mm_add_epi32(_mm256_castsi256_si128(acc), _mm256_extracti128_si256(acc, 1));
   s = _mm_add_epi32(s, _mm_shuffle_epi32(s, 0x4E));
   s = _mm_add_epi32(s, _mm_shuffle_epi32(s, 0xB1));
-  return _mm_cvtsi128_si32(s) + DotScalar(a + i, b + i, n - i);
+  return _mm_cvtsi128_si32(s) + KeyDotScalar(a + i, b + i, n - i);
 }
 
 bool HaveAvx2() {
@@ -93,28 +92,37 @@ bool HaveAvx2() {
   return have;
 }
 #endif
+}  // namespace
 
-int32_t Dot(const int8_t* a, const int8_t* b, size_t n) {
+int32_t KeyDot(const int8_t* a, const int8_t* b, size_t n) {
 #ifdef SPLINTR_HAVE_AVX2_KERNEL
-  if (HaveAvx2()) return DotAvx2(a, b, n);
+  if (HaveAvx2()) return KeyDotAvx2(a, b, n);
 #endif
-  return DotScalar(a, b, n);
+  return KeyDotScalar(a, b, n);
 }
 
-// The one-byte key of a standardised histogram (header comment): q into `out`, s returned.
-float Quantise(const std::vector<float>& x, int8_t* out) {
+float QuantiseKey(const std::vector<float>& x, int8_t* out) {
   float max = 0;
-  for (float v : x) max = std::max(max, std::fabs(v));
-  if (!(max > 0)) {
+  for (float v : x) {
+    if (std::isfinite(v)) max = std::max(max, std::fabs(v));
+  }
+  const float s = max / 127.0f;
+  if (!(s > 0) || !std::isfinite(s)) {
     std::fill(out, out + x.size(), int8_t{0});
     return 0;
   }
-  const float s = max / 127.0f;
   for (size_t i = 0; i < x.size(); ++i) {
-    out[i] = static_cast<int8_t>(std::clamp(std::lround(x[i] / s), -127L, 127L));
+    out[i] = std::isfinite(x[i]) ? static_cast<int8_t>(std::clamp(std::lround(x[i] / s), -127L, 127L)) : int8_t{0};
   }
   return s;
 }
+
+}  // namespace internal
+
+namespace {
+
+using internal::KeyDot;
+using internal::QuantiseKey;
 
 // Centred and L2-normalised: the correlation of eq. 4.4 becomes a dot product. All-equal
 // bins (no variance) give the zero vector, which correlates with nothing.
@@ -203,6 +211,11 @@ void CandidateIndex::Add(int id, NodeKeys keys) {
     if (!d.ids.empty() && d.dims != h.size()) {
       throw common::InputError("<candidate index>", "histogram", ridge, "histograms of different sizes in one map");
     }
+    if (h.size() > internal::kMaxKeyBins) {
+      throw common::InputError(
+          "<candidate index>", "histogram", ridge,
+          std::to_string(h.size()) + " bins: more than the one-byte keys' " + std::to_string(internal::kMaxKeyBins));
+    }
     d.dims = h.size();
     const size_t row = d.ids.size();
     if (row % DenseKeys::kRowsPerBlock == 0) {
@@ -210,16 +223,24 @@ void CandidateIndex::Add(int id, NodeKeys keys) {
       d.blocks.back().reserve(DenseKeys::kRowsPerBlock * d.dims);
     }
     std::vector<int8_t>& block = d.blocks.back();
+    // (A copied index's last block has no spare capacity: reserved again, not doubled.)
+    if (block.capacity() < DenseKeys::kRowsPerBlock * d.dims) block.reserve(DenseKeys::kRowsPerBlock * d.dims);
     block.resize(block.size() + d.dims);
-    d.scales.push_back(Quantise(h, block.data() + block.size() - d.dims));
+    d.scales.push_back(QuantiseKey(h, block.data() + block.size() - d.dims));
     d.ids.push_back(id);
   }
-  if (!keys.bow.entries.empty()) unsaved_bow_.emplace(id, std::move(keys.bow));
+  unsaved_bow_.emplace(id, std::move(keys.bow));  // empty ones too: BowRecord never scans for them
   size_ = id + 1;
 }
 
 void CandidateIndex::ForgetVectorsBelow(int id) {
   unsaved_bow_.erase(unsaved_bow_.begin(), unsaved_bow_.lower_bound(id));
+}
+
+std::vector<int> CandidateIndex::UnsavedBelow(int id) const {
+  std::vector<int> out;
+  for (auto it = unsaved_bow_.begin(); it != unsaved_bow_.end() && it->first < id; ++it) out.push_back(it->first);
+  return out;
 }
 
 NodeKeys CandidateIndex::keys(int id) const {
@@ -273,10 +294,10 @@ std::vector<RankedSource> CandidateIndex::Rank(const NodeKeys& query) const {
     const DenseKeys& d = found->second;
     if (d.ids.empty() || d.dims != h.size()) continue;
     std::vector<int8_t> q(h.size());
-    const double sq = Quantise(h, q.data());
+    const double sq = QuantiseKey(h, q.data());
     std::vector<std::pair<int, double>> scored(d.ids.size());
     for (size_t r = 0; r < d.ids.size(); ++r) {
-      scored[r] = {d.ids[r], sq * d.scales[r] * static_cast<double>(Dot(d.Row(r), q.data(), d.dims))};
+      scored[r] = {d.ids[r], sq * d.scales[r] * static_cast<double>(KeyDot(d.Row(r), q.data(), d.dims))};
     }
     out.push_back({"histogram:" + ridge, Ranked(std::move(scored), depth)});
   }

@@ -596,12 +596,15 @@ void MapStore::Commit(const SlamState& state, const Event& event, const Attachme
       for (size_t k = absorbed_persisted_[id]; k < n.absorbed_steps.size(); ++k) abs.Int(1, id).Int(2, n.absorbed_steps[k]).Run(path_);
     }
     // The new nodes' BoW vectors (the candidate index's costly part, rebuilt from them on open).
-    if (index && index->size() > nodes_persisted_) {
+    // Also the vectors the index rebuilt from fingerprints (a map stored without them, or with
+    // another vocabulary's), so the next open reads them instead of computing them again.
+    const int indexed = index ? std::min(index->size(), map.size()) : 0;
+    std::vector<int> unsaved = index ? index->UnsavedBelow(std::min(nodes_persisted_, indexed)) : std::vector<int>{};
+    if (index && (indexed > nodes_persisted_ || !unsaved.empty())) {
       Exec("CREATE TABLE IF NOT EXISTS bow(node_id INTEGER PRIMARY KEY, data BLOB NOT NULL)");
       Stmt bow(db_, "INSERT OR REPLACE INTO bow(node_id, data) VALUES(?, ?)", path_);
-      for (int id = nodes_persisted_; id < std::min(index->size(), map.size()); ++id) {
-        bow.Int(1, id).Blob(2, index->BowRecord(id)).Run(path_);
-      }
+      for (int id = nodes_persisted_; id < indexed; ++id) unsaved.push_back(id);
+      for (int id : unsaved) bow.Int(1, id).Blob(2, index->BowRecord(id)).Run(path_);
     }
     // New edges (append-only).
     Stmt edge(db_, "INSERT INTO edges(id, src, dst, kind, step) VALUES(?, ?, ?, ?, ?)", path_);

@@ -194,8 +194,34 @@ Fingerprint HistogramOnly(const std::vector<float>& h) {
   return fp;
 }
 
+TEST_CASE("candidate index: the one-byte keys' dot product is exact, SIMD or not, at any length and offset") {
+  common::SplitMix64 rng(5);
+  std::vector<int8_t> a(140), b(140);
+  for (size_t i = 0; i < a.size(); ++i) {
+    a[i] = static_cast<int8_t>(static_cast<int>(rng.Below(255)) - 127);
+    b[i] = static_cast<int8_t>(static_cast<int>(rng.Below(255)) - 127);
+  }
+  for (size_t offset : {size_t{0}, size_t{1}, size_t{3}}) {
+    for (size_t n = 0; n + offset <= 131; ++n) {
+      int64_t ref = 0;
+      for (size_t i = 0; i < n; ++i) ref += int64_t{a[offset + i]} * int64_t{b[offset + i]};
+      CHECK(internal::KeyDot(a.data() + offset, b.data() + offset, n) == ref);
+      CHECK(internal::KeyDotScalar(a.data() + offset, b.data() + offset, n) == ref);
+    }
+  }
+  // The extremes: every product 127^2 or -127^2.
+  const std::vector<int8_t> hi(960, 127), lo(960, -127);
+  CHECK(internal::KeyDot(hi.data(), hi.data(), 960) == 960 * 127 * 127);
+  CHECK(internal::KeyDot(hi.data(), lo.data(), 960) == -960 * 127 * 127);
+  // Keys: non-finite bins count as 0; a zero histogram gives the zero key.
+  std::vector<int8_t> q(4, 9);
+  CHECK(internal::QuantiseKey({0.5f, -1.0f, std::nanf(""), INFINITY}, q.data()) == Approx(1.0f / 127));
+  CHECK(q == std::vector<int8_t>{64, -127, 0, 0});
+  CHECK(internal::QuantiseKey({0.0f, 0.0f, 0.0f, 0.0f}, q.data()) == 0.0f);
+  CHECK(q == std::vector<int8_t>{0, 0, 0, 0});
+}
+
 TEST_CASE("candidate index: histograms kept as one-byte keys, within half a step of the standardised bins") {
-  CandidateIndex index(Options(5));
   common::SplitMix64 rng(7);
   // 960 bins (the colour ridge's default), 33 bins (not a multiple of the SIMD width).
   for (size_t bins : {size_t{960}, size_t{33}}) {
@@ -218,8 +244,47 @@ TEST_CASE("candidate index: histograms kept as one-byte keys, within half a step
   flat.Add(0, flat.KeysOf(HistogramOnly(std::vector<float>(960, 2.0f))));
   const std::vector<float> zeros = flat.keys(0).histograms.at("color");
   CHECK(zeros == std::vector<float>(960, 0.0f));
+  bool ranked = false;
   for (const RankedSource& r : flat.Rank(flat.KeysOf(HistogramOnly(RandomHistogram(960, &rng))))) {
-    if (r.name == "histogram:color") CHECK(r.nodes.empty());
+    if (r.name != "histogram:color") continue;
+    ranked = true;
+    CHECK(r.nodes.empty());
+  }
+  CHECK(ranked);
+  // 33 bins (not a multiple of the SIMD width): a copy of a node's histogram ranks it first,
+  // in the float correlation's order wherever those scores are 0.05 apart.
+  CandidateIndex small(Options(5));
+  std::vector<std::vector<float>> standardised;
+  for (int i = 0; i < 40; ++i) {
+    NodeKeys k = small.KeysOf(HistogramOnly(RandomHistogram(33, &rng)));
+    standardised.push_back(k.histograms.at("color"));
+    small.Add(i, std::move(k));
+  }
+  for (int target : {0, 17, 39}) {
+    const NodeKeys q = small.KeysOf(HistogramOnly(standardised[target]));
+    std::vector<std::pair<double, int>> ref;
+    for (int i = 0; i < 40; ++i) {
+      double dot = 0;
+      for (size_t b = 0; b < 33; ++b) dot += double{q.histograms.at("color")[b]} * standardised[i][b];
+      if (dot > 0) ref.emplace_back(-dot, i);
+    }
+    std::sort(ref.begin(), ref.end());
+    std::vector<int> got;
+    for (const RankedSource& r : small.Rank(q)) {
+      if (r.name == "histogram:color") got = r.nodes;
+    }
+    REQUIRE(!got.empty());
+    CHECK(got.front() == target);
+    for (size_t r = 0; r + 1 < ref.size() && r + 1 < got.size(); ++r) {
+      if (-ref[r].first - -ref[r + 1].first > 0.05) {
+        // Everything the reference puts before this gap, the index puts before it too.
+        std::vector<int> ref_head, got_head(got.begin(), got.begin() + static_cast<long>(r + 1));
+        for (size_t k = 0; k <= r; ++k) ref_head.push_back(ref[k].second);
+        std::sort(ref_head.begin(), ref_head.end());
+        std::sort(got_head.begin(), got_head.end());
+        CHECK(got_head == ref_head);
+      }
+    }
   }
 }
 
@@ -271,24 +336,32 @@ TEST_CASE("candidate index: the histogram ranking by one-byte keys agrees with t
 
 TEST_CASE("candidate index: forgetting stored BoW vectors keeps every record and answer, in less memory") {
   CandidateIndex index(Options(4));
-  const std::vector<Fingerprint> places = Places();
+  std::vector<Fingerprint> places = Places();
+  // A ninth node without descriptors: an empty BoW vector, recorded as such.
+  std::vector<float> h(30 * 32);
+  for (size_t i = 0; i < h.size(); ++i) h[i] = static_cast<float>(i % 7);
+  places.push_back(HistogramOnly(h));
   std::vector<std::string> records;
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < 9; ++i) {
     index.Add(i, index.KeysOf(places[i]));
     records.push_back(index.BowRecord(i));
+    CHECK(index.DecodeBowRecord(records.back(), "<test>").entries.empty() == (i == 8));
   }
   const Fingerprint query = Place({6, 7}, {"ROOM 1103"}, {"exit_sign"}, 9, 77);
   const std::vector<RankedSource> before = index.Rank(index.KeysOf(query));
   const size_t bytes_before = index.MemoryBytes();
+  CHECK(index.UnsavedBelow(9) == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8});
   index.ForgetVectorsBelow(5);
+  CHECK(index.UnsavedBelow(9) == std::vector<int>{5, 6, 7, 8});
   CHECK(index.MemoryBytes() < bytes_before);
-  for (int i = 0; i < 8; ++i) CHECK(index.BowRecord(i) == records[i]);  // 0-4 read back from the postings
+  for (int i = 0; i < 9; ++i) CHECK(index.BowRecord(i) == records[i]);  // 0-4 read back from the postings
   const std::vector<RankedSource> after = index.Rank(index.KeysOf(query));
   REQUIRE(after.size() == before.size());
   for (size_t s = 0; s < after.size(); ++s) CHECK(after[s].nodes == before[s].nodes);
-  index.ForgetVectorsBelow(8);
-  for (int i = 0; i < 8; ++i) CHECK(index.BowRecord(i) == records[i]);
-  CHECK_THROWS_AS(index.BowRecord(8), std::out_of_range);
+  index.ForgetVectorsBelow(9);
+  CHECK(index.UnsavedBelow(9).empty());
+  for (int i = 0; i < 9; ++i) CHECK(index.BowRecord(i) == records[i]);
+  CHECK_THROWS_AS(index.BowRecord(9), std::out_of_range);
 }
 
 // Scores a node's match by its place (node id % 8 == the step's place), so exhaustive and
@@ -475,6 +548,16 @@ TEST_CASE("map store: BoW vectors committed with the step; the index rebuilt on 
     const std::unique_ptr<CandidateIndex> from_fps = BuildCandidateIndex(o, plain.Load().map, {}, plain.path());
     CHECK(from_fps->size() == 1);
     CHECK_FALSE(from_fps->keys(0).bow.entries.empty());
+    // Mapping on in index mode: the next commit stores the rebuilt node's vector too.
+    CHECK(from_fps->UnsavedBelow(1) == std::vector<int>{0});
+    const std::string rebuilt_record = from_fps->BowRecord(0);
+    const Event e2 = Step(o, similarity, &p, Place({4, 5}, {}, {}, 6, 2), "", from_fps.get());
+    plain.Commit(p, e2, {}, from_fps.get());
+    const std::map<int, std::string> now = plain.BowRecords();
+    CHECK(now.size() == static_cast<size_t>(p.map.size()));
+    REQUIRE(now.count(0));
+    CHECK(now.at(0) == rebuilt_record);
+    CHECK(from_fps->UnsavedBelow(from_fps->size()).empty());
   }
 }
 

@@ -13,11 +13,11 @@
 //     index keeps each as a retrieval key of one byte per bin: x_i ~ s * q_i, q_i = round(x_i / s)
 //     in [-127, 127], s = max |x_i| / 127 (per histogram), the query quantised alike, and the
 //     score s_a s_b sum q_a,i q_b,i summed exactly in integers (so in any order, on any CPU). Each
-//     bin is off by at most s / 2, so a score by at most (s_a + s_b) sqrt(bins) / 2 (Cauchy-
-//     Schwarz) and typically by about (s_a + s_b) / sqrt(12) (rounding errors independent of
-//     the values); README "Large maps" gives the retrieval recall measured with it. The full
-//     comparison of the candidates uses the ridge's own histograms. A quarter of the floats' memory and of the
-//     bytes a query streams (960 bins: 0.96 KB a node instead of 3.84 KB).
+//     bin is off by at most s / 2, so a score by at most (s_a + s_b) sqrt(bins) / 2 to first
+//     order (Cauchy-Schwarz) and typically by about sqrt(s_a^2 + s_b^2) / sqrt(12) (rounding
+//     errors independent of the values); README "Large maps" gives the retrieval recall
+//     measured with it. The full comparison of the candidates uses the ridge's own histograms. A quarter of the floats'
+//     memory and of the bytes a query streams (960 bins: 0.96 KB a node instead of 3.84 KB).
 // Fusion rule, reciprocal-rank fusion (Cormack, Clarke & Büttcher, SIGIR 2009): each source
 // ranks the nodes with a score > 0 (score descending, ties by node id ascending) and keeps
 // its first `source_depth`; a node's fused score is the sum over the sources that ranked it of
@@ -85,6 +85,18 @@ struct NodeKeys {
   bool operator==(const NodeKeys& o) const = default;
 };
 
+namespace internal {
+// The histograms' one-byte keys (header comment), exposed for tests.
+// sum a_i b_i, exact in 32 bits up to kMaxKeyBins bins (127^2 * kMaxKeyBins < 2^31), so the
+// SIMD path (AVX2 where the CPU has it) and the scalar one give the same integer.
+constexpr size_t kMaxKeyBins = 133143;
+int32_t KeyDot(const int8_t* a, const int8_t* b, size_t n);
+int32_t KeyDotScalar(const int8_t* a, const int8_t* b, size_t n);
+// q_i = round(x_i / s) in [-127, 127] into `out` (x.size() bytes), s = max |x_i| / 127 returned;
+// non-finite bins count as 0; a zero (or non-finite) histogram gives the zero key and s = 0.
+float QuantiseKey(const std::vector<float>& x, int8_t* out);
+}  // namespace internal
+
 // One source's ranked list, for tests and reports.
 struct RankedSource {
   std::string name;        // "bow", "terms:text", "histogram:color", ...
@@ -122,16 +134,19 @@ class CandidateIndex {
   // vectors of the nodes added since a ForgetVectorsBelow() that covers them; of other nodes the
   // record is read back from the postings (BowIndex::VectorOf, O(postings)).
   std::string BowRecord(int id) const;
-  // Drops the kept vectors of nodes below `id` (MapStore::Commit calls it once it has stored
-  // their records): the postings hold what queries need, 1.5-2 KB a node.
+  // Drops the kept vectors of nodes below `id`: the postings hold what queries need, 1.5-2 KB
+  // a node. MapStore::Commit calls it once it has stored their records (UnsavedBelow's too).
   void ForgetVectorsBelow(int id);
+  // The nodes below `id` whose vectors are kept (added, or rebuilt from a fingerprint for want
+  // of a record), ascending: what a store must still write.
+  std::vector<int> UnsavedBelow(int id) const;
   BowVector DecodeBowRecord(const std::string& bytes, const std::string& source) const;
   // Rebuilds from a map: each node's BoW vector from `bow_records` (node id -> record, e.g. the
   // store's) when there is one, else from its creating fingerprint.
   void Rebuild(const std::vector<const Fingerprint*>& creating, const std::map<int, std::string>& bow_records,
                const std::string& source);
   const CandidateIndexOptions& options() const { return options_; }
-  // Bytes held (the BoW index, the term postings, the histograms, the nodes' keys).
+  // Bytes held (the BoW index, the term postings, the histogram keys, the kept BoW vectors).
   size_t MemoryBytes() const;
 
  private:
