@@ -14,11 +14,16 @@ constexpr uint64_t kMaxString = 1u << 26;   // 64 MiB
 constexpr int kMaxDim = 1 << 20;
 }  // namespace
 
+// Little-endian whatever the host, a whole number at a time.
 void ByteWriter::U32(uint32_t v) {
-  for (int i = 0; i < 4; ++i) U8(static_cast<uint8_t>(v >> (8 * i)));
+  char b[4];
+  for (int i = 0; i < 4; ++i) b[i] = static_cast<char>(static_cast<uint8_t>(v >> (8 * i)));
+  buf_.append(b, 4);
 }
 void ByteWriter::U64(uint64_t v) {
-  for (int i = 0; i < 8; ++i) U8(static_cast<uint8_t>(v >> (8 * i)));
+  char b[8];
+  for (int i = 0; i < 8; ++i) b[i] = static_cast<char>(static_cast<uint8_t>(v >> (8 * i)));
+  buf_.append(b, 8);
 }
 void ByteWriter::F32(float v) {
   uint32_t u;
@@ -53,13 +58,19 @@ uint8_t ByteReader::U8() {
   return static_cast<uint8_t>(data_[pos_++]);
 }
 uint32_t ByteReader::U32() {
+  Need(4);
+  const auto* b = reinterpret_cast<const unsigned char*>(data_.data() + pos_);
+  pos_ += 4;
   uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(U8()) << (8 * i);
+  for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(b[i]) << (8 * i);
   return v;
 }
 uint64_t ByteReader::U64() {
+  Need(8);
+  const auto* b = reinterpret_cast<const unsigned char*>(data_.data() + pos_);
+  pos_ += 8;
   uint64_t v = 0;
-  for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(U8()) << (8 * i);
+  for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(b[i]) << (8 * i);
   return v;
 }
 float ByteReader::F32() {
@@ -74,10 +85,11 @@ double ByteReader::F64() {
   std::memcpy(&v, &u, 8);
   return v;
 }
-std::string ByteReader::Str() {
+std::string ByteReader::Str() { return std::string(StrView()); }
+std::string_view ByteReader::StrView() {
   const uint64_t n = U64();
   if (n > kMaxString) throw FormatError("string length out of range");
-  return std::string(Raw(static_cast<size_t>(n)));
+  return Raw(static_cast<size_t>(n));
 }
 std::string_view ByteReader::Raw(size_t n) {
   Need(n);

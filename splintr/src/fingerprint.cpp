@@ -95,7 +95,7 @@ Fingerprint DecodeFingerprint(const Config& config, const std::string& bytes, co
     std::set<std::string> seen;
     for (uint32_t i = 0; i < count; ++i) {
       const std::string name = r.Str();
-      const std::string payload = r.Str();
+      const std::string_view payload = r.StrView();  // a view into `bytes`
       if (!seen.insert(name).second) throw common::InputError(source, "ridge", name, "ridge stored twice");
       bool known = false;
       for (const RidgeSlot& s : config.ridges) {

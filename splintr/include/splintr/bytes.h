@@ -46,6 +46,8 @@ class ByteReader {
   float FiniteF32();  // F32, throwing FormatError on NaN or an infinity
   double F64();
   std::string Str();
+  // Str without the copy: a view into the bytes being read (valid as long as they are).
+  std::string_view StrView();
   // A matrix; its header is checked against the payload before allocating, and a float
   // matrix must hold finite values only.
   cv::Mat Mat();

@@ -111,6 +111,12 @@ BowVector BowIndex::VectorOf(int node_id) const {
   return v;
 }
 
+void BowIndex::Reserve(const std::vector<size_t>& more) {
+  for (size_t w = 0; w < more.size() && w < postings_.size(); ++w) {
+    if (more[w] > 0) postings_[w].reserve(postings_[w].size() + more[w]);
+  }
+}
+
 void BowIndex::ShrinkToFit() {
   for (std::vector<Posting>& list : postings_) list.shrink_to_fit();
   slots_.shrink_to_fit();

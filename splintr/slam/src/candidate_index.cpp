@@ -325,6 +325,28 @@ void CandidateIndex::Rebuild(const std::vector<const Fingerprint*>& creating,
   dense_.clear();
   unsaved_bow_.clear();
   size_ = 0;
+  // The postings each word will get from the records (read off their bytes: u8 version, u32
+  // vocabulary, u32 count, then (u32 word, f32 weight) pairs; a malformed one is counted as
+  // nothing here and refused when decoded below), so the lists are allocated once.
+  {
+    std::vector<size_t> more(static_cast<size_t>(bow_.WordCount()), 0);
+    const auto u32 = [](const std::string& b, size_t at) {
+      uint32_t v = 0;
+      for (int k = 0; k < 4; ++k) v |= static_cast<uint32_t>(static_cast<uint8_t>(b[at + k])) << (8 * k);
+      return v;
+    };
+    for (const auto& [id, rec] : bow_records) {
+      if (id < 0 || static_cast<size_t>(id) >= creating.size() || rec.size() < 9) continue;
+      if (u32(rec, 1) != bow_.vocabulary_id()) continue;
+      const uint32_t n = u32(rec, 5);
+      if (rec.size() != 9 + 8 * static_cast<size_t>(n)) continue;
+      for (uint32_t k = 0; k < n; ++k) {
+        const uint32_t w = u32(rec, 9 + 8 * static_cast<size_t>(k));
+        if (w < more.size()) more[w] += 1;
+      }
+    }
+    bow_.Reserve(more);
+  }
   for (size_t id = 0; id < creating.size(); ++id) {
     const auto rec = bow_records.find(static_cast<int>(id));
     // The terms and histograms are cheap to take again; the words come from the record when

@@ -64,6 +64,9 @@ class BowIndex {
   // O(postings of the whole index): for records of nodes whose vector the caller no longer
   // keeps, and for tests.
   BowVector VectorOf(int node_id) const;
+  // Room for `more[w]` further postings of each word w (a rebuild that knows its records'
+  // words: the lists then never grow by copying).
+  void Reserve(const std::vector<size_t>& more);
   // Gives back the postings' spare capacity (after a rebuild: the lists grew by doubling).
   void ShrinkToFit();
 
