@@ -22,7 +22,8 @@
 // cold at the first probe); the table gives the open's time, the heap the opened map and its
 // index hold per node (mallinfo2: bytes allocated and not freed, so memory the allocator keeps
 // after frees does not hide it) and of that the candidate index's own bytes
-// (CandidateIndex::MemoryBytes), the step, and the cache's hits and misses; with --exhaustive E
+// (CandidateIndex::MemoryBytes), the step, the probes whose revisited place was among the
+// candidates (both modes), and the cache's hits and misses; with --exhaustive E
 // also the retrieval recall of the first E probes (each stepped again with
 // slam.index.measure_recall, untimed: every node scored, so slow on large maps).
 // --reuse (with --paged): a map kept by an earlier --keep run of the same size is opened
@@ -89,13 +90,26 @@ splintr::Fingerprint Extract(const splintr::Config& config, const cv::Mat& view)
 }
 
 // A probe: a revisit of a random one of the n places (shifted, rotated, scaled, noisy).
-splintr::Fingerprint Probe(const splintr::Config& config, int n, common::SplitMix64* rng) {
+// `place_out`: the revisited place (= its node).
+splintr::Fingerprint Probe(const splintr::Config& config, int n, common::SplitMix64* rng, int* place_out) {
   namespace syn = splintr::synthetic;
   const int place = static_cast<int>(rng->Below(static_cast<uint64_t>(n)));
+  *place_out = place;
   const cv::Mat view =
       syn::Revisit(syn::Place({640, 480}, 1000003ull + place), rng->Uniform(-20, 20), rng->Uniform(-15, 15),
                    rng->Uniform(-5, 5), rng->Uniform(0.95, 1.05), 3.0, rng->Next());
   return Extract(config, view);
+}
+
+// Whether the candidates of a loop-detection step from `state`'s current node (the index's top
+// K and the look-ahead set) hold node `place` (the place the probe revisits).
+bool CandidatesHold(const splintr::slam::CandidateIndex& index, const splintr::slam::SlamState& state,
+                    const splintr::Fingerprint& probe, int place) {
+  std::vector<int> c = index.Candidates(index.KeysOf(probe));
+  if (state.belief.current >= 0) {
+    for (int x : state.map.LookAhead(state.belief.current)) c.push_back(x);
+  }
+  return std::find(c.begin(), c.end(), place) != c.end();
 }
 
 // --paged: each map built place by place and committed every 1,000 nodes with descriptors on
@@ -111,8 +125,9 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
   options.descriptor_cache_mb = cache_mb;
   std::printf(
       "| map nodes | build s | map.db MB | open s | heap per node KB (opened map + index) | of which index KB | "
-      "index step ms median / p95 (probes) | nodes compared | recall | page cache hits / misses | cache MB after |\n"
-      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "index step ms median / p95 (probes) | nodes compared | recall | place in candidates | page cache hits / misses "
+      "| cache MB after |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   double keypoints = 0, places = 0;
   for (int n : sizes) {
     const std::string db =
@@ -182,14 +197,17 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
     std::vector<double> ms;
     double compared = 0;
     std::vector<splintr::Fingerprint> recall_probes;
+    int found = 0;  // probes whose revisited place was among the candidates
     for (int p = 0; p < probes; ++p) {
-      const splintr::Fingerprint probe = Probe(config, n, &rng);
+      int place = -1;
+      const splintr::Fingerprint probe = Probe(config, n, &rng, &place);
       if (p < exhaustive_probes) recall_probes.push_back(probe);
       slam::SlamState st = loaded;
       slam::CandidateIndex copy = *rebuilt;
       t = Clock::now();
       compared += slam::Step(indexed, similarity, &st, probe, "", &copy).compared;
       ms.push_back(Ms(t));
+      found += CandidatesHold(*rebuilt, loaded, probe, place);
     }
     const splintr::PageCacheStats c1 = splintr::GetPageCacheStats();
     // Retrieval recall on the first `exhaustive_probes` probes: the same step with
@@ -209,9 +227,9 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
     const std::string recall_text =
         recall_probes.empty() ? "-" : std::to_string(complete) + "/" + std::to_string(recall_probes.size());
     const std::string build_text = reused ? "reused" : common::FormatFixed(build_s, 0);
-    std::printf("| %d | %s | %.0f | %.2f | %.1f | %.1f | %.1f / %.1f (%d) | %.1f | %s | %llu / %llu | %.0f |\n", n,
-                build_text.c_str(), db_mb, open_s, heap_node / 1024, index_node / 1024, Percentile(ms, 0.5),
-                Percentile(ms, 0.95), probes, compared / probes, recall_text.c_str(),
+    std::printf("| %d | %s | %.0f | %.2f | %.1f | %.1f | %.1f / %.1f (%d) | %.1f | %s | %d/%d | %llu / %llu | %.0f |\n",
+                n, build_text.c_str(), db_mb, open_s, heap_node / 1024, index_node / 1024, Percentile(ms, 0.5),
+                Percentile(ms, 0.95), probes, compared / probes, recall_text.c_str(), found, probes,
                 static_cast<unsigned long long>(c1.hits - c0.hits),
                 static_cast<unsigned long long>(c1.misses - c0.misses), static_cast<double>(c1.bytes) / 1e6);
     std::fflush(stdout);
@@ -293,8 +311,9 @@ int main(int argc, char** argv) {
 
   std::printf(
       "| map nodes | exhaustive step ms median / p95 (probes) | index step ms median / p95 (probes) | "
-      "nodes compared (index) | recall | RSS per node KB | index per node KB | map.db MB | open s |\n"
-      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "nodes compared (index) | recall | place in candidates | RSS per node KB | index per node KB | map.db MB | "
+      "open s |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int n : sizes) {
     // The map: a chain of n places, the candidate index built as the engine would.
     const double rss_before = RssBytes();
@@ -318,8 +337,11 @@ int main(int argc, char** argv) {
     std::vector<double> ms_index, ms_exhaustive;
     int measured = 0, complete = 0;
     double compared = 0;
+    int found = 0;  // probes whose revisited place was among the candidates
     for (int p = 0; p < probes; ++p) {
-      const splintr::Fingerprint probe = Probe(config, n, &rng);
+      int place = -1;
+      const splintr::Fingerprint probe = Probe(config, n, &rng, &place);
+      found += CandidatesHold(index, base, probe, place);
       slam::SlamState st = base;
       slam::CandidateIndex copy = index;
       slam::SlamOptions o = indexed;
@@ -381,9 +403,9 @@ int main(int argc, char** argv) {
     if (measured > 0) std::snprintf(recall_text, sizeof(recall_text), "%d/%d", complete, measured);
     char store_text[64] = "- | -";
     if (store) std::snprintf(store_text, sizeof(store_text), "%.0f | %.1f", db_mb, open_s);
-    std::printf("| %d | %s | %.1f / %.1f (%d) | %.1f | %s | %.0f | %.1f | %s |\n", n, ex_text,
-                Percentile(ms_index, 0.5), Percentile(ms_index, 0.95), probes, compared / probes, recall_text,
-                rss_node / 1024, index_node / 1024, store_text);
+    std::printf("| %d | %s | %.1f / %.1f (%d) | %.1f | %s | %d/%d | %.0f | %.1f | %s |\n", n, ex_text,
+                Percentile(ms_index, 0.5), Percentile(ms_index, 0.95), probes, compared / probes, recall_text, found,
+                probes, rss_node / 1024, index_node / 1024, store_text);
     std::fflush(stdout);
   }
   std::printf("\n%.0f keypoints per fingerprint on average; K = %d; %d threads\n", keypoints / largest, top_k,
