@@ -26,11 +26,13 @@
 // candidates (both modes), and the cache's hits and misses; with --exhaustive E
 // also the retrieval recall of the first E probes (each stepped again with
 // slam.index.measure_recall, untimed: every node scored, so slow on large maps).
+// --profile FILE: the comparison of a profile overlay (e.g. assets/profiles/verified.yaml: its
+// compare and ridges sections; the fingerprints are the same) instead of the thesis's.
 // --reuse (with --paged): a map kept by an earlier --keep run of the same size is opened
 // instead of built again (building 100,000 places takes most of an hour); kept again.
 //
 // Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--vocabulary FILE]
-//                   [--store] [--paged MB] [--keep] [--reuse] [SIZES...]
+//                   [--store] [--paged MB] [--keep] [--reuse] [--profile FILE] [SIZES...]
 //        (defaults: 20 probes, 3 exhaustive (with --paged: none unless given), K = slam.index.top_k's default, the
 //        shipped vocabulary, no store; sizes 1000 10000)
 #include <algorithm>
@@ -99,6 +101,18 @@ splintr::Fingerprint Probe(const splintr::Config& config, int n, common::SplitMi
       syn::Revisit(syn::Place({640, 480}, 1000003ull + place), rng->Uniform(-20, 20), rng->Uniform(-15, 15),
                    rng->Uniform(-5, 5), rng->Uniform(0.95, 1.05), 3.0, rng->Next());
   return Extract(config, view);
+}
+
+// Merges mapping `overlay` into `base`, key by key (the overlay's values win).
+void Merge(YAML::Node base, const YAML::Node& overlay) {
+  for (const auto& kv : overlay) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
+      Merge(base[key], kv.second);
+    } else {
+      base[key] = kv.second;
+    }
+  }
 }
 
 // Whether the candidates of a loop-detection step from `state`'s current node (the index's top
@@ -254,6 +268,7 @@ int main(int argc, char** argv) {
   bool store = false, keep = false;  // keep: leave the map.db files in the temporary directory
   bool reuse = false;                // reuse: open a kept map.db of the size instead of building it
   bool exhaustive_set = false;       // --paged measures recall only when --exhaustive is given
+  std::string profile;               // a profile overlay (assets/profiles/*.yaml); "" = thesis
   int paged_mb = -1;                 // < 0: descriptors in memory
   std::string vocabulary = slam::DefaultVocabularyPath();
   std::vector<int> sizes;
@@ -274,6 +289,8 @@ int main(int argc, char** argv) {
       keep = true;
     } else if (a == "--reuse") {
       reuse = true;
+    } else if (a == "--profile" && i + 1 < argc) {
+      profile = argv[++i];
     } else if (a == "--paged" && i + 1 < argc) {
       paged_mb = std::atoi(argv[++i]);
     } else {
@@ -284,9 +301,21 @@ int main(int argc, char** argv) {
   const int largest = *std::max_element(sizes.begin(), sizes.end());
   std::vector<std::string> written;  // map.db files
 
-  // The configuration: the thesis's, text and object ridges off (extraction time).
+  // The configuration: the thesis's, text and object ridges off (extraction time); with
+  // --profile FILE, that overlay's compare and ridges sections merged over it (key by key, the
+  // overlay's values win, as a scenario's profiles), its files resolved beside it.
   YAML::Node root = YAML::Load("ridges: {text: {enabled: false}, object: {enabled: false}}");
-  const splintr::Config config = splintr::Config::FromYaml(root, "<bench>");
+  std::string config_source = "<bench>";
+  if (!profile.empty()) {
+    const YAML::Node overlay = YAML::LoadFile(profile);
+    for (const char* section : {"compare", "ridges"}) {
+      if (overlay[section]) Merge(root[section], overlay[section]);
+    }
+    root["ridges"]["text"]["enabled"] = false;
+    root["ridges"]["object"]["enabled"] = false;
+    config_source = profile;
+  }
+  const splintr::Config config = splintr::Config::FromYaml(root, config_source);
   slam::SlamOptions exhaustive;
   slam::SlamOptions indexed;
   indexed.candidates = slam::Candidates::kIndex;
