@@ -49,6 +49,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/format.h"
+#include "common/options.h"
 #include "common/process.h"
 #include "common/rng.h"
 #include "splintr/page_cache.h"
@@ -101,18 +102,6 @@ splintr::Fingerprint Probe(const splintr::Config& config, int n, common::SplitMi
       syn::Revisit(syn::Place({640, 480}, 1000003ull + place), rng->Uniform(-20, 20), rng->Uniform(-15, 15),
                    rng->Uniform(-5, 5), rng->Uniform(0.95, 1.05), 3.0, rng->Next());
   return Extract(config, view);
-}
-
-// Merges mapping `overlay` into `base`, key by key (the overlay's values win).
-void Merge(YAML::Node base, const YAML::Node& overlay) {
-  for (const auto& kv : overlay) {
-    const std::string key = kv.first.as<std::string>();
-    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
-      Merge(base[key], kv.second);
-    } else {
-      base[key] = kv.second;
-    }
-  }
 }
 
 // Whether the candidates of a loop-detection step from `state`'s current node (the index's top
@@ -309,7 +298,7 @@ int main(int argc, char** argv) {
   if (!profile.empty()) {
     const YAML::Node overlay = YAML::LoadFile(profile);
     for (const char* section : {"compare", "ridges"}) {
-      if (overlay[section]) Merge(root[section], overlay[section]);
+      if (overlay[section]) common::MergeYaml(root[section], overlay[section]);
     }
     root["ridges"]["text"]["enabled"] = false;
     root["ridges"]["object"]["enabled"] = false;

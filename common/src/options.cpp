@@ -454,4 +454,15 @@ std::string Prefixed(const std::string& section, const std::string& message) {
   return message.empty() ? message : section + "." + message;
 }
 
+void MergeYaml(YAML::Node base, const YAML::Node& overlay) {
+  for (const auto& kv : overlay) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
+      MergeYaml(base[key], kv.second);
+    } else {
+      base[key] = kv.second;
+    }
+  }
+}
+
 }  // namespace common

@@ -10,6 +10,7 @@
 
 #include "common/errors.h"
 #include "common/format.h"
+#include "common/options.h"
 
 namespace testbed {
 namespace {
@@ -213,22 +214,6 @@ std::string ProfileLabel(const std::string& entry) {
 
 namespace {
 
-// `overlay`'s keys over `base`'s, recursively for mappings.
-void MergeInto(YAML::Node base, const YAML::Node& overlay) {
-  for (const auto& kv : overlay) {
-    const std::string key = kv.first.as<std::string>();
-    if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
-      MergeInto(base[key], kv.second);
-    } else {
-      base[key] = kv.second;
-    }
-  }
-}
-
-}  // namespace
-
-namespace {
-
 // A profile's overlay with its `base:` chain resolved: the base profile's overlay (a name in
 // assets/profiles/ or a path relative to this file), then this file's keys over it. A chain
 // longer than kMaxDepth (or a cycle) is bad input.
@@ -262,7 +247,7 @@ YAML::Node ResolvedOverlay(const std::string& file, int depth = 0) {
   const std::string base_file =
       ProfileFile(b.as<std::string>(), std::filesystem::path(file).parent_path().string(), file);
   YAML::Node merged = ResolvedOverlay(base_file, depth + 1);
-  MergeInto(merged, own);
+  common::MergeYaml(merged, own);
   return merged;
 }
 
@@ -272,7 +257,7 @@ splintr::slam::SlamConfig ProfileConfig(const Scenario& s, size_t index) {
   const std::string& file = index < s.profile_files.size() ? s.profile_files[index] : std::string();
   if (file.empty()) return splintr::slam::SlamConfig::FromYaml(YAML::Load(s.splintr.ToYaml()), s.source);
   YAML::Node root = YAML::Load(s.splintr.ToYaml());
-  MergeInto(root, ResolvedOverlay(file));
+  common::MergeYaml(root, ResolvedOverlay(file));
   return splintr::slam::SlamConfig::FromYaml(root, file);
 }
 

@@ -291,3 +291,18 @@ TEST_CASE("RequireKeys names the first missing key with the line of its mapping"
 
 }  // namespace
 }  // namespace common
+
+TEST_CASE("MergeYaml: an overlay's values win, mappings merge key by key") {
+  YAML::Node base = YAML::Load("{a: 1, m: {x: 1, y: {p: 1, q: 2}}, s: [1, 2], t: {k: 1}}");
+  const YAML::Node overlay = YAML::Load("{a: 2, m: {y: {q: 3}, z: 4}, s: [3], t: 5, n: {k: 6}}");
+  common::MergeYaml(base, overlay);
+  CHECK(base["a"].as<int>() == 2);
+  CHECK(base["m"]["x"].as<int>() == 1);       // kept
+  CHECK(base["m"]["y"]["p"].as<int>() == 1);  // kept, one level deeper
+  CHECK(base["m"]["y"]["q"].as<int>() == 3);  // replaced
+  CHECK(base["m"]["z"].as<int>() == 4);       // added
+  REQUIRE(base["s"].IsSequence());
+  CHECK(base["s"].size() == 1);     // a sequence is replaced, not merged
+  CHECK(base["t"].as<int>() == 5);  // a mapping replaced by a scalar
+  CHECK(base["n"]["k"].as<int>() == 6);
+}

@@ -131,6 +131,10 @@ void LoadValidated(const YAML::Node& node, const std::string& file, const std::s
                    const VisitFn& visit, const std::function<std::string()>& validate,
                    const std::vector<std::string>& other_keys = {});
 
+// `overlay`'s keys over `base`'s (both mappings), recursively for mappings: an overlay's value
+// replaces the base's, except that two mappings merge key by key (profile overlays, issue 13).
+void MergeYaml(YAML::Node base, const YAML::Node& overlay);
+
 // For keys a load must find (ApplyYaml has no required keys): throws InputError for the first
 // of `keys` whose dotted key "prefix.key" is not in `lines`, naming file:line of the mapping
 // `prefix` (when the load read it), the dotted key and "missing".
