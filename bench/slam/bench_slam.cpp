@@ -104,14 +104,21 @@ splintr::Fingerprint Probe(const splintr::Config& config, int n, common::SplitMi
   return Extract(config, view);
 }
 
-// Whether the candidates of a loop-detection step from `state`'s current node (the index's top
-// K and the look-ahead set) hold node `place` (the place the probe revisits).
-bool CandidatesHold(const splintr::slam::CandidateIndex& index, const splintr::slam::SlamState& state,
-                    const splintr::Fingerprint& probe, int place) {
+// The nodes a loop-detection step from `state`'s current node compares in full in index mode:
+// the index's top K and the look-ahead set.
+std::vector<int> StepCandidates(const splintr::slam::CandidateIndex& index, const splintr::slam::SlamState& state,
+                                const splintr::Fingerprint& probe) {
   std::vector<int> c = index.Candidates(index.KeysOf(probe));
   if (state.belief.current >= 0) {
     for (int x : state.map.LookAhead(state.belief.current)) c.push_back(x);
   }
+  return c;
+}
+
+// Whether those hold node `place` (the place the probe revisits).
+bool CandidatesHold(const splintr::slam::CandidateIndex& index, const splintr::slam::SlamState& state,
+                    const splintr::Fingerprint& probe, int place) {
+  const std::vector<int> c = StepCandidates(index, state, probe);
   return std::find(c.begin(), c.end(), place) != c.end();
 }
 
@@ -374,8 +381,7 @@ int main(int argc, char** argv) {
         t = Clock::now();
         const slam::Event full = slam::Step(exhaustive, similarity, &ex, probe);
         ms_exhaustive.push_back(Ms(t));
-        std::vector<int> cand = index.Candidates(index.KeysOf(probe));
-        for (int x : base.map.LookAhead(base.belief.current)) cand.push_back(x);
+        const std::vector<int> cand = StepCandidates(index, base, probe);
         bool all = true;
         for (const slam::NodeScore& s : full.scores) {
           if (s.match && std::find(cand.begin(), cand.end(), s.node) == cand.end()) all = false;

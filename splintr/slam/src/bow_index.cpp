@@ -179,6 +179,24 @@ std::string EncodeBowVector(const BowVector& vector, uint32_t vocabulary_id) {
   return w.bytes();
 }
 
+uint32_t BowRecordVocabulary(const std::string& bytes) {
+  if (bytes.size() < 5) return 0;
+  ByteReader r(std::string_view(bytes).substr(1, 4));
+  return r.U32();
+}
+
+void CountBowRecordWords(const std::string& bytes, std::vector<size_t>* per_word) {
+  if (bytes.size() < 9) return;
+  ByteReader r(std::string_view(bytes).substr(5));
+  const uint32_t count = r.U32();
+  if (r.remaining() != 8 * static_cast<size_t>(count)) return;
+  for (uint32_t i = 0; i < count; ++i) {
+    const uint32_t word = r.U32();
+    r.U32();  // the weight
+    if (word < per_word->size()) (*per_word)[word] += 1;
+  }
+}
+
 BowVector DecodeBowVector(const std::string& bytes, uint32_t vocabulary_id, int word_count, const std::string& source) {
   BowVector v;
   try {

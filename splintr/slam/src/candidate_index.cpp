@@ -199,7 +199,9 @@ NodeKeys CandidateIndex::KeysOf(const Fingerprint& fp, bool with_words) const {
   return k;
 }
 
-void CandidateIndex::Add(int id, NodeKeys keys) {
+void CandidateIndex::Add(int id, NodeKeys keys) { Insert(id, std::move(keys), true); }
+
+void CandidateIndex::Insert(int id, NodeKeys keys, bool keep_vector) {
   assert(id == size() && "nodes are added in id order");
   bow_.Insert(id, keys.bow);
   for (const auto& [ridge, terms] : keys.terms) {
@@ -229,7 +231,8 @@ void CandidateIndex::Add(int id, NodeKeys keys) {
     d.scales.push_back(QuantiseKey(h, block.data() + block.size() - d.dims));
     d.ids.push_back(id);
   }
-  unsaved_bow_.emplace(id, std::move(keys.bow));  // empty ones too: BowRecord never scans for them
+  // Empty ones too: BowRecord never scans the postings for them.
+  if (keep_vector) unsaved_bow_.emplace(id, std::move(keys.bow));
   size_ = id + 1;
 }
 
@@ -325,24 +328,12 @@ void CandidateIndex::Rebuild(const std::vector<const Fingerprint*>& creating,
   dense_.clear();
   unsaved_bow_.clear();
   size_ = 0;
-  // The postings each word will get from the records (read off their bytes: u8 version, u32
-  // vocabulary, u32 count, then (u32 word, f32 weight) pairs; a malformed one is counted as
-  // nothing here and refused when decoded below), so the lists are allocated once.
+  // The postings each word will get from the records, so the lists are allocated once.
   {
     std::vector<size_t> more(static_cast<size_t>(bow_.WordCount()), 0);
-    const auto u32 = [](const std::string& b, size_t at) {
-      uint32_t v = 0;
-      for (int k = 0; k < 4; ++k) v |= static_cast<uint32_t>(static_cast<uint8_t>(b[at + k])) << (8 * k);
-      return v;
-    };
     for (const auto& [id, rec] : bow_records) {
-      if (id < 0 || static_cast<size_t>(id) >= creating.size() || rec.size() < 9) continue;
-      if (u32(rec, 1) != bow_.vocabulary_id()) continue;
-      const uint32_t n = u32(rec, 5);
-      if (rec.size() != 9 + 8 * static_cast<size_t>(n)) continue;
-      for (uint32_t k = 0; k < n; ++k) {
-        const uint32_t w = u32(rec, 9 + 8 * static_cast<size_t>(k));
-        if (w < more.size()) more[w] += 1;
+      if (id >= 0 && static_cast<size_t>(id) < creating.size() && BowRecordVocabulary(rec) == bow_.vocabulary_id()) {
+        CountBowRecordWords(rec, &more);
       }
     }
     bow_.Reserve(more);
@@ -351,22 +342,13 @@ void CandidateIndex::Rebuild(const std::vector<const Fingerprint*>& creating,
     const auto rec = bow_records.find(static_cast<int>(id));
     // The terms and histograms are cheap to take again; the words come from the record when
     // it was made with this vocabulary (a record of another one is recomputed, not refused).
-    NodeKeys k;
-    if (rec != bow_records.end()) {
-      uint32_t record_vocabulary = 0;
-      if (rec->second.size() >= 5) {
-        for (int b = 0; b < 4; ++b)
-          record_vocabulary |= static_cast<uint32_t>(static_cast<uint8_t>(rec->second[1 + b])) << (8 * b);
-      }
-      if (record_vocabulary == bow_.vocabulary_id()) {
-        k = KeysOf(*creating[id], false);
-        k.bow = DecodeBowRecord(rec->second, source + " (node " + std::to_string(id) + ")");
-        Add(static_cast<int>(id), std::move(k));
-        unsaved_bow_.erase(static_cast<int>(id));  // stored already
-        continue;
-      }
+    if (rec != bow_records.end() && BowRecordVocabulary(rec->second) == bow_.vocabulary_id()) {
+      NodeKeys k = KeysOf(*creating[id], false);
+      k.bow = DecodeBowRecord(rec->second, source + " (node " + std::to_string(id) + ")");
+      Insert(static_cast<int>(id), std::move(k), false);  // stored already: the vector not kept
+      continue;
     }
-    Add(static_cast<int>(id), KeysOf(*creating[id]));
+    Insert(static_cast<int>(id), KeysOf(*creating[id]), true);
   }
   // The lists grew by doubling; a rebuilt map keeps only what it holds.
   bow_.ShrinkToFit();

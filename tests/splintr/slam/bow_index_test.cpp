@@ -195,6 +195,22 @@ TEST_CASE("bow record: round trip, and the index rebuilt from records answers th
   for (const auto& q : nodes) CHECK(rebuilt.Query(q, 10) == index.Query(q, 10));
 }
 
+TEST_CASE("bow record: its vocabulary and words read without decoding, malformed ones counted as nothing") {
+  const BowVector v{{{2, 0.25f}, {5, 0.5f}, {9, 0.25f}}};
+  const std::string rec = EncodeBowVector(v, 0xC0FFEE);
+  CHECK(BowRecordVocabulary(rec) == 0xC0FFEEu);
+  CHECK(BowRecordVocabulary(rec.substr(0, 4)) == 0u);
+  std::vector<size_t> per_word(8, 0);  // word 9 beyond: skipped
+  CountBowRecordWords(rec, &per_word);
+  CountBowRecordWords(rec, &per_word);
+  CHECK(per_word == std::vector<size_t>{0, 0, 2, 0, 0, 2, 0, 0});
+  // Truncated or padded: its count does not match its length.
+  CountBowRecordWords(rec.substr(0, rec.size() - 1), &per_word);
+  CountBowRecordWords(rec + "x", &per_word);
+  CountBowRecordWords(rec.substr(0, 8), &per_word);
+  CHECK(per_word == std::vector<size_t>{0, 0, 2, 0, 0, 2, 0, 0});
+}
+
 TEST_CASE("bow record: corrupt records are refused, naming the source") {
   const BowIndex index(RandomIdf(14), 77);
   const std::string good = EncodeBowVector(index.Vectorise({1, 2, 3, 3}), 77);

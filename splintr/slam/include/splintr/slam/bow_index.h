@@ -103,6 +103,13 @@ std::string EncodeBowVector(const BowVector& vector, uint32_t vocabulary_id);
 // (within 1e-4). Throws common::InputError naming `source` and what is wrong.
 BowVector DecodeBowVector(const std::string& bytes, uint32_t vocabulary_id, int word_count, const std::string& source);
 
+// A record's vocabulary id without decoding it (0 when the record is too short to hold one).
+uint32_t BowRecordVocabulary(const std::string& bytes);
+// Adds one to `per_word[w]` for each word w of a well-formed record (its length matching its
+// count; words at or beyond per_word.size() skipped); a malformed record adds nothing (decoding
+// it refuses it). For sizing posting lists before a rebuild.
+void CountBowRecordWords(const std::string& bytes, std::vector<size_t>* per_word);
+
 // DBoW2's L1 score of two vectors by the definition, 1 - 1/2 |v - w|_1 over the union of
 // their words (the reference the index is tested against), clamped to [0, 1].
 double L1Score(const BowVector& a, const BowVector& b);

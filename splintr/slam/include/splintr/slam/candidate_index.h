@@ -164,6 +164,8 @@ class CandidateIndex {
     std::vector<int> ids;                     // per row: the node id (ascending)
     const int8_t* Row(size_t r) const { return blocks[r / kRowsPerBlock].data() + (r % kRowsPerBlock) * dims; }
   };
+  // Add, keeping the BoW vector until stored (`keep_vector`) or not (a stored record's).
+  void Insert(int id, NodeKeys keys, bool keep_vector);
   CandidateIndexOptions options_;
   BowIndex bow_;
   int size_ = 0;
