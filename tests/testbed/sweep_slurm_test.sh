@@ -67,7 +67,13 @@ for _ in $(seq 60); do
   sleep 0.5
 done
 [ "$(squeue -h -j "$job" -o %T 2>/dev/null)" = RUNNING ] || fail "the stop probe job $job never ran"
-pgrep -f "sleep $marker.5" >/dev/null || fail "the stop probe's process is not visible"
+# squeue says RUNNING once the controller has allocated the job, before slurmd's
+# step daemon has started the batch script: wait for the process itself.
+for _ in $(seq 60); do
+  pgrep -f "sleep $marker.5" >/dev/null && break
+  sleep 0.5
+done
+pgrep -f "sleep $marker.5" >/dev/null || fail "the stop probe's process is not visible 30 s after its job ran"
 
 # Stop: exactly the daemons started above, none left, and no job's process.
 "$SRC/scripts/slurm-local" stop
