@@ -25,7 +25,11 @@
 // (CandidateIndex::MemoryBytes), the step, the probes whose revisited place was among the
 // candidates (both modes), and the cache's hits and misses; with --exhaustive E
 // also the retrieval recall of the first E probes (each stepped again with
-// slam.index.measure_recall, untimed: every node scored, so slow on large maps).
+// slam.index.measure_recall, untimed: every node scored, so slow on large maps), and under the
+// table a line per missed node: its total and ridges, its keypoints, its fused rank.
+// Both modes also count "top match in candidates": probes whose best-scoring exhaustive match
+// (the one a loop-detection step acts on first) was among the candidates; a probe without
+// exhaustive matches counts as held.
 // --profile FILE: the comparison of a profile overlay (e.g. assets/profiles/verified.yaml: its
 // compare and ridges sections; the fingerprints are the same) instead of the thesis's.
 // --reuse (with --paged): a map kept by an earlier --keep run of the same size is opened
@@ -36,6 +40,7 @@
 //        (defaults: 20 probes, 3 exhaustive (with --paged: none unless given), K = slam.index.top_k's default, the
 //        shipped vocabulary, no store; sizes 1000 10000)
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -122,6 +127,61 @@ bool CandidatesHold(const splintr::slam::CandidateIndex& index, const splintr::s
   return std::find(c.begin(), c.end(), place) != c.end();
 }
 
+// One recall probe's account: whether every exhaustive match was among the candidates
+// (`complete`), whether the best-scoring one was (`top`: what a loop-detection step acts on
+// first), and a line per missed node (its total and ridges, its fused rank, the revisited
+// place's own total) for the notes under the table.
+struct RecallCheck {
+  bool complete = false;
+  bool top = false;
+  std::vector<std::string> misses;
+};
+
+// "keypoints n (probe m)": a node's keypoint count beside the probe's (eq. 4.1's ratio is noisy
+// over few matches).
+std::string Keypoints(const splintr::slam::SlamState& state, int node, const splintr::Fingerprint& probe) {
+  return "keypoints " + std::to_string(state.map.node(node).fingerprints.front().Count("keypoint")) + " (probe " +
+         std::to_string(probe.Count("keypoint")) + ")";
+}
+
+RecallCheck CheckRecall(const splintr::slam::Event& e, const splintr::slam::NodeSimilarity& similarity,
+                        const splintr::slam::SlamState& state, const splintr::Fingerprint& probe, int probe_index,
+                        int place) {
+  namespace slam = splintr::slam;
+  RecallCheck r;
+  r.complete = !e.index_searches.empty();  // a loop-detection step searches the map
+  r.top = r.complete;
+  const splintr::CompareContext context = slam::CompareContextOf(state);
+  for (const slam::IndexSearch& search : e.index_searches) {
+    r.complete = r.complete && search.measured && search.missed.empty();
+    if (!search.measured || search.exhaustive.empty()) continue;
+    std::vector<int> nodes = search.exhaustive;
+    nodes.push_back(place);
+    const std::vector<slam::NodeScore> scores = similarity.Score(state.map, nodes, probe, state.belief.step, context);
+    size_t best = 0;
+    for (size_t i = 1; i + 1 < scores.size(); ++i) {
+      if (scores[i].total > scores[best].total) best = i;
+    }
+    const bool best_missed =
+        std::find(search.missed.begin(), search.missed.end(), search.exhaustive[best]) != search.missed.end();
+    r.top = r.top && !best_missed;
+    for (size_t i = 0; i + 1 < scores.size(); ++i) {
+      if (std::find(search.missed.begin(), search.missed.end(), search.exhaustive[i]) == search.missed.end()) continue;
+      std::string ridges;
+      for (const auto& [name, value] : scores[i].ridges) {
+        ridges += (ridges.empty() ? "" : ", ") + name + " " + (value ? common::FormatFixed(*value, 3) : "excluded");
+      }
+      r.misses.push_back("probe " + std::to_string(probe_index) + " (revisits node " + std::to_string(place) +
+                         ", total " + common::FormatFixed(scores.back().total, 3) + "): missed node " +
+                         std::to_string(search.exhaustive[i]) + ", total " + common::FormatFixed(scores[i].total, 3) +
+                         " (" + ridges + "; " + Keypoints(state, search.exhaustive[i], probe) + "), fused rank " +
+                         std::to_string(search.ranks[i]) +
+                         (best_missed && i == best ? "; the best-scoring match" : "; not the best-scoring match"));
+    }
+  }
+  return r;
+}
+
 // --paged: each map built place by place and committed every 1,000 nodes with descriptors on
 // disk (each commit spills its nodes' keypoints, so memory stays bounded at any size), then
 // opened again that way and probed in index mode.
@@ -135,9 +195,10 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
   options.descriptor_cache_mb = cache_mb;
   std::printf(
       "| map nodes | build s | map.db MB | open s | heap per node KB (opened map + index) | of which index KB | "
-      "index step ms median / p95 (probes) | nodes compared | recall | place in candidates | page cache hits / misses "
-      "| cache MB after |\n"
-      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "index step ms median / p95 (probes) | nodes compared | recall | top match in candidates | place in candidates | "
+      "page cache hits / misses | cache MB after |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::vector<std::string> notes;  // the recall misses, printed under the table
   double keypoints = 0, places = 0;
   for (int n : sizes) {
     const std::string db =
@@ -207,11 +268,15 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
     std::vector<double> ms;
     double compared = 0;
     std::vector<splintr::Fingerprint> recall_probes;
+    std::vector<int> recall_places;
     int found = 0;  // probes whose revisited place was among the candidates
     for (int p = 0; p < probes; ++p) {
       int place = -1;
       const splintr::Fingerprint probe = Probe(config, n, &rng, &place);
-      if (p < exhaustive_probes) recall_probes.push_back(probe);
+      if (p < exhaustive_probes) {
+        recall_probes.push_back(probe);
+        recall_places.push_back(place);
+      }
       slam::SlamState st = loaded;
       slam::CandidateIndex copy = *rebuilt;
       t = Clock::now();
@@ -223,25 +288,29 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
     // Retrieval recall on the first `exhaustive_probes` probes: the same step with
     // slam.index.measure_recall (every node scored too), complete when no exhaustive match was
     // missing from the candidates (untimed; after the cache statistics).
-    int complete = 0;
-    for (const splintr::Fingerprint& probe : recall_probes) {
+    int complete = 0, top = 0;
+    for (size_t p = 0; p < recall_probes.size(); ++p) {
       slam::SlamOptions o = indexed;
       o.index.measure_recall = true;
       slam::SlamState st = loaded;
       slam::CandidateIndex copy = *rebuilt;
-      const slam::Event e = slam::Step(o, similarity, &st, probe, "", &copy);
-      bool all = !e.index_searches.empty();  // a loop-detection step searches the map
-      for (const slam::IndexSearch& search : e.index_searches) all = all && search.measured && search.missed.empty();
-      complete += all;
+      const slam::Event e = slam::Step(o, similarity, &st, recall_probes[p], "", &copy);
+      const RecallCheck check =
+          CheckRecall(e, similarity, loaded, recall_probes[p], static_cast<int>(p), recall_places[p]);
+      complete += check.complete;
+      top += check.top;
+      for (const std::string& m : check.misses) notes.push_back(std::to_string(n) + " nodes, " + m);
     }
-    const std::string recall_text =
-        recall_probes.empty() ? "-" : std::to_string(complete) + "/" + std::to_string(recall_probes.size());
+    const std::string of = "/" + std::to_string(recall_probes.size());
+    const std::string recall_text = recall_probes.empty() ? "-" : std::to_string(complete) + of;
+    const std::string top_text = recall_probes.empty() ? "-" : std::to_string(top) + of;
     const std::string build_text = reused ? "reused" : common::FormatFixed(build_s, 0);
-    std::printf("| %d | %s | %.0f | %.2f | %.1f | %.1f | %.1f / %.1f (%d) | %.1f | %s | %d/%d | %llu / %llu | %.0f |\n",
-                n, build_text.c_str(), db_mb, open_s, heap_node / 1024, index_node / 1024, Percentile(ms, 0.5),
-                Percentile(ms, 0.95), probes, compared / probes, recall_text.c_str(), found, probes,
-                static_cast<unsigned long long>(c1.hits - c0.hits),
-                static_cast<unsigned long long>(c1.misses - c0.misses), static_cast<double>(c1.bytes) / 1e6);
+    std::printf(
+        "| %d | %s | %.0f | %.2f | %.1f | %.1f | %.1f / %.1f (%d) | %.1f | %s | %s | %d/%d | %llu / %llu | %.0f |\n", n,
+        build_text.c_str(), db_mb, open_s, heap_node / 1024, index_node / 1024, Percentile(ms, 0.5),
+        Percentile(ms, 0.95), probes, compared / probes, recall_text.c_str(), top_text.c_str(), found, probes,
+        static_cast<unsigned long long>(c1.hits - c0.hits), static_cast<unsigned long long>(c1.misses - c0.misses),
+        static_cast<double>(c1.bytes) / 1e6);
     std::fflush(stdout);
     if (keep || reuse) {
       std::fprintf(stderr, "kept %s\n", db.c_str());
@@ -251,6 +320,8 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
   }
   std::printf("\n%.0f keypoints per fingerprint on average; K = %d; page cache %d MB; %d threads\n", keypoints / places,
               indexed.index.top_k, cache_mb, cv::getNumberOfCPUs());
+  if (!notes.empty()) std::printf("\nRecall misses (exhaustive matches not among the candidates):\n");
+  for (const std::string& m : notes) std::printf("- %s\n", m.c_str());
   return 0;
 }
 
@@ -268,29 +339,56 @@ int main(int argc, char** argv) {
   int paged_mb = -1;                 // < 0: descriptors in memory
   std::string vocabulary = slam::DefaultVocabularyPath();
   std::vector<int> sizes;
+  // Bad arguments: one line naming the flag and value, exit 2.
+  const auto bad = [](const std::string& what) {
+    std::fprintf(stderr, "bench_slam: %s (--help for usage)\n", what.c_str());
+    std::exit(2);
+  };
+  // A whole number >= `least` from `flag`'s value.
+  const auto number = [&](const std::string& flag, const char* text, int least) {
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(text, &end, 10);
+    if (end == text || *end != '\0' || errno != 0 || v < least || v > 100000000)
+      bad(flag + " = '" + text + "': not a whole number >= " + std::to_string(least));
+    return static_cast<int>(v);
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--probes" && i + 1 < argc) {
-      probes = std::atoi(argv[++i]);
-    } else if (a == "--exhaustive" && i + 1 < argc) {
-      exhaustive_probes = std::atoi(argv[++i]);
+    const bool has_value = i + 1 < argc;
+    const auto value = [&]() -> const char* {
+      if (!has_value) bad(a + ": needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::printf(
+          "Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--vocabulary FILE]\n"
+          "                  [--store] [--paged MB] [--keep] [--reuse] [--profile FILE] [SIZES...]\n"
+          "Loop-detection step time, memory and retrieval recall against map size (see the source's header).\n");
+      return 0;
+    } else if (a == "--probes") {
+      probes = number(a, value(), 1);
+    } else if (a == "--exhaustive") {
+      exhaustive_probes = number(a, value(), 0);
       exhaustive_set = true;
-    } else if (a == "--top-k" && i + 1 < argc) {
-      top_k = std::atoi(argv[++i]);
-    } else if (a == "--vocabulary" && i + 1 < argc) {
-      vocabulary = argv[++i];
+    } else if (a == "--top-k") {
+      top_k = number(a, value(), 1);
+    } else if (a == "--vocabulary") {
+      vocabulary = value();
     } else if (a == "--store") {
       store = true;
     } else if (a == "--keep") {
       keep = true;
     } else if (a == "--reuse") {
       reuse = true;
-    } else if (a == "--profile" && i + 1 < argc) {
-      profile = argv[++i];
-    } else if (a == "--paged" && i + 1 < argc) {
-      paged_mb = std::atoi(argv[++i]);
+    } else if (a == "--profile") {
+      profile = value();
+    } else if (a == "--paged") {
+      paged_mb = number(a, value(), 0);
+    } else if (!a.empty() && a[0] == '-') {
+      bad("unknown option '" + a + "'");
     } else {
-      sizes.push_back(std::atoi(argv[i]));
+      sizes.push_back(number("map size", argv[i], 2));
     }
   }
   if (sizes.empty()) sizes = {1000, 10000};
@@ -336,9 +434,9 @@ int main(int argc, char** argv) {
 
   std::printf(
       "| map nodes | exhaustive step ms median / p95 (probes) | index step ms median / p95 (probes) | "
-      "nodes compared (index) | recall | place in candidates | RSS per node KB | index per node KB | map.db MB | "
-      "open s |\n"
-      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "nodes compared (index) | recall | top match in candidates | place in candidates | RSS per node KB | "
+      "index per node KB | map.db MB | open s |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int n : sizes) {
     // The map: a chain of n places, the candidate index built as the engine would.
     const double rss_before = RssBytes();
@@ -360,7 +458,7 @@ int main(int argc, char** argv) {
     // Probes: revisits of random places, each a loop-detection step from the last node.
     common::SplitMix64 rng(static_cast<uint64_t>(n));
     std::vector<double> ms_index, ms_exhaustive;
-    int measured = 0, complete = 0;
+    int measured = 0, complete = 0, top = 0;
     double compared = 0;
     int found = 0;  // probes whose revisited place was among the candidates
     for (int p = 0; p < probes; ++p) {
@@ -383,11 +481,15 @@ int main(int argc, char** argv) {
         ms_exhaustive.push_back(Ms(t));
         const std::vector<int> cand = StepCandidates(index, base, probe);
         bool all = true;
+        const slam::NodeScore* best = nullptr;  // the best-scoring exhaustive match
         for (const slam::NodeScore& s : full.scores) {
-          if (s.match && std::find(cand.begin(), cand.end(), s.node) == cand.end()) all = false;
+          if (!s.match) continue;
+          if (std::find(cand.begin(), cand.end(), s.node) == cand.end()) all = false;
+          if (!best || s.total > best->total) best = &s;
         }
         measured += 1;
         complete += all;
+        top += !best || std::find(cand.begin(), cand.end(), best->node) != cand.end();
       }
     }
 
@@ -423,13 +525,16 @@ int main(int argc, char** argv) {
       std::snprintf(ex_text, sizeof(ex_text), "%.0f / %.0f (%zu)", Percentile(ms_exhaustive, 0.5),
                     Percentile(ms_exhaustive, 0.95), ms_exhaustive.size());
     }
-    char recall_text[32] = "-";
-    if (measured > 0) std::snprintf(recall_text, sizeof(recall_text), "%d/%d", complete, measured);
+    char recall_text[32] = "-", top_text[32] = "-";
+    if (measured > 0) {
+      std::snprintf(recall_text, sizeof(recall_text), "%d/%d", complete, measured);
+      std::snprintf(top_text, sizeof(top_text), "%d/%d", top, measured);
+    }
     char store_text[64] = "- | -";
     if (store) std::snprintf(store_text, sizeof(store_text), "%.0f | %.1f", db_mb, open_s);
-    std::printf("| %d | %s | %.1f / %.1f (%d) | %.1f | %s | %d/%d | %.0f | %.1f | %s |\n", n, ex_text,
-                Percentile(ms_index, 0.5), Percentile(ms_index, 0.95), probes, compared / probes, recall_text, found,
-                probes, rss_node / 1024, index_node / 1024, store_text);
+    std::printf("| %d | %s | %.1f / %.1f (%d) | %.1f | %s | %s | %d/%d | %.0f | %.1f | %s |\n", n, ex_text,
+                Percentile(ms_index, 0.5), Percentile(ms_index, 0.95), probes, compared / probes, recall_text, top_text,
+                found, probes, rss_node / 1024, index_node / 1024, store_text);
     std::fflush(stdout);
   }
   std::printf("\n%.0f keypoints per fingerprint on average; K = %d; %d threads\n", keypoints / largest, top_k,
