@@ -35,9 +35,10 @@
 // --reuse (with --paged): a map kept by an earlier --keep run of the same size is opened
 // instead of built again (building 100,000 places takes most of an hour); kept again.
 //
-// Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--vocabulary FILE]
+// Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--source-depth D] [--vocabulary FILE]
 //                   [--store] [--paged MB] [--keep] [--reuse] [--profile FILE] [SIZES...]
-//        (defaults: 20 probes, 3 exhaustive (with --paged: none unless given), K = slam.index.top_k's default, the
+//        (defaults: 20 probes, 3 exhaustive (with --paged: none unless given), K = slam.index.top_k's default,
+//        D = slam.index.source_depth's (each source's ranking depth before the fusion), the
 //        shipped vocabulary, no store; sizes 1000 10000)
 #include <algorithm>
 #include <cerrno>
@@ -318,8 +319,8 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
       for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
     }
   }
-  std::printf("\n%.0f keypoints per fingerprint on average; K = %d; page cache %d MB; %d threads\n", keypoints / places,
-              indexed.index.top_k, cache_mb, cv::getNumberOfCPUs());
+  std::printf("\n%.0f keypoints per fingerprint on average; K = %d; source depth %d; page cache %d MB; %d threads\n",
+              keypoints / places, indexed.index.top_k, indexed.index.source_depth, cache_mb, cv::getNumberOfCPUs());
   if (!notes.empty()) std::printf("\nRecall misses (exhaustive matches not among the candidates):\n");
   for (const std::string& m : notes) std::printf("- %s\n", m.c_str());
   return 0;
@@ -332,6 +333,7 @@ int main(int argc, char** argv) {
   namespace syn = splintr::synthetic;
   namespace slam = splintr::slam;
   int probes = 20, exhaustive_probes = 3, top_k = slam::CandidateIndexOptions{}.top_k;
+  int source_depth = slam::CandidateIndexOptions{}.source_depth;
   bool store = false, keep = false;  // keep: leave the map.db files in the temporary directory
   bool reuse = false;                // reuse: open a kept map.db of the size instead of building it
   bool exhaustive_set = false;       // --paged measures recall only when --exhaustive is given
@@ -362,7 +364,7 @@ int main(int argc, char** argv) {
     };
     if (a == "--help" || a == "-h") {
       std::printf(
-          "Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--vocabulary FILE]\n"
+          "Usage: bench_slam [--probes P] [--exhaustive E] [--top-k K] [--source-depth D] [--vocabulary FILE]\n"
           "                  [--store] [--paged MB] [--keep] [--reuse] [--profile FILE] [SIZES...]\n"
           "Loop-detection step time, memory and retrieval recall against map size (see the source's header).\n");
       return 0;
@@ -373,6 +375,8 @@ int main(int argc, char** argv) {
       exhaustive_set = true;
     } else if (a == "--top-k") {
       top_k = number(a, value(), 1);
+    } else if (a == "--source-depth") {
+      source_depth = number(a, value(), 1);
     } else if (a == "--vocabulary") {
       vocabulary = value();
     } else if (a == "--store") {
@@ -414,6 +418,8 @@ int main(int argc, char** argv) {
   slam::SlamOptions indexed;
   indexed.candidates = slam::Candidates::kIndex;
   indexed.index.top_k = top_k;
+  indexed.index.source_depth = source_depth;
+  if (const std::string m = indexed.index.Validate(); !m.empty()) bad("slam.index." + m);
   indexed.index.loaded = std::make_shared<const slam::Vocabulary>(slam::Vocabulary::Load(vocabulary));
   const slam::FingerprintSimilarity similarity(config);
   if (paged_mb >= 0)
@@ -537,8 +543,8 @@ int main(int argc, char** argv) {
                 found, probes, rss_node / 1024, index_node / 1024, store_text);
     std::fflush(stdout);
   }
-  std::printf("\n%.0f keypoints per fingerprint on average; K = %d; %d threads\n", keypoints / largest, top_k,
-              cv::getNumberOfCPUs());
+  std::printf("\n%.0f keypoints per fingerprint on average; K = %d; source depth %d; %d threads\n", keypoints / largest,
+              top_k, indexed.index.source_depth, cv::getNumberOfCPUs());
   for (const std::string& db : written) {
     if (keep) {
       std::fprintf(stderr, "kept %s\n", db.c_str());
