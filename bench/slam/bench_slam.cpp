@@ -145,6 +145,13 @@ std::string Keypoints(const splintr::slam::SlamState& state, int node, const spl
          std::to_string(probe.Count("keypoint")) + ")";
 }
 
+// IndexSearch::ranks' value in words.
+std::string RankText(int rank) {
+  if (rank < 0) return "ranked by no source within its depth";
+  if (rank == 0) return "in the look-ahead set";
+  return "fused rank " + std::to_string(rank);
+}
+
 RecallCheck CheckRecall(const splintr::slam::Event& e, const splintr::slam::NodeSimilarity& similarity,
                         const splintr::slam::SlamState& state, const splintr::Fingerprint& probe, int probe_index,
                         int place) {
@@ -175,8 +182,8 @@ RecallCheck CheckRecall(const splintr::slam::Event& e, const splintr::slam::Node
       r.misses.push_back("probe " + std::to_string(probe_index) + " (revisits node " + std::to_string(place) +
                          ", total " + common::FormatFixed(scores.back().total, 3) + "): missed node " +
                          std::to_string(search.exhaustive[i]) + ", total " + common::FormatFixed(scores[i].total, 3) +
-                         " (" + ridges + "; " + Keypoints(state, search.exhaustive[i], probe) + "), fused rank " +
-                         std::to_string(search.ranks[i]) +
+                         " (" + ridges + "; " + Keypoints(state, search.exhaustive[i], probe) + "), " +
+                         RankText(search.ranks[i]) +
                          (best_missed && i == best ? "; the best-scoring match" : "; not the best-scoring match"));
     }
   }
