@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "bench_args.h"
 #include "common/process.h"
 #include "splintr/compare.h"
 #include "splintr/config.h"
@@ -39,7 +40,11 @@ double MedianMs(int runs, F&& f) {
 
 int main(int argc, char** argv) {
   common::TuneAllocator();
-  const int runs = std::max(10, argc > 1 ? std::atoi(argv[1]) : 11);
+  const bench::Args args("bench_fingerprint", "[RUNS]  (default 11, at least 10)");
+  args.HelpIfAsked(argc, argv);
+  if (argc > 2) args.Fail("at most one argument (RUNS)");
+  if (argc > 1 && argv[1][0] == '-') args.Unknown(argv[1]);
+  const int runs = argc > 1 ? static_cast<int>(args.Whole("RUNS", argv[1], 10, 100000)) : 11;
   namespace syn = splintr::synthetic;
 
   // An object database of three logos, one of which is in the scene.

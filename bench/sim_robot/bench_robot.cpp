@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.h"
 #include "common/process.h"
 #include "sim/render/renderer.h"
 #include "sim/robot_create/behaviours.h"
@@ -53,8 +54,35 @@ double StepsPerSecond(const sim::CollisionTriangles& statics, const sim::Pose2& 
 
 }  // namespace
 
+namespace {
+int Measure(const std::string& name, const sim::World& world);
+}  // namespace
+
 int main(int argc, char** argv) {
   common::TuneAllocator();
+  const bench::Args args("bench_robot", "[WORLD]  (default boyd_floor1, else aliasing_corridor)");
+  args.HelpIfAsked(argc, argv);
+  if (argc > 2) args.Fail("at most one argument (WORLD)");
+  if (argc > 1 && argv[1][0] == '-') args.Unknown(argv[1]);
+  return bench::Run("bench_robot", [&] {
+    // The world first: a name that does not load is an error before any measurement.
+    std::string name = argc > 1 ? argv[1] : "boyd_floor1";
+    sim::World world;
+    try {
+      world = sim::LoadWorld(name);
+    } catch (const std::exception& e) {
+      if (argc > 1) throw;
+      std::fprintf(stderr, "bench_robot: %s not loadable (%s); using aliasing_corridor\n", name.c_str(), e.what());
+      name = "aliasing_corridor";
+      world = sim::LoadWorld(name);
+    }
+    return Measure(name, world);
+  });
+}
+
+namespace {
+
+int Measure(const std::string& name, const sim::World& world) {
   std::vector<Row> rows;
   char buf[128];
 
@@ -81,17 +109,6 @@ int main(int argc, char** argv) {
   }
 
   // The same on a real world, with rendering at every view.
-  std::string name = argc > 1 ? argv[1] : "boyd_floor1";
-  sim::World world;
-  try {
-    world = sim::LoadWorld(name);
-  } catch (const std::exception& e) {
-    if (argc > 1) throw;
-    std::fprintf(stderr, "bench_robot: %s not loadable (%s); using aliasing_corridor\n",
-                 name.c_str(), e.what());
-    name = "aliasing_corridor";
-    world = sim::LoadWorld(name);
-  }
   const sim::CollisionTriangles statics = sim::StaticCollision(world, {});
   const sim::Pose2 start = world.truth.places.empty()
       ? sim::Pose2{}
@@ -128,3 +145,5 @@ int main(int argc, char** argv) {
     std::printf("| %s | %s | %s |\n", r.what.c_str(), r.value.c_str(), r.note.c_str());
   return 0;
 }
+
+}  // namespace

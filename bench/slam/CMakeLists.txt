@@ -1,4 +1,4 @@
 add_executable(bench_slam bench_slam.cpp)
-target_link_libraries(bench_slam PRIVATE splintr_slam splintr_synthetic)
+target_link_libraries(bench_slam PRIVATE splintr_slam splintr_synthetic bench_args)
 add_executable(bench_bow bench_bow.cpp)
-target_link_libraries(bench_bow PRIVATE splintr_slam)
+target_link_libraries(bench_bow PRIVATE splintr_slam bench_args)

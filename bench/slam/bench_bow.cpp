@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.h"
 #include "common/process.h"
 #include "common/rng.h"
 #include "splintr/slam/bow_index.h"
@@ -50,15 +51,19 @@ int main(int argc, char** argv) {
   double s = 1.0;
   int words = 800, queries = 200;
   std::vector<int> sizes;
+  const bench::Args args("bench_bow", "[--s EXPONENT] [--words N] [--queries Q] [SIZES...]");
+  args.HelpIfAsked(argc, argv);
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--s") && i + 1 < argc) {
-      s = std::atof(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--words") && i + 1 < argc) {
-      words = std::atoi(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--queries") && i + 1 < argc) {
-      queries = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--s")) {
+      s = args.Real("--s", args.Value(argc, argv, &i), 0, 10);
+    } else if (!std::strcmp(argv[i], "--words")) {
+      words = static_cast<int>(args.Whole("--words", args.Value(argc, argv, &i), 1, kVocabularyWords));
+    } else if (!std::strcmp(argv[i], "--queries")) {
+      queries = static_cast<int>(args.Whole("--queries", args.Value(argc, argv, &i), 1, 1000000));
+    } else if (argv[i][0] == '-') {
+      args.Unknown(argv[i]);
     } else {
-      sizes.push_back(std::atoi(argv[i]));
+      sizes.push_back(static_cast<int>(args.Whole("map size", argv[i], 1, 10000000)));
     }
   }
   if (sizes.empty()) sizes = {1000, 10000, 100000};

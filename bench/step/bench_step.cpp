@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.h"
 #include "common/errors.h"
 #include "common/process.h"
 #include "common/threads.h"
@@ -49,19 +50,14 @@ double Quantile(std::vector<double> v, double q) {
 int main(int argc, char** argv) {
   common::TuneAllocator();
   splintr::text::ConfigureTesseractProcess();  // OpenMP limited, Leptonica's messages to the log
-  const std::string path = argc > 1 ? argv[1] : std::string(SPLINTR_SOURCE_DIR) + "/scenarios/boyd_floor1.yaml";
-  int stops = 10;
-  if (argc > 2) {
-    try {
-      stops = std::stoi(argv[2]);
-    } catch (const std::exception&) {
-      stops = 0;
-    }
-    if (stops < 1 || stops > 1000) {
-      std::fprintf(stderr, "bench_step: STOPS = %s: must be an integer in [1, 1000]\n", argv[2]);
-      return 2;
-    }
+  const bench::Args args("bench_step", "[SCENARIO] [STOPS]  (defaults: scenarios/boyd_floor1.yaml, 10)");
+  args.HelpIfAsked(argc, argv);
+  if (argc > 3) args.Fail("at most two arguments (SCENARIO, STOPS)");
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] == '-') args.Unknown(argv[i]);
   }
+  const std::string path = argc > 1 ? argv[1] : std::string(SPLINTR_SOURCE_DIR) + "/scenarios/boyd_floor1.yaml";
+  const int stops = argc > 2 ? static_cast<int>(args.Whole("STOPS", argv[2], 1, 1000)) : 10;
   try {
     testbed::Scenario s = testbed::LoadScenario(
         path, {"max_stops=" + std::to_string(stops), "baselines=[]", "profiles=[thesis]", "score.image_level=false",

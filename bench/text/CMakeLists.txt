@@ -3,4 +3,4 @@ add_executable(bench_text bench_text.cpp ${CMAKE_SOURCE_DIR}/tests/splintr/text/
   ${CMAKE_SOURCE_DIR}/tests/splintr/text/real_set.cpp)
 target_compile_definitions(bench_text PRIVATE SPLINTR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(bench_text PRIVATE ${CMAKE_SOURCE_DIR}/tests/splintr/text)
-target_link_libraries(bench_text PRIVATE splintr_core)
+target_link_libraries(bench_text PRIVATE splintr_core bench_args)

@@ -20,6 +20,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench_args.h"
 #include "common/process.h"
 #include "real_set.h"
 #include "sign_scenes.h"
@@ -33,6 +34,13 @@ using namespace splintr::text;
 using namespace splintr::text::testing;
 
 namespace {
+
+const bench::Args kArgs("bench_text",
+                        "[--signs N] [--walls N] [--seed S] [--verbose] [--no-baseline] [--dump DIR] "
+                        "[--median-factor X] [--min-feature X] [--no-equalize] | --classes [--split train|report|all] "
+                        "[--scales N] [--keep-large] [--deskew] [--layout | --layout-only] [--layout-scale X] "
+                        "[--layout-min-lines N] [--layout-merge X] [--layout-no-deskew] [--layout-psm N] "
+                        "[--layout-line-px X] [--verbose] [--dump DIR]");
 
 double Ms(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -105,22 +113,51 @@ int ClassTables(int argc, char** argv) {
   bool verbose = false;
   std::string dump;
   TextRidgeOptions ours;
+  // Numbers parsed here; their ranges are the options' own (Validate below).
+  const auto whole = [&](int* i) {
+    const std::string flag = argv[*i];  // before Value moves *i on
+    return kArgs.Whole(flag, kArgs.Value(argc, argv, i));
+  };
+  const auto real = [&](int* i) {
+    const std::string flag = argv[*i];
+    return kArgs.Real(flag, kArgs.Value(argc, argv, i));
+  };
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--split") && i + 1 < argc) split = argv[++i];
-    else if (!std::strcmp(argv[i], "--dump") && i + 1 < argc) dump = argv[++i];
-    else if (!std::strcmp(argv[i], "--scales") && i + 1 < argc) ours.detector.scales = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--keep-large")) ours.detector.keep_large_blobs = true;
-    else if (!std::strcmp(argv[i], "--deskew")) ours.focus.deskew = true;
-    else if (!std::strcmp(argv[i], "--layout")) ours.layout.enabled = true;
-    else if (!std::strcmp(argv[i], "--layout-only")) ours.layout.enabled = true, ours.layout.detector = false;
-    else if (!std::strcmp(argv[i], "--layout-scale") && i + 1 < argc) ours.layout.analysis_scale = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--layout-min-lines") && i + 1 < argc) ours.layout.min_lines = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--layout-merge") && i + 1 < argc) ours.layout.merge_gap_lines = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--layout-no-deskew")) ours.layout.deskew = false;
-    else if (!std::strcmp(argv[i], "--layout-psm") && i + 1 < argc) ours.layout.page_seg_mode = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--layout-line-px") && i + 1 < argc) ours.layout.line_height_px = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
+    const char* a = argv[i];
+    if (!std::strcmp(a, "--classes")) continue;
+    if (!std::strcmp(a, "--split"))
+      split = kArgs.Value(argc, argv, &i);
+    else if (!std::strcmp(a, "--dump"))
+      dump = kArgs.Value(argc, argv, &i);
+    else if (!std::strcmp(a, "--scales"))
+      ours.detector.scales = whole(&i);
+    else if (!std::strcmp(a, "--keep-large"))
+      ours.detector.keep_large_blobs = true;
+    else if (!std::strcmp(a, "--deskew"))
+      ours.focus.deskew = true;
+    else if (!std::strcmp(a, "--layout"))
+      ours.layout.enabled = true;
+    else if (!std::strcmp(a, "--layout-only"))
+      ours.layout.enabled = true, ours.layout.detector = false;
+    else if (!std::strcmp(a, "--layout-scale"))
+      ours.layout.analysis_scale = real(&i);
+    else if (!std::strcmp(a, "--layout-min-lines"))
+      ours.layout.min_lines = whole(&i);
+    else if (!std::strcmp(a, "--layout-merge"))
+      ours.layout.merge_gap_lines = real(&i);
+    else if (!std::strcmp(a, "--layout-no-deskew"))
+      ours.layout.deskew = false;
+    else if (!std::strcmp(a, "--layout-psm"))
+      ours.layout.page_seg_mode = whole(&i);
+    else if (!std::strcmp(a, "--layout-line-px"))
+      ours.layout.line_height_px = real(&i);
+    else if (!std::strcmp(a, "--verbose"))
+      verbose = true;
+    else
+      kArgs.Unknown(a);
   }
+  if (split != "all" && split != "train" && split != "report")
+    kArgs.Fail("--split = '" + split + "': not train, report or all");
   if (const std::string m = ours.Validate(); !m.empty()) {
     std::fprintf(stderr, "bench_text: %s\n", m.c_str());
     return 2;
@@ -246,9 +283,10 @@ int ClassTables(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   common::TuneAllocator();
   ConfigureTesseractProcess();  // OpenMP limited, Leptonica's messages to the log
+  kArgs.HelpIfAsked(argc, argv);
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--classes")) return ClassTables(argc, argv);
   }
@@ -256,20 +294,31 @@ int main(int argc, char** argv) {
   uint64_t seed = 5;
   bool verbose = false, baseline = true;
   std::string dump;  // directory for detection and sub-image PNGs (debugging)
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--signs") && i + 1 < argc) signs = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--walls") && i + 1 < argc) walls = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
-    else if (!std::strcmp(argv[i], "--no-baseline")) baseline = false;
-    else if (!std::strcmp(argv[i], "--dump") && i + 1 < argc) dump = argv[++i];
-  }
   TextRidgeOptions hi_opt;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--median-factor") && i + 1 < argc) hi_opt.detector.median_factor = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--min-feature") && i + 1 < argc) hi_opt.detector.min_feature = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--no-equalize")) hi_opt.equalize = false;
+    const char* a = argv[i];
+    if (!std::strcmp(a, "--signs"))
+      signs = static_cast<int>(kArgs.Whole(a, kArgs.Value(argc, argv, &i), 1, 100000));
+    else if (!std::strcmp(a, "--walls"))
+      walls = static_cast<int>(kArgs.Whole(a, kArgs.Value(argc, argv, &i), 0, 100000));
+    else if (!std::strcmp(a, "--seed"))
+      seed = static_cast<uint64_t>(kArgs.Whole(a, kArgs.Value(argc, argv, &i), 0, 1L << 62));
+    else if (!std::strcmp(a, "--verbose"))
+      verbose = true;
+    else if (!std::strcmp(a, "--no-baseline"))
+      baseline = false;
+    else if (!std::strcmp(a, "--dump"))
+      dump = kArgs.Value(argc, argv, &i);
+    else if (!std::strcmp(a, "--median-factor"))
+      hi_opt.detector.median_factor = kArgs.Real(a, kArgs.Value(argc, argv, &i));
+    else if (!std::strcmp(a, "--min-feature"))
+      hi_opt.detector.min_feature = kArgs.Real(a, kArgs.Value(argc, argv, &i));
+    else if (!std::strcmp(a, "--no-equalize"))
+      hi_opt.equalize = false;
+    else
+      kArgs.Unknown(a);
   }
+  if (const std::string m = hi_opt.Validate(); !m.empty()) kArgs.Fail(m);
   TextRidgeOptions lo_opt = hi_opt;
   lo_opt.use_high_resolution = false;
   const auto dict = Dictionary::Load(hi_opt.validation.dictionary, hi_opt.validation.user_words);
@@ -347,4 +396,9 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+// A loader's InputError (the real-photo set's words files, a dump directory) is one line, exit 2.
+int main(int argc, char** argv) {
+  return bench::Run("bench_text", [&] { return Main(argc, argv); });
 }
