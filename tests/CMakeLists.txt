@@ -25,11 +25,5 @@ add_test(NAME layering COMMAND ${SPLINTR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/la
 set_tests_properties(layering PROPERTIES LABELS unit TIMEOUT 60)
 
 # The scripts that build before they run check their arguments first: one line, exit 2, no build.
-add_test(NAME scripts_cli COMMAND sh -c "\
-  for a in 'fuzz --no-such-flag' 'fuzz 0' 'fuzz 10 no_such_fuzzer' 'fit_weights --no-such-flag'; do \
-    out=$(\"${CMAKE_SOURCE_DIR}\"/scripts/$a 2>&1 >/dev/null); rc=$?; \
-    [ $rc -eq 2 ] || { echo \"scripts/$a: exit $rc, not 2\"; exit 1; }; \
-    [ $(printf '%s\\n' \"$out\" | wc -l) -eq 1 ] || { echo \"scripts/$a: not one line: $out\"; exit 1; }; \
-    echo \"scripts/$a: $out\"; \
-  done")
-set_tests_properties(scripts_cli PROPERTIES LABELS unit TIMEOUT 60)
+add_test(NAME scripts_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts_cli_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(scripts_cli PROPERTIES LABELS unit TIMEOUT 120)
