@@ -16,6 +16,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "bench_args.h"
+#include "common/errors.h"
 #include "common/process.h"
 #include "splintr/compare.h"
 #include "splintr/config.h"
@@ -38,6 +39,10 @@ double MedianMs(int runs, F&& f) {
 
 }  // namespace
 
+namespace {
+int Measure(int runs);
+}  // namespace
+
 int main(int argc, char** argv) {
   common::TuneAllocator();
   const bench::Args args("bench_fingerprint", "[RUNS]  (default 11, at least 10)");
@@ -45,6 +50,13 @@ int main(int argc, char** argv) {
   if (argc > 2) args.Fail("at most one argument (RUNS)");
   if (argc > 1 && argv[1][0] == '-') args.Unknown(argv[1]);
   const int runs = argc > 1 ? static_cast<int>(args.Whole("RUNS", argv[1], 10, 100000)) : 11;
+  // A configuration that does not load (the verified profile, the object images): one line, exit 2.
+  return bench::Run("bench_fingerprint", [&] { return Measure(runs); });
+}
+
+namespace {
+
+int Measure(int runs) {
   namespace syn = splintr::synthetic;
 
   // An object database of three logos, one of which is in the scene.
@@ -60,7 +72,7 @@ int main(int argc, char** argv) {
   // The verified profile (assets/profiles/verified.yaml): its compare and ridges keys over the
   // same configuration (its slam keys do not change a comparison).
   const std::string profile = std::string(SPLINTR_SOURCE_DIR) + "/assets/profiles/verified.yaml";
-  const YAML::Node overlay = YAML::LoadFile(profile);
+  const YAML::Node overlay = common::AsInputError(profile, [&] { return YAML::LoadFile(profile); });
   YAML::Node verified_root = YAML::Clone(root);
   for (const auto& kv : overlay["compare"]) verified_root["compare"][kv.first.as<std::string>()] = kv.second;
   for (const auto& ridge : overlay["ridges"]) {
@@ -124,3 +136,5 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   return 0;
 }
+
+}  // namespace

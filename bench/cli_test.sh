@@ -46,6 +46,11 @@ expect_bad bench_slam "/no/such/vocabulary" --vocabulary /no/such/vocabulary 100
 expect_bad bench_slam "/no/such/profile.yaml" --profile /no/such/profile.yaml 1000
 expect_bad bench_bow "--s = 'x'" --s x
 expect_bad bench_bow "map size = 'abc'" abc
+expect_bad bench_bow "map size = ' 5'" " 5"
+expect_bad bench_bow "map size = '+5'" +5
+expect_bad bench_bow "--s = '0x1p1'" --s 0x1p1
+expect_bad bench_bow "--s = 'inf'" --s inf
+expect_bad bench_slam "--paged = '2000000'" --paged 2000000 1000
 expect_bad bench_fingerprint "RUNS = '5'" 5
 expect_bad bench_text "--split = 'x'" --classes --split x
 expect_bad bench_text "--scales = 'x'" --classes --scales x

@@ -5,8 +5,15 @@
 set -u
 src="$1"
 failed=0
-err="$(mktemp)" out="$(mktemp)"
-trap 'rm -f "$err" "$out"' EXIT
+err="$(mktemp)" out="$(mktemp)" stubs="$(mktemp -d)"
+trap 'rm -rf "$err" "$out" "$stubs"' EXIT
+# Should a check let an argument through, what comes next fails at once instead of installing
+# or building: the tools setup and the fuzz build call first are stubs that exit 97.
+for tool in dpkg-query apt-get sudo cmake clang-14 clang++-14; do
+  printf '#!/bin/sh\necho "%s reached: an argument check let a bad argument through" >&2\nexit 97\n' "$tool" >"$stubs/$tool"
+  chmod +x "$stubs/$tool"
+done
+export PATH="$stubs:$PATH"
 while IFS= read -r a; do
   # shellcheck disable=SC2086
   timeout 30 "$src/scripts/"$a >"$out" 2>"$err"
@@ -23,6 +30,8 @@ fit_weights --no-such-flag
 train_cascades --no-such-flag
 train_cascades no_such_detector
 train_cascades --phase=bake
+train_cascades --phase=
+fuzz 99999999999999999999
 ablation --no-such-flag
 ablation no_such_scenario
 LIST

@@ -2,12 +2,13 @@
 // apps do, so they keep the same policy (STYLE.md):
 //   - bad input is one line, "<program>: <what> (usage: ...)", and exit 2;
 //   - an unknown flag is bad input, not a size or a run on defaults;
-//   - numbers are whole or real numbers within a range, the whole text read;
+//   - numbers are plain decimals (no spaces, '+', hexadecimal or "inf"), read whole, in range;
 //   - --help prints the usage and exits 0.
 // Run() wraps a benchmark's body: a common::InputError from a loader (a world, a scenario) is one
 // line and exit 2, any other exception "internal error" and exit 3 (apps/common/app_main.h).
 #pragma once
 
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -48,12 +49,27 @@ class Args {
     return argv[++*i];
   }
 
+  // Whether `text` is written as a plain decimal number: digits, one leading '-', and for a
+  // real number '.', 'e' and an exponent's sign (strtol and strtod would also take leading
+  // spaces, '+', hexadecimal and "inf").
+  static bool Plain(const char* text, bool real) {
+    if (*text == '-') ++text;
+    if (!std::isdigit(static_cast<unsigned char>(*text)) && !(real && *text == '.')) return false;
+    for (const char* c = text; *c; ++c) {
+      const bool ok = std::isdigit(static_cast<unsigned char>(*c)) ||
+                      (real && (*c == '.' || *c == 'e' || *c == 'E' ||
+                                ((*c == '-' || *c == '+') && (c[-1] == 'e' || c[-1] == 'E'))));
+      if (!ok) return false;
+    }
+    return true;
+  }
+
   // `text` as a whole number in [least, most], or Fail naming `name` and the text.
   long Whole(const std::string& name, const char* text, long least, long most) const {
     char* end = nullptr;
     errno = 0;
     const long v = std::strtol(text, &end, 10);
-    if (end == text || *end != '\0' || errno != 0 || v < least || v > most) {
+    if (!Plain(text, false) || end == text || *end != '\0' || errno != 0 || v < least || v > most) {
       Fail(name + " = '" + text + "': not a whole number in [" + std::to_string(least) + ", " + std::to_string(most) +
            "]");
     }
@@ -65,7 +81,7 @@ class Args {
     char* end = nullptr;
     errno = 0;
     const long v = std::strtol(text, &end, 10);
-    if (end == text || *end != '\0' || errno != 0 || v < INT_MIN || v > INT_MAX)
+    if (!Plain(text, false) || end == text || *end != '\0' || errno != 0 || v < INT_MIN || v > INT_MAX)
       Fail(name + " = '" + text + "': not a whole number");
     return static_cast<int>(v);
   }
@@ -75,7 +91,8 @@ class Args {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(text, &end);
-    if (end == text || *end != '\0' || errno != 0 || !std::isfinite(v)) Fail(name + " = '" + text + "': not a number");
+    if (!Plain(text, true) || end == text || *end != '\0' || !std::isfinite(v))
+      Fail(name + " = '" + text + "': not a number");
     return v;
   }
 
@@ -84,7 +101,7 @@ class Args {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(text, &end);
-    if (end == text || *end != '\0' || errno != 0 || !std::isfinite(v) || v < least || v > most) {
+    if (!Plain(text, true) || end == text || *end != '\0' || !std::isfinite(v) || v < least || v > most) {
       char range[96];
       std::snprintf(range, sizeof range, "[%g, %g]", least, most);
       Fail(name + " = '" + text + "': not a number in " + range);

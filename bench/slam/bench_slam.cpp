@@ -377,7 +377,7 @@ int main(int argc, char** argv) {
     } else if (a == "--profile") {
       profile = args.Value(argc, argv, &i);
     } else if (a == "--paged") {
-      paged_mb = whole(0);
+      paged_mb = static_cast<int>(args.Whole(a, args.Value(argc, argv, &i), 0, 1048576));  // MapStoreOptions' range
     } else if (!a.empty() && a[0] == '-') {
       args.Unknown(argv[i]);
     } else {

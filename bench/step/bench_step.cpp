@@ -211,6 +211,10 @@ int main(int argc, char** argv) {
   } catch (const common::InputError& e) {
     std::fprintf(stderr, "bench_step: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    // Not bad input: a broken invariant (apps/common/app_main.h's policy).
+    std::fprintf(stderr, "bench_step: internal error: %s\n", e.what());
+    return 3;
   }
   return 0;
 }

@@ -12,6 +12,7 @@
 //     and Tesseract on the whole (largest) image.
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -302,7 +303,7 @@ int Main(int argc, char** argv) {
     else if (!std::strcmp(a, "--walls"))
       walls = static_cast<int>(kArgs.Whole(a, kArgs.Value(argc, argv, &i), 0, 100000));
     else if (!std::strcmp(a, "--seed"))
-      seed = static_cast<uint64_t>(kArgs.Whole(a, kArgs.Value(argc, argv, &i), 0, 1L << 62));
+      seed = static_cast<uint64_t>(kArgs.Whole(a, kArgs.Value(argc, argv, &i), 0, LONG_MAX));
     else if (!std::strcmp(a, "--verbose"))
       verbose = true;
     else if (!std::strcmp(a, "--no-baseline"))
