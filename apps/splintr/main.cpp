@@ -1,6 +1,7 @@
 // `splintr`: the SPLINTR core's command line. Bad input prints one line and exits 2
 // (apps/common/app_main.h).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -8,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "app_main.h"
@@ -26,6 +29,9 @@
 #include "splintr/learned_weights.h"
 #include "splintr/scene.h"
 #include "splintr/slam/slam_config.h"
+#include "splintr/text/pipeline.h"
+#include "splintr/text/validation.h"
+#include "splintr/text_ridge.h"
 
 namespace {
 
@@ -103,6 +109,81 @@ void PrintSummary(const splintr::Fingerprint& fp) {
             << "text: " << j["text"].dump() << "\n";
 }
 
+// `splintr fingerprint --text-dump DIR`: the text ridge's pipeline on the scene once more, with
+// what a person needs to see why a sign was or was not read: DIR/detection.png (the fused
+// low-resolution image; red: every detector blob, green: a blob that gave a sentence, blue: a
+// layout block read), DIR/blob_NNN.png and blob_NNN_rotated.png (the sub-images Tesseract
+// read, black on white) and DIR/text.json (per blob: box, characters kept, Tesseract's raw
+// readings, which one was kept, sentences; the validated sentences, which are the
+// fingerprint's text). DIR must be new or empty; each file is written atomically.
+// The text ridge, and `dir` new or empty (checked before any work is done).
+const splintr::TextRidge& TextDumpRidge(const splintr::Config& config, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const splintr::Ridge* ridge = config.FindRidge("text");
+  if (!ridge) throw InputError("<arguments>", "--text-dump", dir, "the text ridge is off in this configuration");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec))) {
+    throw InputError("<arguments>", "--text-dump", dir, "exists and is not an empty directory");
+  }
+  return static_cast<const splintr::TextRidge&>(*ridge);
+}
+
+void WriteTextDump(const splintr::Config& config, const splintr::Scene& scene, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const splintr::TextRidgeOptions& o = TextDumpRidge(config, dir).options();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("<arguments>", "--text-dump", dir, "cannot create the directory: " + ec.message());
+  const splintr::FusedScene fused = splintr::Fuse(scene, config.images);
+  const auto dictionary = splintr::text::Dictionary::Load(o.validation.dictionary, o.validation.user_words);
+  const int views = std::max<int>(1, static_cast<int>(fused.views.size()));
+  const splintr::text::TextPipelineResult r =
+      splintr::text::RunTextPipeline(fused.bgr, fused.bgr_hi, views, o, *dictionary, /*keep_images=*/true);
+  const auto png = [&](const std::string& name, const cv::Mat& image) {
+    std::vector<uchar> bytes;
+    if (!cv::imencode(".png", image, bytes)) throw InputError(dir + "/" + name, "", "", "cannot encode the image");
+    common::WriteFileAtomic((fs::path(dir) / name).string(), std::string(bytes.begin(), bytes.end()));
+  };
+  cv::Mat vis = fused.bgr.clone();
+  nlohmann::json blobs = nlohmann::json::array();
+  for (const splintr::text::BlobRecord& b : r.blob_records) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%03d", b.blob);
+    cv::rectangle(vis, b.box, b.sentences > 0 ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 255), 1);
+    cv::putText(vis, std::to_string(b.blob), b.box.tl() + cv::Point(1, 10), cv::FONT_HERSHEY_PLAIN, 0.8, {0, 255, 255},
+                1);
+    nlohmann::json j = {{"blob", b.blob},
+                        {"box", {b.box.x, b.box.y, b.box.width, b.box.height}},
+                        {"characters_kept", b.components},
+                        {"raw", b.raw},
+                        {"raw_rotated", b.raw_rotated},
+                        {"rotated_kept", b.used_rotated},
+                        {"sentences", b.sentences}};
+    if (!b.unrotated.empty()) {
+      j["image"] = std::string("blob_") + name + ".png";
+      png(j["image"], b.unrotated);
+    }
+    if (!b.rotated.empty()) {
+      j["rotated_image"] = std::string("blob_") + name + "_rotated.png";
+      png(j["rotated_image"], b.rotated);
+    }
+    blobs.push_back(std::move(j));
+  }
+  nlohmann::json layout = nlohmann::json::array();
+  for (const cv::Rect& b : r.layout_boxes) {
+    cv::rectangle(vis, b, {255, 0, 0}, 1);
+    layout.push_back({b.x, b.y, b.width, b.height});
+  }
+  png("detection.png", vis);
+  const nlohmann::json out = {{"sentences", r.sentences},
+                              {"detector_blobs", r.blobs},
+                              {"high_resolution", o.use_high_resolution && !fused.bgr_hi.empty()},
+                              {"blobs", blobs},
+                              {"layout_blocks", layout},
+                              {"blobs_in_layout_blocks", r.blobs_covered}};
+  common::WriteFileAtomic((fs::path(dir) / "text.json").string(), out.dump(2) + "\n");
+}
+
 int Run(int argc, char** argv) {
   CLI::App app{"SPLINTR: multi-ridge visual fingerprints for place recognition (thesis ch. 3-4)"};
   app.require_subcommand(1);
@@ -117,6 +198,10 @@ int Run(int argc, char** argv) {
   fpc->add_option("--hi", hi_images, "high-resolution companion of each view (one per view)");
   fpc->add_option("-o,--output", out_path, "save the fingerprint (versioned binary format)");
   fpc->add_flag("--json", fp_json, "print the summary as JSON");
+  std::string text_dump;
+  fpc->add_option("--text-dump", text_dump,
+                  "write the text ridge's detection boxes, the sub-images Tesseract read and its readings to this "
+                  "new or empty directory (detection.png, blob_NNN.png, text.json)");
   fp_args.Add(fpc, true);
 
   // splintr compare
@@ -202,8 +287,11 @@ int Run(int argc, char** argv) {
   return apps::RunApp("splintr", app, argc, argv, [&]() -> int {
   if (fpc->parsed()) {
     const splintr::Config config = fp_args.Build();
-    const splintr::Fingerprint fp = config.Extract(splintr::LoadScene(images, hi_images, config.images));
+    if (!text_dump.empty()) TextDumpRidge(config, text_dump);  // a bad --text-dump before the work
+    const splintr::Scene scene = splintr::LoadScene(images, hi_images, config.images);
+    const splintr::Fingerprint fp = config.Extract(scene);
     if (!out_path.empty()) splintr::SaveFingerprint(fp, out_path);
+    if (!text_dump.empty()) WriteTextDump(config, scene, text_dump);
     if (fp_json) {
       nlohmann::json j;
       fp.ToJson(&j);

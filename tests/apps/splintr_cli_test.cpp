@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "../support/run_tool.h"
@@ -57,6 +58,50 @@ TEST_CASE("fingerprint --json holds the documented keys and -o saves a loadable 
   const Result self = Splintr("compare " + dir / "ab.fng" + " " + dir / "ab.fng" + " --json", dir);
   REQUIRE(self.code == 0);
   CHECK(nlohmann::json::parse(self.out)["total"].get<double>() == Approx(1.0));
+}
+
+TEST_CASE("fingerprint --text-dump shows what the text ridge read, where, and from which sub-image") {
+  splintr::testing::TempDir dir;
+  // A plain wall with a dark plate reading "ROOM 214".
+  cv::Mat wall(480, 640, CV_8UC3, cv::Scalar(190, 195, 200));
+  cv::rectangle(wall, cv::Rect(220, 180, 250, 90), cv::Scalar(70, 40, 20), cv::FILLED);
+  cv::putText(wall, "ROOM 214", {255, 240}, cv::FONT_HERSHEY_DUPLEX, 1.2, cv::Scalar(245, 245, 245), 2, cv::LINE_AA);
+  cv::imwrite(dir / "sign.png", wall);
+  const Result fp = Splintr("fingerprint " + dir / "sign.png" + " --json --text-dump " + dir / "dump", dir);
+  REQUIRE(fp.code == 0);
+  const nlohmann::json summary = nlohmann::json::parse(fp.out);
+  std::ifstream in(dir / "dump/text.json");
+  REQUIRE(in.good());
+  const nlohmann::json dump = nlohmann::json::parse(in);
+  // The same sentences as the fingerprint's text ridge.
+  CHECK(dump["sentences"] == summary["text"]);
+  REQUIRE(!dump["sentences"].empty());
+  // The detection picture is the scene; every sub-image listed exists and was read.
+  const cv::Mat detection = cv::imread(dir / "dump/detection.png");
+  CHECK(detection.size() == wall.size());
+  int with_sentence = 0;
+  for (const nlohmann::json& b : dump["blobs"]) {
+    if (b.contains("image")) {
+      CHECK(b["characters_kept"].get<int>() > 0);
+      CHECK(!cv::imread(dir / ("dump/" + b["image"].get<std::string>()), cv::IMREAD_GRAYSCALE).empty());
+    }
+    if (b["sentences"].get<int>() > 0) {
+      ++with_sentence;
+      // The reading it kept holds one of the sentences.
+      const std::string used = b["rotated_kept"].get<bool>() ? b["raw_rotated"] : b["raw"];
+      bool holds = false;
+      for (const nlohmann::json& sentence : dump["sentences"]) {
+        holds = holds || used.find(sentence.get<std::string>()) != std::string::npos;
+      }
+      CHECK(holds);
+    }
+  }
+  CHECK(with_sentence >= 1);
+  // A directory that holds files is refused: one line, exit 2, nothing overwritten.
+  const Result again = Splintr("fingerprint " + dir / "sign.png" + " --text-dump " + dir / "dump", dir);
+  CHECK(again.code == 2);
+  CHECK(Lines(again.err) == 1);
+  CHECK(again.err.find("--text-dump") != std::string::npos);
 }
 
 TEST_CASE("compare --json: a revisit matches, another place does not") {

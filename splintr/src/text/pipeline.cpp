@@ -211,8 +211,8 @@ std::vector<cv::Rect> ReadLayoutBlocks(const cv::Mat& gray, const cv::Mat& focus
 
 }  // namespace
 
-TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi, int views,
-                                   const TextRidgeOptions& o, const Dictionary& dictionary) {
+TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi, int views, const TextRidgeOptions& o,
+                                   const Dictionary& dictionary, bool keep_images) {
   TextPipelineResult r;
 
   // Pre-processing (§3.4.1): equalise, then Gaussian smoothing; detection at low resolution.
@@ -263,7 +263,13 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
     const FocusImages f = FocusOfAttention(focus_gray, gray.size(), det, b, o.focus);
     r.focus_ms += MsSince(t0);
     BlobRecord rec;
+    rec.blob = b;
+    rec.box = det.blobs[b].box;
     rec.components = f.components;
+    if (keep_images) {
+      rec.unrotated = f.unrotated;
+      rec.rotated = f.rotated;
+    }
     if (f.unrotated.empty()) {
       r.blob_records.push_back(rec);
       continue;
@@ -273,13 +279,16 @@ TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi,
     t0 = std::chrono::steady_clock::now();
     const int psm = o.ocr.page_seg_mode >= 0 ? o.ocr.page_seg_mode : (f.text_lines <= 1 ? kPsmSingleLine : kPsmSingleBlock);
     std::string raw = Recognize(f.unrotated, psm, o.ocr);
+    rec.raw = raw;
     std::vector<std::string> best = Validated(raw, dictionary, o.validation);
     if (o.rotate && !f.rotated.empty()) {
       const std::string raw_rot = Recognize(f.rotated, psm, o.ocr);
+      rec.raw_rotated = raw_rot;
       std::vector<std::string> rot = Validated(raw_rot, dictionary, o.validation);
       if (ValidatedChars(rot) > ValidatedChars(best)) {
         best = std::move(rot);
         raw = raw_rot;
+        rec.used_rotated = true;
       }
     }
     if (!raw.empty()) r.raw.push_back(raw);

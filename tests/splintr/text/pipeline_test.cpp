@@ -41,6 +41,40 @@ TEST_CASE("A clean room plate reads through the ridge, deterministically") {
   CHECK(static_cast<const TextRidgeData&>(*b).sentences() == sa);
 }
 
+TEST_CASE("keep_images: the blob records keep the sub-images read, and the result is the same") {
+  const SignScene sc = testing::RenderSign(CleanPlate({"CONFERENCE ROOM 210"}, 0.22));
+  const TextRidgeOptions o;
+  const auto plain = RunTextPipeline(sc.lo, sc.hi, 1, o, Cmu());
+  const auto kept = RunTextPipeline(sc.lo, sc.hi, 1, o, Cmu(), /*keep_images=*/true);
+  CHECK(kept.sentences == plain.sentences);
+  CHECK(kept.raw == plain.raw);
+  REQUIRE(kept.blob_records.size() == plain.blob_records.size());
+  int read = 0;
+  for (size_t i = 0; i < kept.blob_records.size(); ++i) {
+    const BlobRecord& k = kept.blob_records[i];
+    const BlobRecord& p = plain.blob_records[i];
+    CHECK(k.blob == p.blob);
+    CHECK(k.box == p.box);
+    CHECK(k.raw == p.raw);
+    CHECK(k.raw_rotated == p.raw_rotated);
+    CHECK(p.unrotated.empty());  // not kept unless asked
+    // A blob with characters kept was read from its sub-image, which is kept when asked.
+    CHECK(k.unrotated.empty() == (k.components == 0));
+    if (k.components > 0) {
+      ++read;
+      CHECK(k.unrotated.type() == CV_8UC1);
+    }
+  }
+  CHECK(read >= 1);
+  // The sentence came from a blob record that says so, with its reading.
+  bool found = false;
+  for (const BlobRecord& k : kept.blob_records) {
+    const std::string& used = k.used_rotated ? k.raw_rotated : k.raw;
+    found = found || (k.sentences > 0 && used.find("CONFERENCE") != std::string::npos);
+  }
+  CHECK(found);
+}
+
 TEST_CASE("Without a high-resolution companion the low-resolution image is used") {
   const SignScene sc = testing::RenderSign(CleanPlate({"ROBOTICS LAB"}, 0.25));
   TextRidge ridge;

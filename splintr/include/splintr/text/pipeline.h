@@ -18,11 +18,19 @@ namespace splintr::text {
 
 class Dictionary;
 
-// One detector blob's way through the focus of attention and the OCR (for the benchmark).
+// One detector blob's way through the focus of attention and the OCR (for the benchmark and
+// `splintr fingerprint --text-dump`).
 struct BlobRecord {
+  int blob = -1;           // its index among the detector's blobs
+  cv::Rect box;            // its box, low-resolution px
   int components = 0;      // character blobs the focus of attention kept (0: nothing to read)
   double ocr_ms = 0;       // Tesseract calls and validation for this blob
   int sentences = 0;       // validated sentences it gave
+  std::string raw;         // Tesseract's text of the unrotated sub-image
+  std::string raw_rotated;    // ... of the rotated one ("" when not read)
+  bool used_rotated = false;  // the rotated reading validated more characters and was kept
+  // With RunTextPipeline's keep_images only: the sub-images Tesseract read (black on white).
+  cv::Mat unrotated, rotated;
 };
 
 // What the pipeline found, with timings for the benchmark.
@@ -41,9 +49,12 @@ struct TextPipelineResult {
 };
 
 // Runs the pipeline. `bgr_lo`: fused low-resolution image (CV_8UC3); `bgr_hi`: its
-// companion or empty; `views`: how many views are fused (one view's area bounds blobs).
+// companion or empty; `views`: how many views are fused (one view's area bounds blobs);
+// `keep_images`: each blob record also keeps its sub-images (for inspection; the result is
+// the same either way).
 TextPipelineResult RunTextPipeline(const cv::Mat& bgr_lo, const cv::Mat& bgr_hi, int views,
-                                   const TextRidgeOptions& options, const Dictionary& dictionary);
+                                   const TextRidgeOptions& options, const Dictionary& dictionary,
+                                   bool keep_images = false);
 
 // Baseline: Tesseract in automatic page segmentation on the whole grey image (no
 // detection), each returned line validated as a sentence. `raw` receives the lines.
