@@ -121,8 +121,9 @@ const splintr::TextRidge& TextDumpRidge(const splintr::Config& config, const std
   namespace fs = std::filesystem;
   const splintr::Ridge* ridge = config.FindRidge("text");
   if (!ridge) throw InputError("<arguments>", "--text-dump", dir, "the text ridge is off in this configuration");
+  common::CheckOutputDir(dir, "--text-dump");  // not the root, not a file
   std::error_code ec;
-  if (fs::exists(dir, ec) && (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec))) {
+  if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
     throw InputError("<arguments>", "--text-dump", dir, "exists and is not an empty directory");
   }
   return static_cast<const splintr::TextRidge&>(*ridge);

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <exception>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "common/errors.h"
@@ -66,53 +67,59 @@ class Args {
 
   // `text` as a whole number in [least, most], or Fail naming `name` and the text.
   long Whole(const std::string& name, const char* text, long least, long most) const {
-    char* end = nullptr;
-    errno = 0;
-    const long v = std::strtol(text, &end, 10);
-    if (!Plain(text, false) || end == text || *end != '\0' || errno != 0 || v < least || v > most) {
+    const std::optional<long> v = ParseWhole(text);
+    if (!v || *v < least || *v > most) {
       Fail(name + " = '" + text + "': not a whole number in [" + std::to_string(least) + ", " + std::to_string(most) +
            "]");
     }
-    return v;
+    return *v;
   }
 
   // `text` as an int whose range the caller checks (an Options struct's Validate).
   int Whole(const std::string& name, const char* text) const {
-    char* end = nullptr;
-    errno = 0;
-    const long v = std::strtol(text, &end, 10);
-    if (!Plain(text, false) || end == text || *end != '\0' || errno != 0 || v < INT_MIN || v > INT_MAX)
-      Fail(name + " = '" + text + "': not a whole number");
-    return static_cast<int>(v);
+    const std::optional<long> v = ParseWhole(text);
+    if (!v || *v < INT_MIN || *v > INT_MAX) Fail(name + " = '" + text + "': not a whole number");
+    return static_cast<int>(*v);
   }
 
   // `text` as a finite real number whose range the caller checks.
   double Real(const std::string& name, const char* text) const {
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text, &end);
-    if (!Plain(text, true) || end == text || *end != '\0' || !std::isfinite(v))
-      Fail(name + " = '" + text + "': not a number");
-    return v;
+    const std::optional<double> v = ParseReal(text);
+    if (!v) Fail(name + " = '" + text + "': not a number");
+    return *v;
   }
 
   // `text` as a finite real number in [least, most], or Fail.
   double Real(const std::string& name, const char* text, double least, double most) const {
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text, &end);
-    if (!Plain(text, true) || end == text || *end != '\0' || !std::isfinite(v) || v < least || v > most) {
+    const std::optional<double> v = ParseReal(text);
+    if (!v || *v < least || *v > most) {
       char range[96];
       std::snprintf(range, sizeof range, "[%g, %g]", least, most);
       Fail(name + " = '" + text + "': not a number in " + range);
     }
-    return v;
+    return *v;
   }
 
   // An argument that is neither a known flag nor a positional value.
   [[noreturn]] void Unknown(const char* arg) const { Fail(std::string("unknown argument '") + arg + "'"); }
 
  private:
+  // A plain decimal read whole, within long's range; nullopt otherwise.
+  static std::optional<long> ParseWhole(const char* text) {
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(text, &end, 10);
+    if (!Plain(text, false) || end == text || *end != '\0' || errno != 0) return std::nullopt;
+    return v;
+  }
+  // A plain decimal read whole, finite; nullopt otherwise.
+  static std::optional<double> ParseReal(const char* text) {
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (!Plain(text, true) || end == text || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+    return v;
+  }
+
   const char* program_;
   std::string usage_;
 };

@@ -335,7 +335,7 @@ int RunPaged(const splintr::Config& config, const splintr::slam::SlamOptions& in
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   common::TuneAllocator();
   namespace syn = splintr::synthetic;
   namespace slam = splintr::slam;
@@ -384,165 +384,167 @@ int main(int argc, char** argv) {
       sizes.push_back(static_cast<int>(args.Whole("map size", argv[i], 2, 100000000)));
     }
   }
-  // Bad input past the command line (the vocabulary, the profile): one line, exit 2.
-  return bench::Run("bench_slam", [&]() -> int {
-    if (sizes.empty()) sizes = {1000, 10000};
-    const int largest = *std::max_element(sizes.begin(), sizes.end());
-    std::vector<std::string> written;  // map.db files
+  if (sizes.empty()) sizes = {1000, 10000};
+  const int largest = *std::max_element(sizes.begin(), sizes.end());
+  std::vector<std::string> written;  // map.db files
 
-    // The configuration: the thesis's, text and object ridges off (extraction time); with
-    // --profile FILE, that overlay's compare and ridges sections merged over it (key by key, the
-    // overlay's values win, as a scenario's profiles), its files resolved beside it.
-    YAML::Node root = YAML::Load("ridges: {text: {enabled: false}, object: {enabled: false}}");
-    std::string config_source = "<bench>";
-    if (!profile.empty()) {
-      const YAML::Node overlay = common::AsInputError(profile, [&] { return YAML::LoadFile(profile); });
-      for (const char* section : {"compare", "ridges"}) {
-        if (overlay[section]) common::MergeYaml(root[section], overlay[section]);
-      }
-      root["ridges"]["text"]["enabled"] = false;
-      root["ridges"]["object"]["enabled"] = false;
-      config_source = profile;
+  // The configuration: the thesis's, text and object ridges off (extraction time); with
+  // --profile FILE, that overlay's compare and ridges sections merged over it (key by key, the
+  // overlay's values win, as a scenario's profiles), its files resolved beside it.
+  YAML::Node root = YAML::Load("ridges: {text: {enabled: false}, object: {enabled: false}}");
+  std::string config_source = "<bench>";
+  if (!profile.empty()) {
+    const YAML::Node overlay = common::AsInputError(profile, [&] { return YAML::LoadFile(profile); });
+    for (const char* section : {"compare", "ridges"}) {
+      if (overlay[section]) common::MergeYaml(root[section], overlay[section]);
     }
-    const splintr::Config config = splintr::Config::FromYaml(root, config_source);
-    slam::SlamOptions exhaustive;
-    slam::SlamOptions indexed;
-    indexed.candidates = slam::Candidates::kIndex;
-    indexed.index.top_k = top_k;
-    indexed.index.source_depth = source_depth;
-    if (const std::string m = indexed.index.Validate(); !m.empty()) args.Fail("slam.index." + m);
-    indexed.index.loaded = std::make_shared<const slam::Vocabulary>(slam::Vocabulary::Load(vocabulary));
-    const slam::FingerprintSimilarity similarity(config);
-    if (paged_mb >= 0)
-      return RunPaged(config, indexed, similarity, sizes, probes, paged_mb, exhaustive_set ? exhaustive_probes : 0,
-                      keep, reuse);
+    root["ridges"]["text"]["enabled"] = false;
+    root["ridges"]["object"]["enabled"] = false;
+    config_source = profile;
+  }
+  const splintr::Config config = splintr::Config::FromYaml(root, config_source);
+  slam::SlamOptions exhaustive;
+  slam::SlamOptions indexed;
+  indexed.candidates = slam::Candidates::kIndex;
+  indexed.index.top_k = top_k;
+  indexed.index.source_depth = source_depth;
+  if (const std::string m = indexed.index.Validate(); !m.empty()) args.Fail("slam.index." + m);
+  indexed.index.loaded = std::make_shared<const slam::Vocabulary>(slam::Vocabulary::Load(vocabulary));
+  const slam::FingerprintSimilarity similarity(config);
+  if (paged_mb >= 0)
+    return RunPaged(config, indexed, similarity, sizes, probes, paged_mb, exhaustive_set ? exhaustive_probes : 0, keep,
+                    reuse);
 
-    // Every place's fingerprint, in parallel (each from its own seed: deterministic).
-    const double rss0 = RssBytes();
-    auto t = Clock::now();
-    std::vector<splintr::Fingerprint> places(static_cast<size_t>(largest));
-    cv::parallel_for_(cv::Range(0, largest), [&](const cv::Range& r) {
-      for (int i = r.start; i < r.end; ++i) places[i] = Extract(config, syn::Place({640, 480}, 1000003ull + i));
-    });
-    double keypoints = 0;
-    for (const splintr::Fingerprint& fp : places) keypoints += fp.Count("keypoint");
-    std::fprintf(stderr, "%d places fingerprinted in %.0f s, %.0f keypoints each on average\n", largest, Ms(t) / 1000,
-                 keypoints / largest);
-
-    std::printf(
-        "| map nodes | exhaustive step ms median / p95 (probes) | index step ms median / p95 (probes) | "
-        "nodes compared (index) | recall | top match in candidates | place in candidates | RSS per node KB | "
-        "index per node KB | map.db MB | open s |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    for (int n : sizes) {
-      // The map: a chain of n places, the candidate index built as the engine would.
-      const double rss_before = RssBytes();
-      slam::SlamState base;
-      slam::CandidateIndex index(indexed.index);
-      for (int i = 0; i < n; ++i) {
-        base.map.AddNode(places[i], i);
-        if (i > 0) base.map.AddEdge(i - 1, i, slam::EdgeKind::kTravel, i);
-        index.Add(i, index.KeysOf(places[i]));
-      }
-      base.belief.step = n - 1;
-      base.belief.current = n - 1;
-      base.belief.inputs = n;
-      base.belief.keypoint_sum = keypoints / largest * n;
-      const double rss_node = (RssBytes() - rss_before + (n == sizes.front() ? rss_before - rss0 : 0)) / n;
-      // Before the store block (its commit drops the BoW vectors the index kept until stored).
-      const double index_node = static_cast<double>(index.MemoryBytes()) / n;
-
-      // Probes: revisits of random places, each a loop-detection step from the last node.
-      common::SplitMix64 rng(static_cast<uint64_t>(n));
-      std::vector<double> ms_index, ms_exhaustive;
-      int measured = 0, complete = 0, top = 0;
-      double compared = 0;
-      int found = 0;  // probes whose revisited place was among the candidates
-      for (int p = 0; p < probes; ++p) {
-        int place = -1;
-        const splintr::Fingerprint probe = Probe(config, n, &rng, &place);
-        found += CandidatesHold(index, base, probe, place);
-        slam::SlamState st = base;
-        slam::CandidateIndex copy = index;
-        slam::SlamOptions o = indexed;
-        o.index.measure_recall = false;
-        t = Clock::now();
-        const slam::Event e = slam::Step(o, similarity, &st, probe, "", &copy);
-        ms_index.push_back(Ms(t));
-        compared += e.compared;
-        if (p < exhaustive_probes) {
-          // The same step exhaustively: its time, and whether the candidates held its matches.
-          slam::SlamState ex = base;
-          t = Clock::now();
-          const slam::Event full = slam::Step(exhaustive, similarity, &ex, probe);
-          ms_exhaustive.push_back(Ms(t));
-          const std::vector<int> cand = StepCandidates(index, base, probe);
-          bool all = true;
-          const slam::NodeScore* best = nullptr;  // the best-scoring exhaustive match
-          for (const slam::NodeScore& s : full.scores) {
-            if (!s.match) continue;
-            if (std::find(cand.begin(), cand.end(), s.node) == cand.end()) all = false;
-            if (!best || s.total > best->total) best = &s;
-          }
-          measured += 1;
-          complete += all;
-          top += !best || std::find(cand.begin(), cand.end(), best->node) != cand.end();
-        }
-      }
-
-      // The store: every node committed (one transaction), then opened and the index rebuilt.
-      double db_mb = 0, open_s = 0;
-      if (store) {
-        const std::string db =
-            (std::filesystem::temp_directory_path() / ("bench_slam_" + std::to_string(n) + ".db")).string();
-        for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
-        {
-          slam::MapStore s(db, slam::MapStore::Mode::kReadWrite, config);
-          slam::Event e;
-          e.step = n - 1;
-          s.Commit(base, e, {}, &index);
-        }
-        db_mb = static_cast<double>(std::filesystem::file_size(db)) / 1e6;
-        std::error_code ec;
-        if (std::filesystem::exists(db + "-wal", ec))
-          db_mb += static_cast<double>(std::filesystem::file_size(db + "-wal")) / 1e6;
-        t = Clock::now();
-        {
-          slam::MapStore s(db, slam::MapStore::Mode::kReadOnly, config);
-          const slam::SlamState loaded = s.Load();
-          const auto rebuilt = slam::BuildCandidateIndex(indexed, loaded.map, s.BowRecords(), db);
-          if (rebuilt->size() != n) std::fprintf(stderr, "warning: rebuilt index has %d nodes\n", rebuilt->size());
-          open_s = Ms(t) / 1000;
-        }
-        // Removed at the end: with descriptors on disk the places' fingerprints page from it.
-        written.push_back(db);
-      }
-      char ex_text[64] = "-";
-      if (!ms_exhaustive.empty()) {
-        std::snprintf(ex_text, sizeof(ex_text), "%.0f / %.0f (%zu)", Percentile(ms_exhaustive, 0.5),
-                      Percentile(ms_exhaustive, 0.95), ms_exhaustive.size());
-      }
-      char recall_text[32] = "-", top_text[32] = "-";
-      if (measured > 0) {
-        std::snprintf(recall_text, sizeof(recall_text), "%d/%d", complete, measured);
-        std::snprintf(top_text, sizeof(top_text), "%d/%d", top, measured);
-      }
-      char store_text[64] = "- | -";
-      if (store) std::snprintf(store_text, sizeof(store_text), "%.0f | %.1f", db_mb, open_s);
-      std::printf("| %d | %s | %.1f / %.1f (%d) | %.1f | %s | %s | %d/%d | %.0f | %.1f | %s |\n", n, ex_text,
-                  Percentile(ms_index, 0.5), Percentile(ms_index, 0.95), probes, compared / probes, recall_text,
-                  top_text, found, probes, rss_node / 1024, index_node / 1024, store_text);
-      std::fflush(stdout);
-    }
-    std::printf("\n%.0f keypoints per fingerprint on average; K = %d; source depth %d; %d threads\n",
-                keypoints / largest, top_k, indexed.index.source_depth, cv::getNumberOfCPUs());
-    for (const std::string& db : written) {
-      if (keep) {
-        std::fprintf(stderr, "kept %s\n", db.c_str());
-      } else {
-        for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
-      }
-    }
-    return 0;
+  // Every place's fingerprint, in parallel (each from its own seed: deterministic).
+  const double rss0 = RssBytes();
+  auto t = Clock::now();
+  std::vector<splintr::Fingerprint> places(static_cast<size_t>(largest));
+  cv::parallel_for_(cv::Range(0, largest), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) places[i] = Extract(config, syn::Place({640, 480}, 1000003ull + i));
   });
+  double keypoints = 0;
+  for (const splintr::Fingerprint& fp : places) keypoints += fp.Count("keypoint");
+  std::fprintf(stderr, "%d places fingerprinted in %.0f s, %.0f keypoints each on average\n", largest, Ms(t) / 1000,
+               keypoints / largest);
+
+  std::printf(
+      "| map nodes | exhaustive step ms median / p95 (probes) | index step ms median / p95 (probes) | "
+      "nodes compared (index) | recall | top match in candidates | place in candidates | RSS per node KB | "
+      "index per node KB | map.db MB | open s |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int n : sizes) {
+    // The map: a chain of n places, the candidate index built as the engine would.
+    const double rss_before = RssBytes();
+    slam::SlamState base;
+    slam::CandidateIndex index(indexed.index);
+    for (int i = 0; i < n; ++i) {
+      base.map.AddNode(places[i], i);
+      if (i > 0) base.map.AddEdge(i - 1, i, slam::EdgeKind::kTravel, i);
+      index.Add(i, index.KeysOf(places[i]));
+    }
+    base.belief.step = n - 1;
+    base.belief.current = n - 1;
+    base.belief.inputs = n;
+    base.belief.keypoint_sum = keypoints / largest * n;
+    const double rss_node = (RssBytes() - rss_before + (n == sizes.front() ? rss_before - rss0 : 0)) / n;
+    // Before the store block (its commit drops the BoW vectors the index kept until stored).
+    const double index_node = static_cast<double>(index.MemoryBytes()) / n;
+
+    // Probes: revisits of random places, each a loop-detection step from the last node.
+    common::SplitMix64 rng(static_cast<uint64_t>(n));
+    std::vector<double> ms_index, ms_exhaustive;
+    int measured = 0, complete = 0, top = 0;
+    double compared = 0;
+    int found = 0;  // probes whose revisited place was among the candidates
+    for (int p = 0; p < probes; ++p) {
+      int place = -1;
+      const splintr::Fingerprint probe = Probe(config, n, &rng, &place);
+      found += CandidatesHold(index, base, probe, place);
+      slam::SlamState st = base;
+      slam::CandidateIndex copy = index;
+      slam::SlamOptions o = indexed;
+      o.index.measure_recall = false;
+      t = Clock::now();
+      const slam::Event e = slam::Step(o, similarity, &st, probe, "", &copy);
+      ms_index.push_back(Ms(t));
+      compared += e.compared;
+      if (p < exhaustive_probes) {
+        // The same step exhaustively: its time, and whether the candidates held its matches.
+        slam::SlamState ex = base;
+        t = Clock::now();
+        const slam::Event full = slam::Step(exhaustive, similarity, &ex, probe);
+        ms_exhaustive.push_back(Ms(t));
+        const std::vector<int> cand = StepCandidates(index, base, probe);
+        bool all = true;
+        const slam::NodeScore* best = nullptr;  // the best-scoring exhaustive match
+        for (const slam::NodeScore& s : full.scores) {
+          if (!s.match) continue;
+          if (std::find(cand.begin(), cand.end(), s.node) == cand.end()) all = false;
+          if (!best || s.total > best->total) best = &s;
+        }
+        measured += 1;
+        complete += all;
+        top += !best || std::find(cand.begin(), cand.end(), best->node) != cand.end();
+      }
+    }
+
+    // The store: every node committed (one transaction), then opened and the index rebuilt.
+    double db_mb = 0, open_s = 0;
+    if (store) {
+      const std::string db =
+          (std::filesystem::temp_directory_path() / ("bench_slam_" + std::to_string(n) + ".db")).string();
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+      {
+        slam::MapStore s(db, slam::MapStore::Mode::kReadWrite, config);
+        slam::Event e;
+        e.step = n - 1;
+        s.Commit(base, e, {}, &index);
+      }
+      db_mb = static_cast<double>(std::filesystem::file_size(db)) / 1e6;
+      std::error_code ec;
+      if (std::filesystem::exists(db + "-wal", ec))
+        db_mb += static_cast<double>(std::filesystem::file_size(db + "-wal")) / 1e6;
+      t = Clock::now();
+      {
+        slam::MapStore s(db, slam::MapStore::Mode::kReadOnly, config);
+        const slam::SlamState loaded = s.Load();
+        const auto rebuilt = slam::BuildCandidateIndex(indexed, loaded.map, s.BowRecords(), db);
+        if (rebuilt->size() != n) std::fprintf(stderr, "warning: rebuilt index has %d nodes\n", rebuilt->size());
+        open_s = Ms(t) / 1000;
+      }
+      // Removed at the end: with descriptors on disk the places' fingerprints page from it.
+      written.push_back(db);
+    }
+    char ex_text[64] = "-";
+    if (!ms_exhaustive.empty()) {
+      std::snprintf(ex_text, sizeof(ex_text), "%.0f / %.0f (%zu)", Percentile(ms_exhaustive, 0.5),
+                    Percentile(ms_exhaustive, 0.95), ms_exhaustive.size());
+    }
+    char recall_text[32] = "-", top_text[32] = "-";
+    if (measured > 0) {
+      std::snprintf(recall_text, sizeof(recall_text), "%d/%d", complete, measured);
+      std::snprintf(top_text, sizeof(top_text), "%d/%d", top, measured);
+    }
+    char store_text[64] = "- | -";
+    if (store) std::snprintf(store_text, sizeof(store_text), "%.0f | %.1f", db_mb, open_s);
+    std::printf("| %d | %s | %.1f / %.1f (%d) | %.1f | %s | %s | %d/%d | %.0f | %.1f | %s |\n", n, ex_text,
+                Percentile(ms_index, 0.5), Percentile(ms_index, 0.95), probes, compared / probes, recall_text, top_text,
+                found, probes, rss_node / 1024, index_node / 1024, store_text);
+    std::fflush(stdout);
+  }
+  std::printf("\n%.0f keypoints per fingerprint on average; K = %d; source depth %d; %d threads\n", keypoints / largest,
+              top_k, indexed.index.source_depth, cv::getNumberOfCPUs());
+  for (const std::string& db : written) {
+    if (keep) {
+      std::fprintf(stderr, "kept %s\n", db.c_str());
+    } else {
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+    }
+  }
+  return 0;
+}
+
+// Bad input past the command line (the vocabulary, the profile): one line, exit 2.
+int main(int argc, char** argv) {
+  return bench::Run("bench_slam", [&] { return Main(argc, argv); });
 }
